@@ -1,0 +1,37 @@
+# SPDX-License-Identifier: MIT
+# Every tests/<label>/tst_<name>.cpp is one QtTest executable and one CTest test carrying that label.
+# Each label links the lowest layer its tests need: unit/integration -> core, gl -> render, gui -> ui.
+# Helper sources shared by tests live in tests/common/.
+palpate_glob_sources(test_common_sources ${CMAKE_CURRENT_SOURCE_DIR}/common)
+add_library(palpate_testcommon STATIC ${test_common_sources})
+target_link_libraries(palpate_testcommon PUBLIC palpate_ui Qt6::Test)
+target_include_directories(palpate_testcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+palpate_set_warnings(palpate_testcommon)
+
+set(PALPATE_TEST_TIMEOUT_unit 300)
+set(PALPATE_TEST_TIMEOUT_integration 600)
+set(PALPATE_TEST_TIMEOUT_gl 600)
+set(PALPATE_TEST_TIMEOUT_gui 600)
+
+foreach(label unit integration gl gui)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${label}/tst_*.cpp)
+  foreach(src IN LISTS test_sources)
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    if(label STREQUAL "gui")
+      target_link_libraries(${name} PRIVATE palpate_ui palpate_testcommon Qt6::Test)
+    elseif(label STREQUAL "gl")
+      target_link_libraries(${name} PRIVATE palpate_render palpate_testcommon Qt6::Test)
+    else()
+      target_link_libraries(${name} PRIVATE palpate_core palpate_testcommon Qt6::Test)
+    endif()
+    target_compile_definitions(${name} PRIVATE
+      PALPATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PALPATE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    palpate_set_warnings(${name})
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${PALPATE_TEST_TIMEOUT_${label}}
+      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;PALPATE_APP=$<TARGET_FILE:palpate>")
+  endforeach()
+endforeach()
+
+add_subdirectory(bench)
