@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+#include "core/deform/displacementfield.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+namespace palpate {
+
+namespace {
+std::uint64_t nextRevision()
+{
+    static std::atomic<std::uint64_t> counter{1};
+    return ++counter;
+}
+} // namespace
+
+DisplacementField::DisplacementField(const glm::ivec3 &nodes, const glm::dvec3 &boxSizeMm)
+    : m_nodes(glm::max(nodes, glm::ivec3(2))), m_box(boxSizeMm),
+      m_u(std::size_t(m_nodes.x) * std::size_t(m_nodes.y) * std::size_t(m_nodes.z), glm::vec3(0.0f)),
+      m_revision(nextRevision())
+{
+}
+
+glm::dvec3 DisplacementField::nodeSpacingMm() const
+{
+    return m_box / glm::dvec3(glm::max(m_nodes - 1, glm::ivec3(1)));
+}
+
+glm::dvec3 DisplacementField::nodeRestPosition(int a, int b, int c) const
+{
+    return glm::dvec3(a, b, c) * nodeSpacingMm();
+}
+
+void DisplacementField::set(std::int64_t node, const glm::vec3 &u)
+{
+    m_u[std::size_t(node)] = u;
+}
+
+glm::dvec3 DisplacementField::sample(const glm::dvec3 &boxMm) const
+{
+    if (isEmpty())
+        return glm::dvec3(0.0);
+    const glm::dvec3 g = glm::clamp(boxMm / nodeSpacingMm(), glm::dvec3(0.0), glm::dvec3(m_nodes - 1));
+    const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(g)), m_nodes - 2);
+    const glm::dvec3 f = g - glm::dvec3(i0);
+    auto u = [&](int dx, int dy, int dz) { return glm::dvec3(m_u[std::size_t(nodeIndex(i0.x + dx, i0.y + dy, i0.z + dz))]); };
+    const glm::dvec3 c00 = glm::mix(u(0, 0, 0), u(1, 0, 0), f.x);
+    const glm::dvec3 c10 = glm::mix(u(0, 1, 0), u(1, 1, 0), f.x);
+    const glm::dvec3 c01 = glm::mix(u(0, 0, 1), u(1, 0, 1), f.x);
+    const glm::dvec3 c11 = glm::mix(u(0, 1, 1), u(1, 1, 1), f.x);
+    return glm::mix(glm::mix(c00, c10, f.y), glm::mix(c01, c11, f.y), f.z);
+}
+
+glm::dvec3 DisplacementField::inverse(const glm::dvec3 &deformedBoxMm, int iterations) const
+{
+    glm::dvec3 x = deformedBoxMm;
+    for (int i = 0; i < iterations; ++i)
+        x = deformedBoxMm - sample(x);
+    return x;
+}
+
+bool DisplacementField::isZero() const
+{
+    return std::all_of(m_u.begin(), m_u.end(), [](const glm::vec3 &u) { return u == glm::vec3(0.0f); });
+}
+
+float DisplacementField::maxMagnitude() const
+{
+    float m = 0.0f;
+    for (const glm::vec3 &u : m_u)
+        m = std::max(m, glm::length(u));
+    return m;
+}
+
+DisplacementField DisplacementField::resampled(const glm::ivec3 &nodes) const
+{
+    DisplacementField out(nodes, m_box);
+    for (int c = 0; c < out.m_nodes.z; ++c)
+        for (int b = 0; b < out.m_nodes.y; ++b)
+            for (int a = 0; a < out.m_nodes.x; ++a)
+                out.m_u[std::size_t(out.nodeIndex(a, b, c))] = glm::vec3(sample(out.nodeRestPosition(a, b, c)));
+    return out;
+}
+
+void DisplacementField::touch()
+{
+    m_revision = nextRevision();
+}
+
+} // namespace palpate
