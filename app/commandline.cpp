@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: MIT
+#include "app/commandline.h"
+
+#include <QCommandLineParser>
+#include <QRegularExpression>
+
+namespace palpate {
+
+namespace {
+
+std::optional<glm::dvec3> parseTriple(const QString &text)
+{
+    const QStringList parts = text.split(QRegularExpression(QStringLiteral("[x×,\\s]+")), Qt::SkipEmptyParts);
+    if (parts.size() != 3)
+        return std::nullopt;
+    glm::dvec3 v;
+    for (int i = 0; i < 3; ++i) {
+        bool ok = false;
+        v[i] = parts[i].toDouble(&ok);
+        if (!ok)
+            return std::nullopt;
+    }
+    return v;
+}
+
+} // namespace
+
+CommandLine parseCommandLine(const QStringList &arguments)
+{
+    CommandLine cl;
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Palpate: inspect CT/MRI volumes with GPU ray casting and deform them interactively.\n"
+        "With no FILE it opens the built-in Shepp-Logan head phantom. FILE may be a RAW, DEN, DICOM file or\n"
+        "folder, DICOMDIR, NIfTI (.nii, .nii.gz, .hdr) or NRRD (.nrrd, .nhdr) volume, or phantom:NAME[:N]\n"
+        "(shepp-logan, shell, orbital)."));
+    p.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Volume to open."), QStringLiteral("[FILE]"));
+    const QCommandLineOption help({QStringLiteral("h"), QStringLiteral("help")}, QStringLiteral("Show this help and exit."));
+    const QCommandLineOption version({QStringLiteral("v"), QStringLiteral("version")}, QStringLiteral("Show the version and exit."));
+    const QCommandLineOption info(QStringLiteral("info"), QStringLiteral("Load FILE without a window and print its dims, type, geometry, range and metadata."));
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("With --info: print JSON."));
+    const QCommandLineOption render(QStringLiteral("render"), QStringLiteral("Render FILE offscreen into PNG and exit."), QStringLiteral("PNG"));
+    const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("With --render: image size (default 512x512)."), QStringLiteral("WxH"));
+    const QCommandLineOption view(QStringLiteral("view"), QStringLiteral("With --render: anterior, posterior, left, right, superior or inferior."), QStringLiteral("VIEW"));
+    const QCommandLineOption blend(QStringLiteral("blend"), QStringLiteral("With --render: composite, mip, minip, average or iso."), QStringLiteral("MODE"));
+    const QCommandLineOption tf(QStringLiteral("tf"), QStringLiteral("Transfer function JSON to use."), QStringLiteral("FILE"));
+    const QCommandLineOption convert(QStringLiteral("convert"), QStringLiteral("Write FILE as OUT (.nrrd, .nii or .nii.gz) with its geometry and exit."), QStringLiteral("OUT"));
+    const QCommandLineOption session(QStringLiteral("session"), QStringLiteral("Open a saved session (.palpate)."), QStringLiteral("FILE"));
+    const QCommandLineOption rawDims(QStringLiteral("raw-dims"), QStringLiteral("Headerless RAW: dimensions."), QStringLiteral("WxHxD"));
+    const QCommandLineOption rawType(QStringLiteral("raw-type"), QStringLiteral("Headerless RAW: uint8, int8, uint16, int16, uint32, int32 or float32."), QStringLiteral("TYPE"));
+    const QCommandLineOption rawEndian(QStringLiteral("raw-endian"), QStringLiteral("Headerless RAW: little (default) or big."), QStringLiteral("ORDER"));
+    const QCommandLineOption rawSkip(QStringLiteral("raw-skip"), QStringLiteral("Headerless RAW: header bytes to skip."), QStringLiteral("BYTES"));
+    const QCommandLineOption rawSpacing(QStringLiteral("raw-spacing"), QStringLiteral("Headerless RAW: voxel spacing in mm."), QStringLiteral("SX,SY,SZ"));
+    const QCommandLineOption series(QStringLiteral("series"), QStringLiteral("DICOM: the series to load when a folder holds several."), QStringLiteral("ID"));
+    p.addOptions({help, version, info, json, render, size, view, blend, tf, convert, session, rawDims, rawType, rawEndian, rawSkip, rawSpacing, series});
+    cl.helpText = p.helpText();
+
+    auto fail = [&cl](const QString &why) {
+        cl.mode = CommandLine::Mode::Error;
+        cl.error = why;
+        return cl;
+    };
+    if (!p.parse(arguments))
+        return fail(p.errorText());
+    if (p.isSet(help)) {
+        cl.mode = CommandLine::Mode::Help;
+        return cl;
+    }
+    if (p.isSet(version)) {
+        cl.mode = CommandLine::Mode::Version;
+        return cl;
+    }
+    const QStringList positional = p.positionalArguments();
+    if (positional.size() > 1)
+        return fail(QStringLiteral("expected at most one FILE, got %1").arg(positional.size()));
+    cl.input = positional.value(0);
+    cl.json = p.isSet(json);
+    cl.view = p.value(view);
+    cl.blend = p.value(blend);
+    cl.transferFunction = p.value(tf);
+    cl.session = p.value(session);
+    cl.load.seriesId = p.value(series);
+
+    if (p.isSet(size)) {
+        const QStringList wh = p.value(size).split(QRegularExpression(QStringLiteral("[x×,]")));
+        bool okW = false, okH = false;
+        const int w = wh.value(0).toInt(&okW), h = wh.value(1).toInt(&okH);
+        if (wh.size() != 2 || !okW || !okH || w < 1 || h < 1 || w > 16384 || h > 16384)
+            return fail(QStringLiteral("--size expects WxH between 1 and 16384, got \"%1\"").arg(p.value(size)));
+        cl.size = QSize(w, h);
+    }
+    if (p.isSet(rawDims)) {
+        const auto d = parseTriple(p.value(rawDims));
+        if (!d || d->x < 1 || d->y < 1 || d->z < 1 || d->x != std::floor(d->x) || d->y != std::floor(d->y) || d->z != std::floor(d->z)
+            || d->x > 1e6 || d->y > 1e6 || d->z > 1e6)
+            return fail(QStringLiteral("--raw-dims expects three positive integers WxHxD, got \"%1\"").arg(p.value(rawDims)));
+        cl.load.raw.dims = glm::ivec3(*d);
+    }
+    if (p.isSet(rawType)) {
+        const auto t = voxelTypeFromName(p.value(rawType));
+        if (!t)
+            return fail(QStringLiteral("--raw-type: unknown voxel type \"%1\"").arg(p.value(rawType)));
+        cl.load.raw.type = *t;
+    }
+    if (p.isSet(rawEndian)) {
+        const QString e = p.value(rawEndian).toLower();
+        if (e != u"little" && e != u"big")
+            return fail(QStringLiteral("--raw-endian expects little or big, got \"%1\"").arg(e));
+        cl.load.raw.bigEndian = e == u"big";
+    }
+    if (p.isSet(rawSkip)) {
+        bool ok = false;
+        const qlonglong skip = p.value(rawSkip).toLongLong(&ok);
+        if (!ok || skip < 0)
+            return fail(QStringLiteral("--raw-skip expects a byte count ≥ 0, got \"%1\"").arg(p.value(rawSkip)));
+        cl.load.raw.headerSkip = skip;
+    }
+    if (p.isSet(rawSpacing)) {
+        const auto s = parseTriple(p.value(rawSpacing));
+        if (!s || !(s->x > 0) || !(s->y > 0) || !(s->z > 0))
+            return fail(QStringLiteral("--raw-spacing expects three positive numbers, got \"%1\"").arg(p.value(rawSpacing)));
+        cl.load.raw.spacing = *s;
+    }
+
+    const int modes = int(p.isSet(info)) + int(p.isSet(render)) + int(p.isSet(convert));
+    if (modes > 1)
+        return fail(QStringLiteral("--info, --render and --convert cannot be combined"));
+    if (p.isSet(info)) {
+        cl.mode = CommandLine::Mode::Info;
+        if (cl.input.isEmpty())
+            return fail(QStringLiteral("--info needs a FILE"));
+    } else if (p.isSet(render)) {
+        cl.mode = CommandLine::Mode::Render;
+        cl.output = p.value(render);
+    } else if (p.isSet(convert)) {
+        cl.mode = CommandLine::Mode::Convert;
+        cl.output = p.value(convert);
+        if (cl.input.isEmpty())
+            return fail(QStringLiteral("--convert needs an input FILE"));
+    }
+    return cl;
+}
+
+} // namespace palpate
