@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: MIT
+#include "ui/mainwindow.h"
+
+#include "core/io/volumeinfo.h"
+#include "core/io/volumeloader.h"
+#include "ui/viewmenu.h"
+#include "ui/volumeopener.h"
+#include "ui/volumeview.h"
+#include "ui/workspace.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QKeySequence>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QStatusBar>
+
+namespace palpate {
+
+MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), m_workspace(new Workspace(this))
+{
+    setObjectName(QStringLiteral("mainWindow"));
+    m_view = new VolumeView(this);
+    m_view->setObjectName(QStringLiteral("volumeView"));
+    setCentralWidget(m_view);
+    resize(1280, 860);
+
+    connect(m_workspace, &Workspace::volumeChanged, m_view, [this](ConstVolumePtr v) {
+        m_view->setVolume(std::move(v));
+        updateStatus();
+        updateTitle();
+    });
+    connect(m_workspace, &Workspace::transferFunctionChanged, m_view, &VolumeView::setTransferFunction);
+    connect(m_workspace, &Workspace::unsavedChangesChanged, this, &MainWindow::updateTitle);
+
+    createMenus();
+    createStatusBar();
+    updateTitle();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createMenus()
+{
+    QMenu *file = menuBar()->addMenu(tr("&File"));
+    file->setObjectName(QStringLiteral("fileMenu"));
+    QAction *open = file->addAction(tr("&Open File…"), this, &MainWindow::showOpenFileDialog);
+    open->setObjectName(QStringLiteral("actionOpenFile"));
+    open->setShortcut(QKeySequence::Open);
+    QAction *openFolder = file->addAction(tr("Open DICOM &Folder…"), this, &MainWindow::showOpenFolderDialog);
+    openFolder->setObjectName(QStringLiteral("actionOpenFolder"));
+    openFolder->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+    QMenu *phantoms = file->addMenu(tr("Open &Phantom"));
+    phantoms->setObjectName(QStringLiteral("phantomMenu"));
+    const std::pair<QString, QString> builtins[] = {
+        {tr("Shepp–Logan Head (256³)"), QStringLiteral("phantom:shepp-logan")},
+        {tr("Spherical Shell (128³)"), QStringLiteral("phantom:shell:128")},
+        {tr("Hydrogen Orbital (128³)"), QStringLiteral("phantom:orbital:128")},
+    };
+    for (const auto &[label, source] : builtins) {
+        QAction *a = phantoms->addAction(label, this, [this, s = source] { openVolume(s); });
+        a->setObjectName(QStringLiteral("actionOpen_") + QString(source).replace(u':', u'_'));
+    }
+    file->addSeparator();
+    QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setObjectName(QStringLiteral("actionQuit"));
+    quit->setShortcut(QKeySequence::Quit);
+
+    menuBar()->addMenu(createViewMenu(this, m_view));
+}
+
+void MainWindow::createStatusBar()
+{
+    m_volumeLabel = new QLabel(this);
+    m_volumeLabel->setObjectName(QStringLiteral("volumeLabel"));
+    m_noticeLabel = new QLabel(this);
+    m_noticeLabel->setObjectName(QStringLiteral("noticeLabel"));
+    m_noticeLabel->setStyleSheet(QStringLiteral("color: #c07000;"));
+    statusBar()->addWidget(m_volumeLabel, 1);
+    statusBar()->addPermanentWidget(m_noticeLabel);
+    connect(m_view, &VolumeView::noticeChanged, m_noticeLabel, &QLabel::setText);
+}
+
+void MainWindow::showOpenFileDialog()
+{
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open Volume"), QFileInfo(m_workspace->source()).absolutePath(),
+        tr("Volumes (*.raw *.den *.dat *.nrrd *.nhdr *.nii *.nii.gz *.hdr *.dcm *.ima DICOMDIR);;All files (*)"));
+    if (!path.isEmpty())
+        openVolume(path);
+}
+
+void MainWindow::showOpenFolderDialog()
+{
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Open DICOM Folder"),
+                                                          QFileInfo(m_workspace->source()).absolutePath());
+    if (!dir.isEmpty())
+        openVolume(dir);
+}
+
+bool MainWindow::openVolume(const QString &path, const LoadOptions &options)
+{
+    const LoadResult result = VolumeOpener::open(this, path, options);
+    if (result.cancelled)
+        return false;
+    if (!result.ok()) {
+        m_lastError = result.message();
+        QMessageBox box(QMessageBox::Warning, tr("Cannot open volume"),
+                        tr("Palpate could not open the volume; the current one is kept."), QMessageBox::Ok, this);
+        box.setObjectName(QStringLiteral("openErrorBox"));
+        box.setInformativeText(result.message());
+        box.exec();
+        return false;
+    }
+    applyLoadResult(result, path, options);
+    if (!result.warnings.isEmpty()) {
+        QMessageBox box(QMessageBox::Information, tr("Volume loaded with warnings"),
+                        result.warnings.join(QLatin1Char('\n')), QMessageBox::Ok, this);
+        box.setObjectName(QStringLiteral("openWarningBox"));
+        box.exec();
+    }
+    return true;
+}
+
+LoadResult MainWindow::openVolumeQuietly(const QString &path, const LoadOptions &options)
+{
+    LoadResult result = loadVolume(path, options);
+    if (result.ok())
+        applyLoadResult(result, path, options);
+    else
+        m_lastError = result.message();
+    return result;
+}
+
+void MainWindow::applyLoadResult(const LoadResult &result, const QString &source, const LoadOptions &options)
+{
+    m_lastError.clear();
+    m_workspace->setVolume(result.volume, source, options);
+}
+
+void MainWindow::updateTitle()
+{
+    const QString source = m_workspace->source();
+    const QString name = source.startsWith(u"phantom:") ? source : QFileInfo(source).fileName();
+    setWindowTitle(QStringLiteral("%1[*] — Palpate").arg(name.isEmpty() ? tr("No volume") : name));
+    setWindowModified(m_workspace->hasUnsavedChanges());
+}
+
+void MainWindow::updateStatus()
+{
+    const ConstVolumePtr v = m_workspace->volume();
+    m_volumeLabel->setText(v ? volumeSummary(*v) : tr("No volume"));
+}
+
+} // namespace palpate

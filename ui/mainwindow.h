@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "core/io/loadoptions.h"
+#include "core/io/loadresult.h"
+
+#include <QMainWindow>
+
+class QLabel;
+class QActionGroup;
+
+namespace palpate {
+
+class VolumeView;
+class Workspace;
+
+// The main window: a 3D volume view in the centre, docks around it, menus and a status bar. It owns the
+// Workspace; everything else observes it.
+class MainWindow : public QMainWindow
+{
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget *parent = nullptr);
+    ~MainWindow() override;
+
+    Workspace *workspace() const { return m_workspace; }
+    VolumeView *volumeView() const { return m_view; }
+
+    // The path File ▸ Open takes (and `palpate FILE`): load off the GUI thread with progress, ask for what a
+    // headerless file does not say, and on failure show the reason and keep the current volume.
+    // Returns true when a volume was loaded.
+    bool openVolume(const QString &path, const LoadOptions &options = {});
+    // Without dialogs (for tests and the command line): the same load, errors returned rather than shown.
+    LoadResult openVolumeQuietly(const QString &path, const LoadOptions &options = {});
+
+    QString lastError() const { return m_lastError; }
+
+public Q_SLOTS:
+    void showOpenFileDialog();
+    void showOpenFolderDialog();
+
+private:
+    void createMenus();
+    void createStatusBar();
+    void applyLoadResult(const LoadResult &result, const QString &source, const LoadOptions &options);
+    void updateTitle();
+    void updateStatus();
+
+    Workspace *m_workspace = nullptr;
+    VolumeView *m_view = nullptr;
+    QLabel *m_volumeLabel = nullptr;
+    QLabel *m_noticeLabel = nullptr;
+    QString m_lastError;
+};
+
+} // namespace palpate
