@@ -3,6 +3,7 @@
 
 #include "core/io/volumeinfo.h"
 #include "core/io/volumeloader.h"
+#include "ui/controlsdialog.h"
 #include "ui/viewmenu.h"
 #include "ui/volumeopener.h"
 #include "ui/volumeview.h"
@@ -70,6 +71,19 @@ void MainWindow::createMenus()
     quit->setShortcut(QKeySequence::Quit);
 
     menuBar()->addMenu(createViewMenu(this, m_view));
+
+    QMenu *help = menuBar()->addMenu(tr("&Help"));
+    help->setObjectName(QStringLiteral("helpMenu"));
+    QAction *controls = help->addAction(tr("&Controls"), this, [this] { ControlsDialog(this).exec(); });
+    controls->setObjectName(QStringLiteral("actionControls"));
+    controls->setShortcut(QKeySequence::HelpContents);
+    QAction *about = help->addAction(tr("&About Palpate"), this, [this] {
+        QMessageBox::about(this, tr("About Palpate"),
+                           tr("<b>Palpate %1</b><p>Inspect CT and MRI volumes with GPU ray casting and deform them "
+                              "interactively with 3D ChainMail on a displacement texture.</p>")
+                               .arg(QStringLiteral(PALPATE_VERSION)));
+    });
+    about->setObjectName(QStringLiteral("actionAbout"));
 }
 
 void MainWindow::createStatusBar()
