@@ -9,6 +9,7 @@
 
 #include <QImage>
 #include <QImageWriter>
+#include <QSaveFile>
 
 #include <cstdio>
 #include <optional>
@@ -85,9 +86,12 @@ int runRenderCommand(const CommandLine &cl)
         std::fprintf(stderr, "palpate: cannot render: %s\n", qPrintable(error));
         return 1;
     }
-    QImageWriter writer(cl.output);
-    if (!writer.write(image)) {
-        std::fprintf(stderr, "palpate: cannot write %s: %s\n", qPrintable(cl.output), qPrintable(writer.errorString()));
+    // Through QSaveFile, so a full disk never leaves half a PNG where an old one was.
+    QSaveFile file(cl.output);
+    QImageWriter writer(&file, "png");
+    if (!file.open(QIODevice::WriteOnly) || !writer.write(image) || !file.commit()) {
+        const QString why = writer.error() != QImageWriter::UnknownError ? writer.errorString() : file.errorString();
+        std::fprintf(stderr, "palpate: cannot write %s: %s\n", qPrintable(cl.output), qPrintable(why));
         return 1;
     }
     return 0;
