@@ -21,7 +21,7 @@ std::optional<glm::dvec3> parseVector(const QString &text)
     const QRegularExpressionMatch m = re.match(text.trimmed());
     if (!m.hasMatch())
         return std::nullopt;
-    glm::dvec3 v;
+    glm::dvec3 v(0.0);
     for (int a = 0; a < 3; ++a) {
         bool ok = false;
         v[a] = m.captured(1 + a).trimmed().toDouble(&ok);

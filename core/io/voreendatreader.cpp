@@ -34,7 +34,7 @@ std::optional<glm::dvec3> parseTriple(const QString &text, bool integers)
     const QStringList parts = text.simplified().split(QLatin1Char(' '), Qt::SkipEmptyParts);
     if (parts.size() != 3)
         return std::nullopt;
-    glm::dvec3 v;
+    glm::dvec3 v(0.0);
     for (int a = 0; a < 3; ++a) {
         bool ok = false;
         if (integers) {

@@ -2,6 +2,7 @@
 // RAW reading (byte order, header skip, spacing, float64, exact size check, progress/cancel), Open SciVis
 // names, and the RAW writer round trip through both header kinds.
 #include "common/iofixtures.h"
+#include "core/io/rawparametertext.h"
 #include "core/io/rawreader.h"
 #include "core/io/rawwriter.h"
 #include "core/io/scivisname.h"
@@ -175,6 +176,42 @@ private Q_SLOTS:
         QVERIFY(!parseSciVisName(QStringLiteral("a_99999999999x4x4_uint8.raw")));
         QVERIFY(!parseSciVisName(QStringLiteral("a_4x4x4_complex.raw")));
         QVERIFY(!parseSciVisName(QStringLiteral("a_4x4x4_uint8.raw.gz")));
+    }
+
+    void parameterText()
+    {
+        QCOMPARE(*parseRawDims(QStringLiteral("256x256x225")), glm::ivec3(256, 256, 225));
+        QCOMPARE(*parseRawDims(QStringLiteral("4, 5, 6")), glm::ivec3(4, 5, 6));
+        QVERIFY(!parseRawDims(QStringLiteral("4x5")));
+        QVERIFY(!parseRawDims(QStringLiteral("4x0x5")));
+        QVERIFY(!parseRawDims(QStringLiteral("4x5x99999999999")));
+        QCOMPARE(*parseRawSpacing(QStringLiteral("0.5")), glm::dvec3(0.5));
+        QCOMPARE(*parseRawSpacing(QStringLiteral("0.7,0.7,1.25")), glm::dvec3(0.7, 0.7, 1.25));
+        QVERIFY(!parseRawSpacing(QStringLiteral("0,1,1")));
+        QCOMPARE(*parseRawBigEndian(QStringLiteral("big")), true);
+        QCOMPARE(*parseRawBigEndian(QStringLiteral("LE")), false);
+        QVERIFY(!parseRawBigEndian(QStringLiteral("middle")));
+        QVERIFY(!parseRawSkip(QStringLiteral("-4")));
+        RawParameters p;
+        QString error;
+        QVERIFY(setRawParameter(p, QStringLiteral("dims"), QStringLiteral("3x2x2"), &error));
+        QVERIFY(setRawParameter(p, QStringLiteral("type"), QStringLiteral("int16"), &error));
+        QVERIFY(p.complete());
+        QVERIFY(!setRawParameter(p, QStringLiteral("type"), QStringLiteral("complex"), &error));
+        QVERIFY2(error.contains(u"--raw-type") && error.contains(u"complex"), qPrintable(error));
+        QVERIFY(!setRawParameter(p, QStringLiteral("colour"), QStringLiteral("red"), &error));
+    }
+
+    void sciVisFloat64ThroughLoader()
+    {
+        QByteArray b;
+        for (int i = 0; i < 8; ++i)
+            appendValue<double>(b, i * 1.5);
+        const QString path = writeTestFile(m_dir.path(), QStringLiteral("d_2x2x2_float64.raw"), b);
+        const LoadResult r = loadVolume(path);
+        QVERIFY2(r.ok(), qPrintable(r.message()));
+        QCOMPARE(r.volume->voxelType(), VoxelType::Float32);
+        QCOMPARE(r.volume->value(1, 1, 1), 10.5);
     }
 
     void writerRoundTrip_data()
