@@ -81,8 +81,10 @@ std::optional<RawNhdrHeader> parseRawNhdr(const QString &nhdrPath, QString *erro
         return fail(QStringLiteral("encoding \"%1\" is not raw").arg(encoding));
     if (need("dimension") != u"3")
         return fail(QStringLiteral("dimension \"%1\": only 3-D scalar volumes are supported").arg(need("dimension")));
-    const std::optional<VoxelType> type = voxelTypeFromName(need("type"));
-    const QString typeName = need("type").toLower();
+    QString typeName = need("type").simplified().toLower();
+    if (typeName.endsWith(u"short int"))
+        typeName.chop(4); // NRRD's "unsigned short int" / "signed short int" spellings
+    const std::optional<VoxelType> type = voxelTypeFromName(typeName);
     if (type) {
         h.layout.type = *type;
     } else if (typeName == u"double") {
@@ -91,7 +93,7 @@ std::optional<RawNhdrHeader> parseRawNhdr(const QString &nhdrPath, QString *erro
     } else {
         return fail(QStringLiteral("type \"%1\" is not supported").arg(need("type")));
     }
-    const QStringList sizes = need("sizes").split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    const QStringList sizes = need("sizes").simplified().split(QLatin1Char(' '), Qt::SkipEmptyParts);
     if (sizes.size() != 3)
         return fail(QStringLiteral("sizes \"%1\" must give three numbers").arg(need("sizes")));
     for (int a = 0; a < 3; ++a) {

@@ -170,6 +170,8 @@ LoadResult loadVolume(const QString &path, const LoadOptions &options)
     if (f.suffix.contains(QLatin1Char('.')) && !f.suffix.endsWith(u".gz"))
         f.suffix = info.suffix().toLower(); // "head.v2.den" is a .den; "ch2.nii.gz" stays "nii.gz"
     f.isDir = info.isDir();
+    if (!f.isDir && !info.isFile())
+        return LoadResult::failure(path, QStringLiteral("not a regular file (a device, socket or pipe)"));
     if (!f.isDir) {
         QFile file(path);
         if (!file.open(QIODevice::ReadOnly))

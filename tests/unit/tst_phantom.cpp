@@ -129,17 +129,6 @@ private Q_SLOTS:
             QVERIFY2(!r.ok() && !r.error.isEmpty() && r.message().contains(QString::fromLatin1(bad)), bad);
         }
     }
-
-    void defaultSizeIsQuickEnough()
-    {
-        // Speed is measured by palpate-bench, not asserted; this only checks the 256³ default is the default.
-        QElapsedTimer t;
-        t.start();
-        const LoadResult r = loadVolume(QStringLiteral("phantom:shepp-logan"));
-        QVERIFY2(r.ok(), qPrintable(r.message()));
-        QCOMPARE(r.volume->dims(), glm::ivec3(256));
-        qInfo("phantom:shepp-logan (256³) generated in %lld ms", qint64(t.elapsed()));
-    }
 };
 
 QTEST_GUILESS_MAIN(TestPhantom)

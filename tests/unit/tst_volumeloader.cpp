@@ -90,7 +90,7 @@ private Q_SLOTS:
     void dispatchesDetachedNhdr()
     {
         file("vox.bin", QByteArray(5, 'x') + ramp(24));
-        const QString nhdr = file("vol.nhdr", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 3 2\n"
+        const QString nhdr = file("vol.nhdr", "NRRD0004\ntype: unsigned char\ndimension: 3\nsizes: 4 3 2\n"
                                               "space: right-anterior-superior\nspace directions: (2,0,0) (0,2,0) (0,0,3)\n"
                                               "space origin: (10,20,30)\nencoding: raw\nbyte skip: 5\ndata file: vox.bin\n");
         const LoadResult r = loadVolume(nhdr);
@@ -167,6 +167,7 @@ private Q_SLOTS:
             {"empty file", file("empty.den", QByteArray()), {}, "empty"},
             {"directory", m_dir.path(), {}, "folder"},
             {"missing file", m_dir.filePath(QStringLiteral("missing.raw")), {}, "does not exist"},
+            {"device", QStringLiteral("/dev/null"), {}, "not a regular file"},
             {"dat without data file", file("nodata.dat", "ObjectFileName: gone.raw\nResolution: 2 2 2\nFormat: UCHAR\n"), {}, "does not exist"},
             {"dat with bad resolution", file("badres.dat", "ObjectFileName: x.raw\nResolution: 2 two 2\nFormat: UCHAR\n"), {}, "Resolution"},
             {"dat with unknown format", file("badfmt.dat", "ObjectFileName: x.raw\nResolution: 2 2 2\nFormat: COMPLEX\n"), {}, "Format"},
