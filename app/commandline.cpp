@@ -1,29 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "app/commandline.h"
 
+#include "core/io/rawparametertext.h"
+
 #include <QCommandLineParser>
 #include <QRegularExpression>
 
 namespace palpate {
-
-namespace {
-
-std::optional<glm::dvec3> parseTriple(const QString &text)
-{
-    const QStringList parts = text.split(QRegularExpression(QStringLiteral("[x×,\\s]+")), Qt::SkipEmptyParts);
-    if (parts.size() != 3)
-        return std::nullopt;
-    glm::dvec3 v;
-    for (int i = 0; i < 3; ++i) {
-        bool ok = false;
-        v[i] = parts[i].toDouble(&ok);
-        if (!ok)
-            return std::nullopt;
-    }
-    return v;
-}
-
-} // namespace
 
 CommandLine parseCommandLine(const QStringList &arguments)
 {
@@ -89,37 +72,12 @@ CommandLine parseCommandLine(const QStringList &arguments)
             return fail(QStringLiteral("--size expects WxH between 1 and 16384, got \"%1\"").arg(p.value(size)));
         cl.size = QSize(w, h);
     }
-    if (p.isSet(rawDims)) {
-        const auto d = parseTriple(p.value(rawDims));
-        if (!d || d->x < 1 || d->y < 1 || d->z < 1 || d->x != std::floor(d->x) || d->y != std::floor(d->y) || d->z != std::floor(d->z)
-            || d->x > 1e6 || d->y > 1e6 || d->z > 1e6)
-            return fail(QStringLiteral("--raw-dims expects three positive integers WxHxD, got \"%1\"").arg(p.value(rawDims)));
-        cl.load.raw.dims = glm::ivec3(*d);
-    }
-    if (p.isSet(rawType)) {
-        const auto t = voxelTypeFromName(p.value(rawType));
-        if (!t)
-            return fail(QStringLiteral("--raw-type: unknown voxel type \"%1\"").arg(p.value(rawType)));
-        cl.load.raw.type = *t;
-    }
-    if (p.isSet(rawEndian)) {
-        const QString e = p.value(rawEndian).toLower();
-        if (e != u"little" && e != u"big")
-            return fail(QStringLiteral("--raw-endian expects little or big, got \"%1\"").arg(e));
-        cl.load.raw.bigEndian = e == u"big";
-    }
-    if (p.isSet(rawSkip)) {
-        bool ok = false;
-        const qlonglong skip = p.value(rawSkip).toLongLong(&ok);
-        if (!ok || skip < 0)
-            return fail(QStringLiteral("--raw-skip expects a byte count ≥ 0, got \"%1\"").arg(p.value(rawSkip)));
-        cl.load.raw.headerSkip = skip;
-    }
-    if (p.isSet(rawSpacing)) {
-        const auto s = parseTriple(p.value(rawSpacing));
-        if (!s || !(s->x > 0) || !(s->y > 0) || !(s->z > 0))
-            return fail(QStringLiteral("--raw-spacing expects three positive numbers, got \"%1\"").arg(p.value(rawSpacing)));
-        cl.load.raw.spacing = *s;
+    const std::pair<const QCommandLineOption *, const char *> rawOptions[] = {
+        {&rawDims, "dims"}, {&rawType, "type"}, {&rawEndian, "endian"}, {&rawSkip, "skip"}, {&rawSpacing, "spacing"}};
+    for (const auto &[option, key] : rawOptions) {
+        QString error;
+        if (p.isSet(*option) && !setRawParameter(cl.load.raw, QString::fromLatin1(key), p.value(*option), &error))
+            return fail(error);
     }
 
     const int modes = int(p.isSet(info)) + int(p.isSet(render)) + int(p.isSet(convert));
