@@ -96,9 +96,13 @@ std::optional<std::array<double, N>> functionalGroupVector(DcmItem *perFrame, Dc
 
 class DcmDataset;
 class DcmMetaInfo;
+class DcmFileFormat;
+class OFCondition;
 
 namespace palpate {
 struct DicomHeader;
 // Fills the header fields from an already loaded dataset (the scanner and the pixel loaders share this).
 void fillDicomHeader(DcmDataset *ds, DcmMetaInfo *meta, DicomHeader &h);
+// loadFile with a fallback for preamble-less datasets whose syntax DCMTK's auto-detection gets wrong.
+OFCondition loadDicomFileFormat(DcmFileFormat &ff, const QString &path, Uint32 maxReadLength);
 } // namespace palpate

@@ -127,13 +127,30 @@ void fillDicomHeader(DcmDataset *ds, DcmMetaInfo *meta, DicomHeader &h)
     h.gridFrameOffsets = dicomDoubles(ds, DCM_GridFrameOffsetVector);
 }
 
-std::optional<DicomHeader> readDicomHeader(const QString &path, QString *error)
+OFCondition loadDicomFileFormat(DcmFileFormat &ff, const QString &path, Uint32 maxReadLength)
 {
     ensureDicomCodecs();
+    const OFFilename name(QFile::encodeName(path).constData());
+    OFCondition c = ff.loadFile(name, EXS_Unknown, EGL_noChange, maxReadLength, ERM_autoDetect);
+    if (c.good())
+        return c;
+    // DCMTK's guess of the syntax of a preamble-less dataset (pydicom's no_meta.dcm) can fail where an
+    // explicit choice works; try the common ones before giving up, and report the first error.
+    for (E_TransferSyntax x : {EXS_LittleEndianExplicit, EXS_LittleEndianImplicit, EXS_BigEndianExplicit}) {
+        ff.clear();
+        if (ff.loadFile(name, x, EGL_noChange, maxReadLength, ERM_dataset).good()
+            && (ff.getDataset()->tagExists(DCM_SOPClassUID) || ff.getDataset()->tagExists(DCM_SeriesInstanceUID)))
+            return EC_Normal;
+    }
+    ff.clear();
+    return c;
+}
+
+std::optional<DicomHeader> readDicomHeader(const QString &path, QString *error)
+{
     DcmFileFormat ff;
     // Elements over 4 KiB (pixel data, big private blobs) are left on disk: the scan only needs the tags.
-    const OFCondition c = ff.loadFile(OFFilename(QFile::encodeName(path).constData()), EXS_Unknown, EGL_noChange,
-                                      4096, ERM_autoDetect);
+    const OFCondition c = loadDicomFileFormat(ff, path, 4096);
     if (c.bad()) {
         if (error)
             *error = QStringLiteral("not readable as DICOM (%1)").arg(QString::fromLatin1(c.text()));

@@ -2,6 +2,7 @@
 #include "dcmtk/config/osconfig.h" // DCMTK requires its configuration first
 
 #include "core/io/dicompixels.h"
+#include "core/io/dicomdataset.h"
 
 #include "dcmtk/dcmdata/dctk.h"
 #include "dcmtk/dcmimgle/dcmimage.h"
@@ -27,8 +28,7 @@ std::unique_ptr<DcmFileFormat> loadDicomFile(const QString &path, QString *error
 {
     ensureDicomCodecs();
     auto ff = std::make_unique<DcmFileFormat>();
-    const OFCondition c = ff->loadFile(OFFilename(QFile::encodeName(path).constData()), EXS_Unknown, EGL_noChange,
-                                       DCM_MaxReadLength, ERM_autoDetect);
+    const OFCondition c = loadDicomFileFormat(*ff, path, DCM_MaxReadLength);
     if (c.bad()) {
         if (error)
             *error = QStringLiteral("not readable as DICOM (%1)").arg(QString::fromLatin1(c.text()));
