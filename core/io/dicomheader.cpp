@@ -137,10 +137,13 @@ OFCondition loadDicomFileFormat(DcmFileFormat &ff, const QString &path, Uint32 m
     // DCMTK's guess of the syntax of a preamble-less dataset (pydicom's no_meta.dcm) can fail where an
     // explicit choice works; try the common ones before giving up, and report the first error.
     for (E_TransferSyntax x : {EXS_LittleEndianExplicit, EXS_LittleEndianImplicit, EXS_BigEndianExplicit}) {
-        ff.clear();
-        if (ff.loadFile(name, x, EGL_noChange, maxReadLength, ERM_dataset).good()
-            && (ff.getDataset()->tagExists(DCM_SOPClassUID) || ff.getDataset()->tagExists(DCM_SeriesInstanceUID)))
+        DcmFileFormat attempt; // a fresh object: a failed load leaves the first one in an odd state
+        if (attempt.loadFile(name, x, EGL_noChange, maxReadLength, ERM_dataset).good()
+            && (attempt.getDataset()->tagExists(DCM_SOPClassUID) || attempt.getDataset()->tagExists(DCM_SeriesInstanceUID)
+                || attempt.getDataset()->tagExists(DCM_Rows))) {
+            ff = attempt;
             return EC_Normal;
+        }
     }
     ff.clear();
     return c;
