@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <new>
 
 namespace palpate {
 
@@ -72,9 +73,18 @@ std::unique_ptr<DicomPixels> DicomPixels::decode(DcmFileFormat &file, const Dico
             return fail(QStringLiteral("pixel data is truncated: %1 bytes present, %2 needed for %3×%4×%5 at %6 bits")
                             .arg(pixel->getLength()).arg(need).arg(h.columns).arg(h.rows).arg(h.frames).arg(h.bitsAllocated));
     }
+    // Rows, Columns and NumberOfFrames of a compressed file are not bounded by its length; refuse sizes no
+    // scanner makes before DCMTK allocates them (64 Gi pixels).
+    const std::uint64_t pixels = std::uint64_t(h.rows) * std::uint64_t(h.columns) * std::uint64_t(h.frames);
+    if (pixels > (std::uint64_t(1) << 36))
+        return fail(QStringLiteral("implausible image size %1×%2 with %3 frames").arg(h.columns).arg(h.rows).arg(h.frames));
     std::unique_ptr<DicomPixels> out(new DicomPixels);
     out->m = std::make_unique<Impl>();
-    out->m->image = std::make_unique<DicomImage>(&file, ds->getOriginalXfer(), CIF_IgnoreModalityTransformation, 0UL, 0UL);
+    try {
+        out->m->image = std::make_unique<DicomImage>(&file, ds->getOriginalXfer(), CIF_IgnoreModalityTransformation, 0UL, 0UL);
+    } catch (const std::bad_alloc &) {
+        return fail(QStringLiteral("not enough memory to decode %1×%2×%3 pixels").arg(h.columns).arg(h.rows).arg(h.frames));
+    }
     const EI_Status st = out->m->image->getStatus();
     if (st != EIS_Normal)
         return fail(QStringLiteral("DCMTK could not decode the pixel data (%1)").arg(QString::fromLatin1(DicomImage::getString(st))));

@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QLoggingCategory>
 
+#include <cctype>
 #include <cmath>
 
 // DcmFileFormat is only forward-declared in dicompixels.h; the unique_ptr needs the full type.

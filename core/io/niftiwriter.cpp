@@ -32,7 +32,11 @@ int niftiType(VoxelType t)
 
 bool writeNiftiFile(const Volume &v, const QString &path, QString *error)
 {
-    nifti_set_debug_level(0);
+    static const bool quiet = [] {
+        nifti_set_debug_level(0); // nifticlib's own stderr messages; we report failures ourselves
+        return true;
+    }();
+    (void)quiet;
     const glm::ivec3 d = v.dims();
     const bool big = d.x > 32767 || d.y > 32767 || d.z > 32767; // NIfTI-1 stores dims as int16
     const int64_t dims[8] = {3, d.x, d.y, d.z, 1, 1, 1, 1};

@@ -40,7 +40,11 @@ QByteArray cleanKey(const QString &k) { return k.simplified().replace(QLatin1Str
 
 bool writeNrrdFile(const Volume &v, const QString &path, QString *error)
 {
-    nrrdStateVerboseIO = 0;
+    static const bool quiet = [] {
+        nrrdStateVerboseIO = 0;
+        return true;
+    }();
+    (void)quiet;
     // nrrdNix frees the struct but not the (borrowed) voxels.
     std::unique_ptr<Nrrd, decltype(&nrrdNix)> n(nrrdNew(), &nrrdNix);
     std::unique_ptr<NrrdIoState, decltype(&nrrdIoStateNix)> nio(nrrdIoStateNew(), &nrrdIoStateNix);

@@ -7,6 +7,7 @@
 #include "common/ioclinicalreference.h"
 
 #include <QDir>
+#include <QJsonDocument>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -73,6 +74,20 @@ private Q_SLOTS:
         const LoadResult r = readDicom(tf(file));
         QVERIFY2(!r.ok(), "must not load");
         QVERIFY2(r.error.contains(expected, Qt::CaseInsensitive), qPrintable(r.error));
+    }
+
+    void headerClaimsHugeImage()
+    {
+        // The header says 65535×65535×1000 pixels; the file holds 64×64. No allocation of that size may follow.
+        QTemporaryDir dir;
+        QString why;
+        const QJsonDocument doc = test::runPythonReference(QStringLiteral(PALPATE_SOURCE_DIR "/tests/integration/scripts/make_mr_series.py"),
+                                                           {dir.path(), QStringLiteral("liar")}, &why);
+        if (doc.isNull())
+            QSKIP(qPrintable(why));
+        const LoadResult r = readDicom(dir.filePath(QStringLiteral("IM0000")));
+        QVERIFY(!r.ok());
+        QVERIFY2(r.error.contains(QLatin1String("truncated")), qPrintable(r.error));
     }
 
     void truncatedCopies_data()

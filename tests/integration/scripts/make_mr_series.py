@@ -2,6 +2,7 @@
 # Makes small series from pydicom's MR_small.dcm in OUTDIR: copies with new UIDs and positions.
 #   uniform  - 5 slices 3 mm apart along an oblique normal, written in shuffled order, slice 2 with RescaleSlope 2
 #   samepos  - 3 slices all at one position
+#   liar     - 1 file whose Rows/Columns/NumberOfFrames claim 65535 x 65535 x 1000 (pixel data unchanged)
 # Prints [{"path", "ipp", "slope", "intercept"}] as JSON.
 import json
 import os
@@ -20,7 +21,7 @@ row = np.array([c, s, 0.0]); col = np.array([0.0, 0.0, -1.0])
 normal = np.cross(row, col)
 origin = np.array([-20.0, 5.0, 40.0])
 written = []
-order = [3, 0, 4, 1, 2] if mode == "uniform" else [0, 1, 2]
+order = {"uniform": [3, 0, 4, 1, 2], "samepos": [0, 1, 2], "liar": [0]}[mode]
 for n, k in enumerate(order):
     ds = src.copy()
     ds.SeriesInstanceUID = series_uid
@@ -33,6 +34,8 @@ for n, k in enumerate(order):
     slope = 2.0 if (mode == "uniform" and k == 2) else 1.0
     ds.RescaleSlope = slope
     ds.RescaleIntercept = -5
+    if mode == "liar":
+        ds.Rows, ds.Columns, ds.NumberOfFrames = 65535, 65535, 1000
     path = os.path.join(out_dir, "IM%04d" % n)
     ds.save_as(path)
     written.append({"path": path, "ipp": [float(v) for v in ipp], "slope": slope, "intercept": -5.0})
