@@ -2,11 +2,19 @@
 # Every tests/<label>/tst_<name>.cpp is one QtTest executable and one CTest test carrying that label.
 # Each label links the lowest layer its tests need: unit/integration -> core, gl -> render, gui -> ui.
 # Helper sources shared by tests live in tests/common/.
+# Helpers named render*/gui* need GL or widgets and go into palpate_testcommon_gui; the rest link core only.
 palpate_glob_sources(test_common_sources ${CMAKE_CURRENT_SOURCE_DIR}/common)
+set(test_common_gui_sources ${test_common_sources})
+list(FILTER test_common_gui_sources INCLUDE REGEX "/common/(render|gui)[^/]*$")
+list(FILTER test_common_sources EXCLUDE REGEX "/common/(render|gui)[^/]*$")
 add_library(palpate_testcommon STATIC ${test_common_sources})
-target_link_libraries(palpate_testcommon PUBLIC palpate_ui Qt6::Test)
+target_link_libraries(palpate_testcommon PUBLIC palpate_core Qt6::Test)
 target_include_directories(palpate_testcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 palpate_set_warnings(palpate_testcommon)
+add_library(palpate_testcommon_gui STATIC ${test_common_gui_sources} ${CMAKE_CURRENT_SOURCE_DIR}/common/README.md)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/common/README.md PROPERTIES HEADER_FILE_ONLY ON)
+target_link_libraries(palpate_testcommon_gui PUBLIC palpate_testcommon palpate_ui Qt6::Test)
+palpate_set_warnings(palpate_testcommon_gui)
 
 set(PALPATE_TEST_TIMEOUT_unit 300)
 set(PALPATE_TEST_TIMEOUT_integration 600)
@@ -19,9 +27,9 @@ foreach(label unit integration gl gui)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     if(label STREQUAL "gui")
-      target_link_libraries(${name} PRIVATE palpate_ui palpate_testcommon Qt6::Test)
+      target_link_libraries(${name} PRIVATE palpate_ui palpate_testcommon_gui Qt6::Test)
     elseif(label STREQUAL "gl")
-      target_link_libraries(${name} PRIVATE palpate_render palpate_testcommon Qt6::Test)
+      target_link_libraries(${name} PRIVATE palpate_render palpate_testcommon_gui Qt6::Test)
     else()
       target_link_libraries(${name} PRIVATE palpate_core palpate_testcommon Qt6::Test)
     endif()

@@ -2,6 +2,9 @@
 #include "core/io/volumeloader.h"
 
 #include "core/io/denreader.h"
+#include "core/io/dicomreader.h"
+#include "core/io/niftireader.h"
+#include "core/io/nrrdreader.h"
 #include "core/io/iologging.h"
 #include "core/io/rawnhdrreader.h"
 #include "core/io/rawreader.h"
@@ -65,18 +68,35 @@ bool probeVoreenText(const FileProbe &f)
 
 bool probeNrrd(const FileProbe &f)
 {
-    return !f.isDir && (f.head.startsWith("NRRD000") || f.suffix == u"nhdr");
+    return !f.isDir && (f.head.startsWith("NRRD000") || f.suffix == u"nhdr") && looksLikeNrrd(f.path);
+}
+
+bool probeNifti(const FileProbe &f)
+{
+    return !f.isDir && looksLikeNifti(f.path);
+}
+
+// Folders and DICOMDIRs are DICOM's; a file needs the DICM magic, or a DICOM-ish name before the preamble-less
+// tag probe is trusted — a headerless RAW whose first value happens to read as a group-0008 tag stays RAW.
+bool probeDicom(const FileProbe &f)
+{
+    if (f.isDir)
+        return true;
+    if (f.head.size() >= 132 && f.head.mid(128, 4) == "DICM")
+        return true;
+    const QString name = QFileInfo(f.path).fileName();
+    const bool dicomName = f.suffix.isEmpty() || f.suffix == u"dcm" || f.suffix == u"ima" || f.suffix == u"dicom"
+                           || name.compare(QStringLiteral("DICOMDIR"), Qt::CaseInsensitive) == 0;
+    return dicomName && looksLikeDicom(f.path);
 }
 
 // Readers in the order they are tried; the first probe that answers true reads the file.
-// ┌──────────────────────────────────────────────────────────────────────────────────────────────────────┐
-// │ io-clinical (issue 7): add DICOM (files and folders), NIfTI and the full NRRD reader HERE, above the │
-// │ entries below, as {"name", probeFunction, readFunction}. Folders reach the probes with isDir = true. │
-// └──────────────────────────────────────────────────────────────────────────────────────────────────────┘
 constexpr ReaderEntry kReaders[] = {
+    {"NRRD", &probeNrrd, &readNrrd},
+    {"NIfTI", &probeNifti, &readNifti},
+    {"DICOM", &probeDicom, &readDicom},
     {"DEN", &probeDen, &readDen},
     {"Voreen .dat", &probeVoreenText, &readVoreenDat},
-    {"NRRD (detached raw)", &probeNrrd, &readRawNhdr},
 };
 
 // A `.dat` or `.nhdr` beside a headerless file that names it: opening foo.raw then works like opening foo.dat.

@@ -165,7 +165,7 @@ private Q_SLOTS:
             {"zero dims", file("zero.bin", ramp(8)), zero, "positive"},
             {"size mismatch", file("mismatch.bin", ramp(9)), skip, "larger than the file"},
             {"empty file", file("empty.den", QByteArray()), {}, "empty"},
-            {"directory", m_dir.path(), {}, "folder"},
+            {"directory", m_dir.path(), {}, "no DICOM images found"},
             {"missing file", m_dir.filePath(QStringLiteral("missing.raw")), {}, "does not exist"},
             {"device", QStringLiteral("/dev/null"), {}, "not a regular file"},
             {"dat without data file", file("nodata.dat", "ObjectFileName: gone.raw\nResolution: 2 2 2\nFormat: UCHAR\n"), {}, "does not exist"},
