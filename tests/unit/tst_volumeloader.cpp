@@ -173,7 +173,7 @@ private Q_SLOTS:
             {"dat with unknown format", file("badfmt.dat", "ObjectFileName: x.raw\nResolution: 2 2 2\nFormat: COMPLEX\n"), {}, "Format"},
             {"nhdr gzip", file("gz.nhdr", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: gzip\ndata file: x.raw.gz\n"), {}, "x.raw.gz"},
             {"nhdr overflowing sizes", file("ovf.nhdr", "NRRD0004\ntype: float\ndimension: 3\nsizes: 2000000000 2000000000 2000000000\nendian: little\nencoding: raw\ndata file: ovf.bin\n"), {}, "too large"},
-            {"nhdr zero size", file("zero.nhdr", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 0 2\nencoding: raw\ndata file: ovf.bin\n"), {}, "positive"},
+            {"nhdr zero size", file("zero.nhdr", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 0 2\nencoding: raw\ndata file: ovf.bin\n"), {}, "size is zero"},
         };
         for (const Case &c : cases) {
             const LoadResult r = expectFailure(c.path, c.options);
