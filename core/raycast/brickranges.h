@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "core/raycast/tftable.h"
+#include "core/volume.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace palpate {
+
+// Min/max of the voxels each brick's samples can touch, for TF-aware empty-space skipping. A sample anywhere in
+// a brick's part of texture space interpolates voxels from one below to one above the brick, so the ranges
+// include that border: a brick whose range maps to zero opacity cannot contribute, whatever the ray.
+struct BrickRanges
+{
+    glm::ivec3 brickSize{8}; // voxels per brick along each axis
+    glm::ivec3 count{0};     // bricks per axis
+    std::vector<float> lo;   // data units, brick x fastest
+    std::vector<float> hi;
+
+    std::int64_t brickCount() const { return std::int64_t(count.x) * count.y * count.z; }
+    std::int64_t index(int x, int y, int z) const { return x + std::int64_t(count.x) * (y + std::int64_t(count.y) * z); }
+
+    // Parallel over brick slabs (QtConcurrent); a 512^3 volume takes a fraction of a second.
+    static BrickRanges compute(const Volume &volume, const glm::ivec3 &brickSize);
+    // Small bricks skip tightly but cost more steps through empty space; this keeps the grid near 64 per axis.
+    static glm::ivec3 defaultBrickSize(const glm::ivec3 &dims);
+
+    // 255 where a brick may be visible under the table, 0 where it cannot; then dilated by `dilation` bricks
+    // per axis (the deformation can pull tissue that far into an otherwise empty brick).
+    std::vector<std::uint8_t> classify(const TfTable &table, const glm::ivec3 &dilation) const;
+};
+
+} // namespace palpate

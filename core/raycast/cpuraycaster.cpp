@@ -1,0 +1,255 @@
+// SPDX-License-Identifier: MIT
+#include "core/raycast/cpuraycaster.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace palpate {
+
+namespace {
+constexpr float ertThreshold = 1.0f - 1.0f / 255.0f; // VTK 9.1's early ray termination
+constexpr float gradientEpsilon2 = 1e-14f;
+
+std::uint8_t toByte(float v)
+{
+    return std::uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+}
+} // namespace
+
+CpuRayCaster::CpuRayCaster(ConstVolumePtr volume, const TransferFunction &tf, const RenderSettings &settings,
+                           const DisplacementField *field, int tableSize)
+    : m_volume(std::move(volume)), m_settings(settings), m_tableSize(std::max(2, tableSize)), m_tf(tf)
+{
+    if (field && !field->isEmpty() && !field->isZero())
+        m_field = field;
+    if (!m_volume)
+        return;
+    m_box = glm::vec3(m_volume->geometry().boxSizeMm());
+    m_lo = m_volume->minValue();
+    m_hi = m_volume->maxValue();
+    bake();
+}
+
+void CpuRayCaster::matchSourceVolume(const Volume &source)
+{
+    m_lo = source.minValue();
+    m_hi = source.maxValue();
+    m_baseMinSpacing = source.geometry().minSpacing();
+    bake();
+}
+
+void CpuRayCaster::bake()
+{
+    if (!m_volume)
+        return;
+    const RayFrame f = makeRayFrame(m_volume->geometry(), baseMinSpacing(), Camera{}, 1.0, m_settings, 0.0);
+    const double exponent = m_settings.blendMode == BlendMode::Composite ? double(f.opacityExponent) : 1.0;
+    m_table = bakeTfTable(m_tf, m_lo, m_hi, m_tableSize, exponent);
+}
+
+double CpuRayCaster::baseMinSpacing() const
+{
+    if (m_baseMinSpacing > 0.0)
+        return m_baseMinSpacing;
+    return m_volume ? m_volume->geometry().minSpacing() : 1.0;
+}
+
+glm::vec4 CpuRayCaster::lookup(float tc) const
+{
+    return m_table.lookup(double(tc) * double(m_tableSize) - 0.5);
+}
+
+glm::vec3 CpuRayCaster::displacementTex(const glm::vec3 &x) const
+{
+    return glm::vec3(m_field->sample(glm::dvec3(x * m_box))) / m_box;
+}
+
+glm::vec3 CpuRayCaster::restPosition(const glm::vec3 &y) const
+{
+    if (!m_field)
+        return y;
+    glm::vec3 x = y;
+    for (int i = 0; i < m_settings.inverseIterations; ++i)
+        x = y - displacementTex(x);
+    return x;
+}
+
+float CpuRayCaster::valueAt(const glm::vec3 &x) const
+{
+    const glm::dvec3 index = glm::dvec3(x) * glm::dvec3(m_volume->dims()) - 0.5;
+    const double u = m_table.coordinate(m_volume->sampleLinear(index));
+    return float((u + 0.5) / double(m_tableSize));
+}
+
+CpuRayCaster::Sample CpuRayCaster::sampleAt(const glm::vec3 &y) const
+{
+    Sample s;
+    s.rest = restPosition(y);
+    s.value = valueAt(s.rest);
+    if (m_field) {
+        const bool in = glm::all(glm::greaterThanEqual(s.rest, glm::vec3(0.0f))) && glm::all(glm::lessThanEqual(s.rest, glm::vec3(1.0f)));
+        s.inside = in ? 1.0f : 0.0f;
+    }
+    return s;
+}
+
+glm::vec3 CpuRayCaster::gradientAt(const RayFrame &f, const glm::vec3 &y, const glm::vec3 &x) const
+{
+    glm::vec3 g(0.0f);
+    for (int a = 0; a < 3; ++a) {
+        glm::vec3 d(0.0f);
+        d[a] = f.gradDelta[a];
+        float vp, vm;
+        if (m_field) {
+            // In deformed space: the neighbours' rest positions, one fixed-point step warm-started from x +- d.
+            vp = valueAt(y + d - displacementTex(x + d));
+            vm = valueAt(y - d - displacementTex(x - d));
+        } else {
+            vp = valueAt(x + d);
+            vm = valueAt(x - d);
+        }
+        g[a] = (vp - vm) * f.gradScale[a];
+    }
+    return g;
+}
+
+glm::vec3 CpuRayCaster::shade(const RayFrame &f, const glm::vec3 &rgb, const glm::vec3 &gradient) const
+{
+    const ShadingMaterial &m = m_settings.material;
+    const glm::vec3 n = gradient / std::sqrt(std::max(glm::dot(gradient, gradient), gradientEpsilon2));
+    const float ndl = std::abs(glm::dot(n, f.lightDir)); // two-sided headlight: light = view, so H = L
+    const glm::vec3 c = rgb * (m.ambient + m.diffuse * ndl) + glm::vec3(m.specular * std::pow(ndl, m.specularPower));
+    return glm::min(c, glm::vec3(1.0f));
+}
+
+glm::vec3 CpuRayCaster::castRay(const RayFrame &f, const TexRay &ray, float jitter) const
+{
+    const glm::vec3 bg = m_settings.background;
+    float tNear = 0.0f, tFar = 0.0f;
+    if (!f.span(ray, tNear, tFar))
+        return bg;
+    const float t0 = tNear + jitter * f.step;
+    const int kEnd = int(std::floor((tFar - t0) / f.step));
+    auto position = [&](float t) { return ray.origin + ray.dir * t; };
+
+    switch (m_settings.blendMode) {
+    case BlendMode::Composite: {
+        glm::vec4 acc(0.0f);
+        for (int k = 0; k <= kEnd; ++k) {
+            const glm::vec3 y = position(t0 + float(k) * f.step);
+            const Sample s = sampleAt(y);
+            glm::vec4 c = lookup(s.value);
+            const float a = c.a * s.inside;
+            glm::vec3 rgb(c);
+            if (m_settings.shading)
+                rgb = shade(f, rgb, gradientAt(f, y, s.rest));
+            acc += glm::vec4(rgb * a, a) * (1.0f - acc.a);
+            if (acc.a > ertThreshold)
+                break;
+        }
+        return glm::vec3(acc) + (1.0f - acc.a) * bg;
+    }
+    case BlendMode::Maximum:
+    case BlendMode::Minimum:
+    case BlendMode::Average: {
+        float m = m_settings.blendMode == BlendMode::Maximum ? -1e30f : (m_settings.blendMode == BlendMode::Minimum ? 1e30f : 0.0f);
+        float count = 0.0f;
+        for (int k = 0; k <= kEnd; ++k) {
+            const Sample s = sampleAt(position(t0 + float(k) * f.step));
+            if (s.inside == 0.0f)
+                continue;
+            if (m_settings.blendMode == BlendMode::Maximum)
+                m = std::max(m, s.value);
+            else if (m_settings.blendMode == BlendMode::Minimum)
+                m = std::min(m, s.value);
+            else
+                m += s.value;
+            count += 1.0f;
+        }
+        if (count == 0.0f)
+            return bg;
+        if (m_settings.blendMode == BlendMode::Average)
+            m /= count;
+        const glm::vec4 c = lookup(m);
+        return glm::vec3(c) * c.a + (1.0f - c.a) * bg;
+    }
+    case BlendMode::Isosurface: {
+        const float iso = float((m_table.coordinate(m_settings.isoValue) + 0.5) / double(m_tableSize));
+        float prev = 0.0f;
+        bool prevValid = false;
+        for (int k = 0; k <= kEnd; ++k) {
+            const float t = t0 + float(k) * f.step;
+            const Sample s = sampleAt(position(t));
+            const bool valid = s.inside > 0.0f;
+            if (valid && prevValid && ((prev < iso) != (s.value < iso))) {
+                const float tHit = t - f.step + f.step * (iso - prev) / (s.value - prev);
+                const glm::vec3 y = position(tHit);
+                glm::vec3 rgb(lookup(iso));
+                if (m_settings.shading)
+                    rgb = shade(f, rgb, gradientAt(f, y, restPosition(y)));
+                return rgb;
+            }
+            prev = s.value;
+            prevValid = valid;
+        }
+        return bg;
+    }
+    }
+    return bg;
+}
+
+glm::vec3 CpuRayCaster::castPixel(const RayFrame &f, int x, int yFromTop, int width, int height) const
+{
+    const float j = m_settings.jitter ? jitterHash(x, height - 1 - yFromTop) : 0.0f;
+    return castRay(f, f.ray(pixelToNdc(x, yFromTop, width, height)), j);
+}
+
+RgbaImage CpuRayCaster::render(const Camera &camera, int width, int height) const
+{
+    RgbaImage img(width, height);
+    if (!m_volume || width <= 0 || height <= 0)
+        return img;
+    const double maxDisp = m_field ? double(m_field->maxMagnitude()) : 0.0;
+    const RayFrame f = makeRayFrame(m_volume->geometry(), baseMinSpacing(), camera, double(width) / double(height), m_settings, maxDisp);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const glm::vec3 c = castPixel(f, x, y, width, height);
+            std::uint8_t *p = img.pixel(x, y);
+            p[0] = toByte(c.r);
+            p[1] = toByte(c.g);
+            p[2] = toByte(c.b);
+            p[3] = 255;
+        }
+    return img;
+}
+
+std::optional<glm::dvec3> CpuRayCaster::pickFirstVisible(const Ray &rayLps, float threshold) const
+{
+    if (!m_volume)
+        return std::nullopt;
+    Camera cam;
+    cam.position = rayLps.origin;
+    cam.focalPoint = rayLps.origin + rayLps.direction;
+    cam.viewUp = std::abs(rayLps.direction.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
+    const double maxDisp = m_field ? double(m_field->maxMagnitude()) : 0.0;
+    const RayFrame f = makeRayFrame(m_volume->geometry(), baseMinSpacing(), cam, 1.0, m_settings, maxDisp);
+    const TexRay ray = f.ray(glm::vec2(0.0f));
+    float tNear = 0.0f, tFar = 0.0f;
+    if (!f.span(ray, tNear, tFar))
+        return std::nullopt;
+    // Always the composite table's opacity, so "visible" means what composite rendering shows.
+    const TfTable table = bakeTfTable(m_tf, m_lo, m_hi, m_tableSize, f.opacityExponent);
+    const int kEnd = int(std::floor((tFar - tNear) / f.step));
+    float acc = 0.0f;
+    for (int k = 0; k <= kEnd; ++k) {
+        const float t = tNear + float(k) * f.step;
+        const Sample s = sampleAt(ray.origin + ray.dir * t);
+        const float a = table.lookup(double(s.value) * double(m_tableSize) - 0.5).a * s.inside;
+        acc += (1.0f - acc) * a;
+        if (acc >= threshold)
+            return rayLps.origin + rayLps.direction * double(t);
+    }
+    return std::nullopt;
+}
+
+} // namespace palpate

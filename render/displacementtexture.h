@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "core/deform/displacementfield.h"
+#include "render/glfunctions.h"
+
+namespace palpate {
+
+// The displacement grid as an RGB32F 3D texture holding exactly the field's values (mm), so the shader and
+// the CPU reference interpolate the same numbers. After an operation only the dirty node box goes up, with
+// glTexSubImage3D.
+class DisplacementTexture
+{
+public:
+    // Brings the texture up to date with `field`: a dirty box (inclusive node range) when one is pending and the
+    // grid is unchanged, otherwise everything. Returns whether the field is active (present and non-zero).
+    bool sync(GlFunctions &gl, const DisplacementField *field);
+    void markDirty(const glm::ivec3 &nodeMin, const glm::ivec3 &nodeMax);
+    void release(GlFunctions &gl);
+
+    GLuint id() const { return m_id; }
+    bool active() const { return m_active; }
+    float maxMagnitude() const { return m_maxMagnitude; }
+    std::int64_t uploadedNodes() const { return m_uploadedNodes; } // total nodes sent, for tests
+
+private:
+    void uploadBox(GlFunctions &gl, const DisplacementField &field, const glm::ivec3 &lo, const glm::ivec3 &hi);
+
+    GLuint m_id = 0;
+    const DisplacementField *m_field = nullptr;
+    glm::ivec3 m_nodes{0};
+    std::uint64_t m_revision = 0;
+    bool m_haveDirty = false;
+    glm::ivec3 m_dirtyMin{0};
+    glm::ivec3 m_dirtyMax{-1};
+    bool m_active = false;
+    float m_maxMagnitude = 0.0f;
+    std::int64_t m_uploadedNodes = 0;
+};
+
+} // namespace palpate

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+#include "render/occupancytexture.h"
+
+#include <algorithm>
+
+namespace palpate {
+
+void OccupancyTexture::setVolume(const ConstVolumePtr &sampled)
+{
+    m_volume = sampled;
+    m_ranges = sampled ? BrickRanges::compute(*sampled, BrickRanges::defaultBrickSize(sampled->dims())) : BrickRanges{};
+    m_dirty = true;
+}
+
+glm::vec3 OccupancyTexture::brickScale() const
+{
+    return m_volume ? glm::vec3(glm::dvec3(m_volume->dims()) / glm::dvec3(m_ranges.brickSize)) : glm::vec3(1.0f);
+}
+
+glm::vec3 OccupancyTexture::occScale() const
+{
+    return glm::vec3(1.0f) / glm::vec3(glm::max(m_ranges.count, glm::ivec3(1)));
+}
+
+glm::dvec3 OccupancyTexture::brickSizeMm() const
+{
+    return m_volume ? glm::dvec3(m_ranges.brickSize) * m_volume->geometry().spacing : glm::dvec3(1.0);
+}
+
+void OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64_t tableBake, const glm::ivec3 &dilation)
+{
+    if (!m_volume || (!m_dirty && m_tableBake == tableBake && m_dilation == dilation))
+        return;
+    const std::vector<std::uint8_t> occ = m_ranges.classify(table, dilation);
+    m_emptyFraction = occ.empty() ? 0.0 : double(std::count(occ.begin(), occ.end(), std::uint8_t(0))) / double(occ.size());
+    if (!m_id) {
+        gl.glGenTextures(1, &m_id);
+        gl.glBindTexture(GL_TEXTURE_3D, m_id);
+        gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+            gl.glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
+        gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, 0);
+    } else {
+        gl.glBindTexture(GL_TEXTURE_3D, m_id);
+    }
+    gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    const glm::ivec3 c = m_ranges.count;
+    gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, c.x, c.y, c.z, 0, GL_RED, GL_UNSIGNED_BYTE, occ.data());
+    gl.glBindTexture(GL_TEXTURE_3D, 0);
+    m_tableBake = tableBake;
+    m_dilation = dilation;
+    m_dirty = false;
+}
+
+void OccupancyTexture::release(GlFunctions &gl)
+{
+    if (m_id)
+        gl.glDeleteTextures(1, &m_id);
+    m_id = 0;
+    m_dirty = true;
+}
+
+} // namespace palpate

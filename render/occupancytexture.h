@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "core/raycast/brickranges.h"
+#include "render/glfunctions.h"
+
+namespace palpate {
+
+// TF-aware empty-space skipping: brick min/max ranges computed once per volume, classified against the baked
+// TF table into an R8 3D texture (nearest filtering), re-classified when the table or the deformation's
+// dilation changes.
+class OccupancyTexture
+{
+public:
+    void setVolume(const ConstVolumePtr &sampled);
+    void update(GlFunctions &gl, const TfTable &table, std::uint64_t tableBake, const glm::ivec3 &dilation);
+    void release(GlFunctions &gl);
+
+    GLuint id() const { return m_id; }
+    const BrickRanges &ranges() const { return m_ranges; }
+    glm::vec3 brickScale() const; // texture -> brick coordinates
+    glm::vec3 occScale() const;   // brick coordinates -> occupancy texture coordinates
+    glm::dvec3 brickSizeMm() const;
+    double emptyFraction() const { return m_emptyFraction; }
+
+private:
+    GLuint m_id = 0;
+    ConstVolumePtr m_volume;
+    BrickRanges m_ranges;
+    std::uint64_t m_tableBake = 0;
+    glm::ivec3 m_dilation{-1};
+    bool m_dirty = true;
+    double m_emptyFraction = 0.0;
+};
+
+} // namespace palpate

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "core/raycast/rendersettings.h"
+
+#include <QOpenGLShaderProgram>
+#include <QString>
+
+#include <map>
+#include <memory>
+
+namespace palpate {
+
+// Which variant of the ray-casting shader a frame needs. Each feature is a compile-time #define, so a
+// disabled feature costs nothing in the inner loop (llvmpipe predicates branches instead of skipping them).
+struct RaycastFeatures
+{
+    BlendMode blend = BlendMode::Composite;
+    bool shading = false;
+    bool deform = false;
+    int inverseIterations = 3;
+    bool skipping = false;
+    bool jitter = false;
+    bool clipPlane = false;
+
+    QString defines() const;
+    auto operator<=>(const RaycastFeatures &) const = default;
+};
+
+// Assembles resources/shaders/raycast.{vert,frag} with their #include parts and compiles one program per
+// feature set, on first use.
+class RaycastProgramCache
+{
+public:
+    QOpenGLShaderProgram *program(const RaycastFeatures &features, QString *error);
+    void clear() { m_programs.clear(); }
+
+    // The shader text with includes expanded and defines inserted; empty with *error set when a file is missing.
+    static QString assemble(const QString &resourcePath, const QString &defines, QString *error);
+
+private:
+    std::map<RaycastFeatures, std::unique_ptr<QOpenGLShaderProgram>> m_programs;
+};
+
+} // namespace palpate

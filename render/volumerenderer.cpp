@@ -1,0 +1,305 @@
+// SPDX-License-Identifier: MIT
+#include "render/volumerenderer.h"
+
+#include "core/raycast/rayframe.h"
+
+#include <QLoggingCategory>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLVersionFunctionsFactory>
+
+#include <algorithm>
+#include <cmath>
+
+Q_LOGGING_CATEGORY(lcRenderer, "palpate.render.renderer")
+
+namespace palpate {
+
+namespace {
+enum TextureUnit { VolumeUnit = 0, TfUnit = 1, OccupancyUnit = 2, FieldUnit = 3 };
+
+QVector3D qv(const glm::vec3 &v)
+{
+    return QVector3D(v.x, v.y, v.z);
+}
+} // namespace
+
+VolumeRenderer::VolumeRenderer(QObject *parent) : QObject(parent) {}
+
+VolumeRenderer::~VolumeRenderer()
+{
+    if (m_gl && QOpenGLContext::currentContext() == m_context)
+        releaseGL();
+}
+
+bool VolumeRenderer::initialize(QString *error)
+{
+    QOpenGLContext *ctx = QOpenGLContext::currentContext();
+    auto fail = [&](const QString &why) {
+        m_error = why;
+        if (error)
+            *error = why;
+        return false;
+    };
+    if (!ctx)
+        return fail(QStringLiteral("no current OpenGL context"));
+    auto *gl = QOpenGLVersionFunctionsFactory::get<GlFunctions>(ctx);
+    if (!gl || !gl->initializeOpenGLFunctions())
+        return fail(QStringLiteral("OpenGL 3.3 core is not available (have %1.%2)").arg(ctx->format().majorVersion()).arg(ctx->format().minorVersion()));
+    m_gl = gl;
+    m_context = ctx;
+    connect(ctx, &QOpenGLContext::aboutToBeDestroyed, this, &VolumeRenderer::onContextDestroyed, Qt::DirectConnection);
+    GLint maxTex = 4096;
+    m_gl->glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTex);
+    m_tableSize = std::min(4096, int(maxTex));
+    m_gl->glGenVertexArrays(1, &m_vao);
+    m_volumeDirty = true;
+    qCDebug(lcRenderer) << "initialised on" << reinterpret_cast<const char *>(m_gl->glGetString(GL_RENDERER));
+    return true;
+}
+
+void VolumeRenderer::onContextDestroyed()
+{
+    // The signal comes with the context still alive but maybe not current; make it current on a throwaway surface.
+    if (!m_gl)
+        return;
+    if (QOpenGLContext::currentContext() == m_context) {
+        releaseGL();
+        return;
+    }
+    QOffscreenSurface surface;
+    surface.setFormat(m_context->format());
+    surface.create();
+    if (m_context->makeCurrent(&surface)) {
+        releaseGL();
+        m_context->doneCurrent();
+    } else {
+        m_gl = nullptr; // cannot free; the context takes its objects with it
+    }
+}
+
+void VolumeRenderer::releaseGL()
+{
+    if (!m_gl)
+        return;
+    m_volumeTexture.release(*m_gl);
+    m_tfTexture.release(*m_gl);
+    m_occupancy.release(*m_gl);
+    m_fieldTexture.release(*m_gl);
+    m_programs.clear();
+    m_timer.release(*m_gl);
+    if (m_vao)
+        m_gl->glDeleteVertexArrays(1, &m_vao);
+    if (m_lodFbo)
+        m_gl->glDeleteFramebuffers(1, &m_lodFbo);
+    if (m_lodColor)
+        m_gl->glDeleteTextures(1, &m_lodColor);
+    m_vao = m_lodFbo = m_lodColor = 0;
+    m_lodSize = QSize();
+    if (m_context)
+        disconnect(m_context, nullptr, this, nullptr);
+    m_gl = nullptr;
+    m_context = nullptr;
+    m_volumeDirty = true;
+}
+
+void VolumeRenderer::setVolume(ConstVolumePtr volume)
+{
+    m_volume = std::move(volume);
+    m_volumeDirty = true;
+}
+
+void VolumeRenderer::setTransferFunction(const TransferFunction &tf)
+{
+    m_tf = tf; // the copy keeps the revision; TfTexture re-bakes only when it differs
+}
+
+void VolumeRenderer::setDisplacementField(const DisplacementField *field)
+{
+    m_field = field;
+}
+
+void VolumeRenderer::displacementChanged(const glm::ivec3 &nodeMin, const glm::ivec3 &nodeMax)
+{
+    m_fieldTexture.markDirty(nodeMin, nodeMax);
+}
+
+void VolumeRenderer::setTextureBudget(std::int64_t bytes)
+{
+    m_budget = bytes;
+    m_volumeDirty = true;
+}
+
+bool VolumeRenderer::syncVolume()
+{
+    if (!m_volumeDirty && m_volume == m_volumeTexture.source() && (!m_volume || m_volume->revision() == m_volumeTexture.sourceRevision()))
+        return true;
+    const QString before = m_volumeTexture.notice();
+    QString error;
+    const bool ok = m_volumeTexture.upload(*m_gl, m_volume, m_budget, &error);
+    m_occupancy.setVolume(m_volumeTexture.sampled());
+    m_volumeDirty = false;
+    if (!ok) {
+        m_error = error;
+        qCWarning(lcRenderer).noquote() << error;
+    }
+    if (m_volumeTexture.notice() != before)
+        Q_EMIT noticeChanged(m_volumeTexture.notice());
+    return ok;
+}
+
+GLuint VolumeRenderer::lodFramebuffer(const QSize &size)
+{
+    if (m_lodFbo && m_lodSize == size)
+        return m_lodFbo;
+    if (!m_lodFbo) {
+        m_gl->glGenFramebuffers(1, &m_lodFbo);
+        m_gl->glGenTextures(1, &m_lodColor);
+    }
+    m_gl->glBindTexture(GL_TEXTURE_2D, m_lodColor);
+    m_gl->glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, size.width(), size.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    m_gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    m_gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    m_gl->glBindTexture(GL_TEXTURE_2D, 0);
+    m_gl->glBindFramebuffer(GL_FRAMEBUFFER, m_lodFbo);
+    m_gl->glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_lodColor, 0);
+    m_lodSize = size;
+    return m_lodFbo;
+}
+
+void VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &camera, const RenderSettings &s, const QSize &size,
+                                 bool deform, bool skipping)
+{
+    const ConstVolumePtr &sv = m_volumeTexture.sampled();
+    const VolumeGeometry &g = sv->geometry();
+    const RayFrame f = makeRayFrame(g, m_volume->geometry().minSpacing(), camera, double(size.width()) / double(size.height()), s,
+                                    deform ? double(m_fieldTexture.maxMagnitude()) : 0.0);
+    p.setUniformValue("u_viewport", QVector2D(float(size.width()), float(size.height())));
+    p.setUniformValue("u_eye", qv(f.eye));
+    p.setUniformValue("u_forward", qv(f.forward));
+    p.setUniformValue("u_right", qv(f.right));
+    p.setUniformValue("u_up", qv(f.up));
+    p.setUniformValue("u_rightLen2", f.rightLen2);
+    p.setUniformValue("u_upLen2", f.upLen2);
+    p.setUniformValue("u_ortho", f.orthographic);
+    p.setUniformValue("u_boundsMin", qv(f.boundsMin));
+    p.setUniformValue("u_boundsMax", qv(f.boundsMax));
+    p.setUniformValue("u_clipPlane", QVector4D(f.clipPlane.x, f.clipPlane.y, f.clipPlane.z, f.clipPlane.w));
+    p.setUniformValue("u_step", f.step);
+
+    // texel -> data (texture format) -> TF texture coordinate (u + 0.5) / N with u = (v - lo) / (hi - lo) * (N - 1).
+    const TfTable &t = m_tfTexture.table();
+    const double n = double(t.size());
+    const double alpha = (n - 1.0) / ((t.hi - t.lo) * n);
+    const double beta = (-t.lo * (n - 1.0) / (t.hi - t.lo) + 0.5) / n;
+    p.setUniformValue("u_valueScale", float(double(m_volumeTexture.valueScale()) * alpha));
+    p.setUniformValue("u_valueOffset", float(double(m_volumeTexture.valueOffset()) * alpha + beta));
+    p.setUniformValue("u_iso", float((t.coordinate(s.isoValue) + 0.5) / n));
+
+    p.setUniformValue("u_gradDelta", qv(f.gradDelta));
+    p.setUniformValue("u_gradScale", qv(f.gradScale));
+    p.setUniformValue("u_lightDir", qv(f.lightDir));
+    p.setUniformValue("u_material", QVector4D(s.material.ambient, s.material.diffuse, s.material.specular, s.material.specularPower));
+    p.setUniformValue("u_background", QVector3D(s.background.r, s.background.g, s.background.b));
+
+    p.setUniformValue("u_volume", int(VolumeUnit));
+    p.setUniformValue("u_tf", int(TfUnit));
+    if (skipping) {
+        p.setUniformValue("u_occupancy", int(OccupancyUnit));
+        p.setUniformValue("u_brickScale", qv(m_occupancy.brickScale()));
+        p.setUniformValue("u_occScale", qv(m_occupancy.occScale()));
+    }
+    if (deform && m_field) {
+        const glm::dvec3 nodes(m_field->nodes());
+        p.setUniformValue("u_field", int(FieldUnit));
+        p.setUniformValue("u_fieldScale", qv(glm::vec3((nodes - 1.0) / nodes)));
+        p.setUniformValue("u_fieldOffset", qv(glm::vec3(0.5 / nodes)));
+        p.setUniformValue("u_fieldToTex", qv(glm::vec3(1.0 / g.boxSizeMm())));
+    }
+}
+
+bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings, const QSize &viewport, GLuint fbo)
+{
+    if (!m_gl || viewport.isEmpty())
+        return false;
+    GlFunctions &gl = *m_gl;
+    const glm::vec3 bg = settings.background;
+    auto clearTarget = [&] {
+        gl.glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+        gl.glViewport(0, 0, viewport.width(), viewport.height());
+        gl.glClearColor(bg.r, bg.g, bg.b, 1.0f);
+        gl.glClear(GL_COLOR_BUFFER_BIT);
+    };
+    if (!m_volume || !syncVolume() || !m_volumeTexture.id()) {
+        clearTarget();
+        return m_volume == nullptr;
+    }
+
+    m_timer.begin(gl);
+    const bool composite = settings.blendMode == BlendMode::Composite;
+    const RayFrame probe = makeRayFrame(m_volumeTexture.sampled()->geometry(), m_volume->geometry().minSpacing(), camera, 1.0, settings, 0.0);
+    const bool rebaked = m_tfTexture.update(gl, m_tf, m_volume->minValue(), m_volume->maxValue(),
+                                            composite ? double(probe.opacityExponent) : 1.0, m_tableSize);
+    Q_UNUSED(rebaked);
+    const bool deform = m_fieldTexture.sync(gl, m_field);
+    const bool skipping = composite && settings.emptySpaceSkipping;
+    if (skipping) {
+        glm::ivec3 dilation(0);
+        if (deform) // tissue can move at most maxMagnitude mm: any brick that far from an occupied one may be visible
+            dilation = glm::ivec3(glm::ceil(glm::dvec3(m_fieldTexture.maxMagnitude()) / m_occupancy.brickSizeMm())) + 1;
+        m_occupancy.update(gl, m_tfTexture.table(), m_tfTexture.bakeCount(), dilation);
+    }
+
+    RaycastFeatures features;
+    features.blend = settings.blendMode;
+    features.shading = settings.shading;
+    features.deform = deform;
+    features.inverseIterations = std::clamp(settings.inverseIterations, 1, 16);
+    features.skipping = skipping;
+    features.jitter = settings.jitter;
+    features.clipPlane = settings.clip.enabled;
+    QOpenGLShaderProgram *prog = m_programs.program(features, &m_error);
+    if (!prog) {
+        m_timer.end(gl);
+        clearTarget();
+        return false;
+    }
+
+    const double scale = std::clamp(settings.lodResolutionScale, 0.1, 1.0);
+    const QSize size = scale < 1.0 ? QSize(std::max(1, int(std::lround(viewport.width() * scale))), std::max(1, int(std::lround(viewport.height() * scale))))
+                                   : viewport;
+    const GLuint target = size == viewport ? fbo : lodFramebuffer(size);
+    gl.glBindFramebuffer(GL_FRAMEBUFFER, target);
+    gl.glViewport(0, 0, size.width(), size.height());
+    gl.glDisable(GL_DEPTH_TEST);
+    gl.glDisable(GL_BLEND);
+    gl.glDisable(GL_CULL_FACE);
+
+    prog->bind();
+    setUniforms(*prog, camera, settings, size, deform, skipping);
+    gl.glActiveTexture(GL_TEXTURE0 + VolumeUnit);
+    gl.glBindTexture(GL_TEXTURE_3D, m_volumeTexture.id());
+    gl.glActiveTexture(GL_TEXTURE0 + TfUnit);
+    gl.glBindTexture(GL_TEXTURE_1D, m_tfTexture.id());
+    gl.glActiveTexture(GL_TEXTURE0 + OccupancyUnit);
+    gl.glBindTexture(GL_TEXTURE_3D, skipping ? m_occupancy.id() : 0);
+    gl.glActiveTexture(GL_TEXTURE0 + FieldUnit);
+    gl.glBindTexture(GL_TEXTURE_3D, deform ? m_fieldTexture.id() : 0);
+    gl.glBindVertexArray(m_vao);
+    gl.glDrawArrays(GL_TRIANGLES, 0, 3);
+    gl.glBindVertexArray(0);
+    prog->release();
+    gl.glActiveTexture(GL_TEXTURE0);
+
+    if (target != fbo) {
+        // Reduced resolution while interacting: stretch to the full viewport with linear filtering.
+        gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, target);
+        gl.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+        gl.glBlitFramebuffer(0, 0, size.width(), size.height(), 0, 0, viewport.width(), viewport.height(), GL_COLOR_BUFFER_BIT, GL_LINEAR);
+        gl.glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    }
+    m_timer.end(gl);
+    return true;
+}
+
+} // namespace palpate

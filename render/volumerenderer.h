@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "core/deform/displacementfield.h"
+#include "core/raycast/camera.h"
+#include "core/raycast/rendersettings.h"
+#include "core/tf/transferfunction.h"
+#include "core/volume.h"
+#include "render/displacementtexture.h"
+#include "render/gputimer.h"
+#include "render/occupancytexture.h"
+#include "render/raycastprogram.h"
+#include "render/tftexture.h"
+#include "render/volumetexture.h"
+
+#include <QObject>
+#include <QSize>
+
+class QOpenGLContext;
+
+namespace palpate {
+
+// The GPU ray caster, independent of any widget (STYLE.md item 3): a QOpenGLWidget, an offscreen surface or
+// the benchmark create a context, call initialize() with it current, then render() into a framebuffer.
+// Resources are freed on releaseGL() or when the context announces its destruction.
+class VolumeRenderer : public QObject
+{
+    Q_OBJECT
+public:
+    static constexpr std::int64_t defaultTextureBudget = std::int64_t(1) << 30; // 1 GiB of volume texture
+
+    explicit VolumeRenderer(QObject *parent = nullptr);
+    ~VolumeRenderer() override;
+
+    bool initialize(QString *error = nullptr); // in the current context (OpenGL 3.3 core)
+    bool isInitialized() const { return m_gl != nullptr; }
+    void releaseGL(); // with the context current
+
+    void setVolume(ConstVolumePtr volume);
+    void setTransferFunction(const TransferFunction &tf);
+    // Not owned; the caller keeps it alive until replaced by another (or null).
+    void setDisplacementField(const DisplacementField *field);
+    // After an operation changed nodes [nodeMin, nodeMax] (inclusive): only that box is uploaded.
+    void displacementChanged(const glm::ivec3 &nodeMin, const glm::ivec3 &nodeMax);
+    void setTextureBudget(std::int64_t bytes);
+
+    // Renders into framebuffer `fbo` (0 = default) of size `viewport` in device pixels.
+    bool render(const Camera &camera, const RenderSettings &settings, const QSize &viewport, GLuint fbo);
+
+    double lastGpuMs() const { return m_timer.lastMs(); } // the previous frame's GPU time, -1 when unknown
+    QString notice() const { return m_volumeTexture.notice(); }
+    QString lastError() const { return m_error; }
+    ConstVolumePtr volume() const { return m_volume; }
+    ConstVolumePtr sampledVolume() const { return m_volumeTexture.sampled(); }
+    const TransferFunction &transferFunction() const { return m_tf; }
+    const DisplacementField *displacementField() const { return m_field; }
+    std::uint64_t tfBakeCount() const { return m_tfTexture.bakeCount(); }
+    std::int64_t uploadedDisplacementNodes() const { return m_fieldTexture.uploadedNodes(); }
+    double emptyBrickFraction() const { return m_occupancy.emptyFraction(); }
+
+Q_SIGNALS:
+    void noticeChanged(const QString &notice);
+
+private:
+    bool syncVolume();
+    void setUniforms(QOpenGLShaderProgram &p, const Camera &camera, const RenderSettings &s, const QSize &size, bool deform, bool skipping);
+    GLuint lodFramebuffer(const QSize &size);
+    void onContextDestroyed();
+
+    GlFunctions *m_gl = nullptr;
+    QOpenGLContext *m_context = nullptr;
+    ConstVolumePtr m_volume;
+    TransferFunction m_tf;
+    const DisplacementField *m_field = nullptr;
+    std::int64_t m_budget = defaultTextureBudget;
+    bool m_volumeDirty = true;
+    QString m_error;
+
+    VolumeTexture m_volumeTexture;
+    TfTexture m_tfTexture;
+    OccupancyTexture m_occupancy;
+    DisplacementTexture m_fieldTexture;
+    RaycastProgramCache m_programs;
+    GpuTimer m_timer;
+    GLuint m_vao = 0;
+    GLuint m_lodFbo = 0;
+    GLuint m_lodColor = 0;
+    QSize m_lodSize;
+    int m_tableSize = 4096;
+};
+
+} // namespace palpate

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+// Front-to-back emission-absorption; the TF texture's opacity is already corrected for the step.
+
+struct BlendState
+{
+    vec4 acc;
+};
+
+BlendState blendBegin()
+{
+    return BlendState(vec4(0.0));
+}
+
+bool blendStep(inout BlendState s, Ray ray, float t, vec3 y, float valid)
+{
+    vec3 x;
+    float inside;
+    vec4 c = textureLod(u_tf, sampleValue(y, x, inside), 0.0);
+    float a = c.a * inside * valid;
+#ifdef SHADING
+    c.rgb = shade(c.rgb, gradientAt(y, x));
+#endif
+    s.acc += vec4(c.rgb * a, a) * (1.0 - s.acc.a);
+    return s.acc.a > ERT_THRESHOLD;
+}
+
+vec3 blendEnd(BlendState s, Ray ray)
+{
+    return s.acc.rgb + (1.0 - s.acc.a) * u_background;
+}

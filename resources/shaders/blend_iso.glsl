@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+// First crossing of the threshold, refined linearly between the two samples; shaded once, after the loop.
+
+struct BlendState
+{
+    float prev;
+    float prevValid;
+    float tHit;
+    bool hit;
+};
+
+BlendState blendBegin()
+{
+    return BlendState(0.0, 0.0, 0.0, false);
+}
+
+bool blendStep(inout BlendState s, Ray ray, float t, vec3 y, float valid)
+{
+    vec3 x;
+    float inside;
+    float v = sampleValue(y, x, inside);
+    float ok = inside * valid;
+    if (ok > 0.0 && s.prevValid > 0.0 && ((s.prev < u_iso) != (v < u_iso))) {
+        s.tHit = t - u_step + u_step * (u_iso - s.prev) / (v - s.prev);
+        s.hit = true;
+    }
+    s.prev = v;
+    s.prevValid = ok;
+    return s.hit;
+}
+
+vec3 blendEnd(BlendState s, Ray ray)
+{
+    if (!s.hit)
+        return u_background;
+    vec3 rgb = textureLod(u_tf, u_iso, 0.0).rgb;
+#ifdef SHADING
+    vec3 y = ray.origin + ray.dir * s.tHit;
+    rgb = shade(rgb, gradientAt(y, restPosition(y)));
+#endif
+    return rgb;
+}

@@ -1,0 +1,9 @@
+// SPDX-License-Identifier: MIT
+// One triangle that covers the viewport; the fragment shader computes each pixel's ray itself.
+#version 330 core
+
+void main()
+{
+    vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}

@@ -1,0 +1,11 @@
+// SPDX-License-Identifier: MIT
+// Extension point "blend": BlendState, blendBegin(), blendStep() (true ends the ray), blendEnd() -> colour
+// over the background. Exactly one BLEND_* is defined.
+
+#if defined(BLEND_COMPOSITE)
+#include "blend_composite.glsl"
+#elif defined(BLEND_ISO)
+#include "blend_iso.glsl"
+#else
+#include "blend_projection.glsl"
+#endif

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+// Extension point "skip": jump over bricks the TF-aware occupancy marks empty (dilated by the largest
+// displacement when deformed). The jump lands on the first sample of the regular grid past the brick, so
+// the samples that are taken are exactly those taken without skipping. No branch: llvmpipe predicates
+// branches anyway, so the skip is arithmetic and the saving is in loop iterations.
+
+#ifdef SKIPPING
+struct SkipState
+{
+    vec3 sgn; // 1 where the ray moves up a brick axis, else 0
+    vec3 inv; // 1 / ray direction in brick units
+};
+
+SkipState skipBegin(Ray r)
+{
+    vec3 qd = r.dir * u_brickScale;
+    SkipState s;
+    s.sgn = step(0.0, qd);
+    s.inv = (s.sgn * 2.0 - 1.0) / max(abs(qd), vec3(1e-20));
+    return s;
+}
+
+void skipEmpty(SkipState s, Ray r, float t0, int kEnd, inout int k, inout vec3 y)
+{
+    vec3 q = y * u_brickScale;
+    float occ = textureLod(u_occupancy, q * u_occScale, 0.0).r;
+    vec3 tq = (floor(q) + s.sgn - q) * s.inv;
+    float tExit = max(min(min(tq.x, tq.y), tq.z), 0.0);
+    float jump = occ < 0.5 ? ceil(tExit / u_step) : 0.0;
+    k += int(min(jump, float(kEnd + 1 - k)));
+    y = r.origin + r.dir * (t0 + float(k) * u_step);
+}
+#else
+struct SkipState
+{
+    float unused;
+};
+
+SkipState skipBegin(Ray r)
+{
+    return SkipState(0.0);
+}
+
+void skipEmpty(SkipState s, Ray r, float t0, int kEnd, inout int k, inout vec3 y)
+{
+}
+#endif

@@ -1,0 +1,250 @@
+// SPDX-License-Identifier: MIT
+// GL ray caster against the CPU reference (core/raycast/cpuraycaster.cpp) on small synthetic volumes.
+#include "common/renderfixtures.h"
+#include "core/raycast/cpuraycaster.h"
+#include "render/offscreenrenderer.h"
+
+#include <QtTest>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+using namespace palpate;
+using namespace palpate::test;
+
+namespace {
+
+// 35 dB (RMS error below 4.5 grey levels of 255): the GPU and the CPU take the same samples, but llvmpipe
+// filters 8-bit textures with 8-bit interpolation weights and evaluates pow/inversesqrt in its own
+// single-precision approximations, so a few pixels along sharp silhouettes differ by more than one level.
+constexpr double goldenPsnr = 35.0;
+// 45 dB: skipping only drops samples whose opacity is exactly zero, so any difference would be a bug; the
+// margin only absorbs a one-level rounding difference should the compiler reorder the loop.
+constexpr double skippingPsnr = 45.0;
+constexpr int imageSize = 64;
+
+struct Scene
+{
+    VolumePtr volume;
+    TransferFunction tf;
+    Camera camera;
+};
+
+Scene makeScene(VoxelType type, const glm::dvec3 &spacing, const glm::dmat3 &direction, double lo, double hi, bool ortho)
+{
+    Scene s;
+    s.volume = makeShellVolume(glm::ivec3(28, 30, 26), type, spacing, direction, lo, hi);
+    s.tf = makeTestTf(lo, hi);
+    s.camera = makeObliqueCamera(*s.volume, ortho);
+    return s;
+}
+
+glm::dmat3 rotation(double degrees, const glm::dvec3 &axis)
+{
+    return glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(degrees), glm::normalize(axis)));
+}
+
+} // namespace
+
+class TestRaycastGolden : public QObject
+{
+    Q_OBJECT
+
+private:
+    OffscreenRenderer m_gl;
+
+    QImage renderGl(const Scene &s, const RenderSettings &settings)
+    {
+        m_gl.renderer().setVolume(s.volume);
+        m_gl.renderer().setTransferFunction(s.tf);
+        m_gl.renderer().setDisplacementField(nullptr);
+        QString error;
+        if (!m_gl.draw(s.camera, settings, &error))
+            qWarning() << "GL draw failed:" << error;
+        return m_gl.image();
+    }
+
+    void compareToCpu(const QString &name, const Scene &s, const RenderSettings &settings, double minPsnr)
+    {
+        const QImage gl = renderGl(s, settings);
+        const QImage cpu = toQImage(CpuRayCaster(s.volume, s.tf, settings).render(s.camera, imageSize, imageSize));
+        QVERIFY2(nonBlank(cpu), "the reference image is blank: the scene shows nothing");
+        const double p = psnr(gl, cpu);
+        if (p < minPsnr) {
+            const QString dir = writeDiffImages(name, gl, cpu);
+            QFAIL(qPrintable(QStringLiteral("%1: PSNR %2 dB < %3 dB; images in %4").arg(name).arg(p).arg(minPsnr).arg(dir)));
+        }
+        qInfo().noquote() << name << "PSNR" << p << "dB";
+    }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QString error;
+        if (!m_gl.create(QSize(imageSize, imageSize), &error))
+            QSKIP(qPrintable(QStringLiteral("no OpenGL 3.3 core context: %1").arg(error)));
+    }
+
+    void goldenAgainstCpu_data()
+    {
+        QTest::addColumn<int>("voxelType");
+        QTest::addColumn<int>("blend");
+        QTest::addColumn<bool>("shading");
+        QTest::addColumn<bool>("ortho");
+        QTest::addColumn<QString>("variant");
+
+        const int u8 = int(VoxelType::UInt8);
+        QTest::newRow("composite") << u8 << int(BlendMode::Composite) << false << false << "";
+        QTest::newRow("composite-shaded") << u8 << int(BlendMode::Composite) << true << false << "";
+        QTest::newRow("composite-noskip") << u8 << int(BlendMode::Composite) << true << false << "noskip";
+        QTest::newRow("mip") << u8 << int(BlendMode::Maximum) << false << false << "";
+        QTest::newRow("minip") << u8 << int(BlendMode::Minimum) << false << false << "crop";
+        QTest::newRow("average") << u8 << int(BlendMode::Average) << false << false << "";
+        QTest::newRow("iso") << u8 << int(BlendMode::Isosurface) << false << false << "";
+        QTest::newRow("iso-shaded") << u8 << int(BlendMode::Isosurface) << true << false << "";
+        QTest::newRow("orthographic-shaded") << u8 << int(BlendMode::Composite) << true << true << "";
+        QTest::newRow("crop-box") << u8 << int(BlendMode::Composite) << true << false << "crop";
+        QTest::newRow("clip-plane") << u8 << int(BlendMode::Composite) << true << false << "clip";
+        QTest::newRow("anisotropic") << u8 << int(BlendMode::Composite) << true << false << "aniso";
+        QTest::newRow("rotated-direction") << u8 << int(BlendMode::Composite) << true << false << "rotated";
+        QTest::newRow("jitter") << u8 << int(BlendMode::Composite) << false << false << "jitter";
+        QTest::newRow("int8") << int(VoxelType::Int8) << int(BlendMode::Composite) << true << false << "";
+        QTest::newRow("uint16") << int(VoxelType::UInt16) << int(BlendMode::Composite) << true << false << "";
+        QTest::newRow("int16-ct") << int(VoxelType::Int16) << int(BlendMode::Composite) << true << false << "";
+        QTest::newRow("int32") << int(VoxelType::Int32) << int(BlendMode::Maximum) << false << false << "";
+        QTest::newRow("float32") << int(VoxelType::Float32) << int(BlendMode::Composite) << true << false << "";
+    }
+
+    void goldenAgainstCpu()
+    {
+        QFETCH(int, voxelType);
+        QFETCH(int, blend);
+        QFETCH(bool, shading);
+        QFETCH(bool, ortho);
+        QFETCH(QString, variant);
+        const auto type = VoxelType(voxelType);
+        double lo = 0.0, hi = 255.0;
+        if (type == VoxelType::Int8)
+            lo = -120.0, hi = 120.0;
+        else if (type == VoxelType::UInt16)
+            hi = 4000.0;
+        else if (type == VoxelType::Int16)
+            lo = -1000.0, hi = 2000.0; // CT-like, in HU
+        else if (type == VoxelType::Int32)
+            lo = -70000.0, hi = 90000.0;
+        else if (type == VoxelType::Float32)
+            lo = -0.5, hi = 1.5;
+        glm::dvec3 spacing(1.0);
+        glm::dmat3 direction(1.0);
+        if (variant == QLatin1String("aniso"))
+            spacing = glm::dvec3(0.7, 1.0, 2.2);
+        if (variant == QLatin1String("rotated"))
+            direction = rotation(33.0, glm::dvec3(1.0, 2.0, 0.5));
+        const Scene s = makeScene(type, spacing, direction, lo, hi, ortho);
+
+        RenderSettings rs;
+        rs.blendMode = BlendMode(blend);
+        rs.shading = shading;
+        rs.isoValue = lo + 0.55 * (hi - lo);
+        rs.emptySpaceSkipping = variant != QLatin1String("noskip");
+        rs.jitter = variant == QLatin1String("jitter");
+        if (variant == QLatin1String("crop")) {
+            rs.crop.enabled = true;
+            rs.crop.min = glm::dvec3(0.1, 0.0, 0.2);
+            rs.crop.max = glm::dvec3(0.8, 0.55, 1.0);
+        }
+        if (variant == QLatin1String("clip")) {
+            const VolumeGeometry &g = s.volume->geometry();
+            rs.clip.enabled = true;
+            rs.clip.point = g.indexToPhysical(glm::dvec3(g.dims) * 0.5);
+            rs.clip.normal = glm::dvec3(-1.0, 0.4, -0.3);
+        }
+        compareToCpu(QString::fromLatin1(QTest::currentDataTag()), s, rs, goldenPsnr);
+    }
+
+    void skippingMatchesNoSkipping()
+    {
+        const Scene s = makeScene(VoxelType::UInt8, glm::dvec3(1.0), glm::dmat3(1.0), 0.0, 255.0, false);
+        for (bool shade : {false, true}) {
+            RenderSettings on;
+            on.shading = shade;
+            RenderSettings off = on;
+            off.emptySpaceSkipping = false;
+            const QImage a = renderGl(s, on);
+            QVERIFY2(m_gl.renderer().emptyBrickFraction() > 0.05, "the test scene has no empty bricks to skip");
+            const QImage b = renderGl(s, off);
+            const double p = psnr(a, b);
+            if (p < skippingPsnr)
+                QFAIL(qPrintable(QStringLiteral("skipping changes the image: %1 dB; images in %2").arg(p).arg(writeDiffImages(QStringLiteral("skip"), a, b))));
+            qInfo() << "skipping on/off PSNR" << p << "(shading" << shade << ")";
+        }
+    }
+
+    void jitterOffIsDeterministic()
+    {
+        const Scene s = makeScene(VoxelType::UInt8, glm::dvec3(1.0), glm::dmat3(1.0), 0.0, 255.0, false);
+        RenderSettings rs;
+        rs.shading = true;
+        const QImage a = renderGl(s, rs);
+        const QImage b = renderGl(s, rs);
+        QCOMPARE(a, b);
+    }
+
+    void transferFunctionUploadsOnlyOnChange()
+    {
+        Scene s = makeScene(VoxelType::UInt8, glm::dvec3(1.0), glm::dmat3(1.0), 0.0, 255.0, false);
+        RenderSettings rs;
+        renderGl(s, rs);
+        const auto bakes = m_gl.renderer().tfBakeCount();
+        renderGl(s, rs);
+        renderGl(s, rs);
+        QCOMPARE(m_gl.renderer().tfBakeCount(), bakes);
+        s.tf.setPoint(2, TfPoint{128.0, glm::vec3(0.2f, 0.9f, 0.2f), 0.3});
+        const QImage changed = renderGl(s, rs);
+        QCOMPARE(m_gl.renderer().tfBakeCount(), bakes + 1);
+        const QImage cpu = toQImage(CpuRayCaster(s.volume, s.tf, rs).render(s.camera, imageSize, imageSize));
+        QVERIFY(psnr(changed, cpu) >= goldenPsnr);
+    }
+
+    void oversizedVolumeIsDownsampledNotBlank()
+    {
+        const Scene s = makeScene(VoxelType::UInt16, glm::dvec3(1.0), glm::dmat3(1.0), 0.0, 4000.0, false);
+        VolumeRenderer &r = m_gl.renderer();
+        QSignalSpy spy(&r, &VolumeRenderer::noticeChanged);
+        r.setTextureBudget(8 * 1024); // far below the 43 KB this volume needs
+        RenderSettings rs;
+        rs.shading = true;
+        const QImage gl = renderGl(s, rs);
+        QVERIFY2(r.notice().contains(QLatin1String("downsampled")), qPrintable(r.notice()));
+        QCOMPARE(spy.count(), 1);
+        QVERIFY(r.sampledVolume()->voxelCount() * 2 <= 8 * 1024);
+        QVERIFY(nonBlank(gl));
+        // The reference renders the same downsampled grid: the renderer is still exact, just coarser.
+        CpuRayCaster ref(r.sampledVolume(), s.tf, rs);
+        ref.matchSourceVolume(*s.volume);
+        const QImage cpu = toQImage(ref.render(s.camera, imageSize, imageSize));
+        const double p = psnr(gl, cpu);
+        QVERIFY2(p >= goldenPsnr, qPrintable(QStringLiteral("downsampled PSNR %1").arg(p)));
+        r.setTextureBudget(VolumeRenderer::defaultTextureBudget);
+        renderGl(s, rs);
+        QVERIFY(r.notice().isEmpty());
+    }
+
+    void pickFindsTheShell()
+    {
+        const Scene s = makeScene(VoxelType::UInt8, glm::dvec3(1.0), glm::dmat3(1.0), 0.0, 255.0, false);
+        const CpuRayCaster cpu(s.volume, s.tf, RenderSettings{});
+        const Ray ray = s.camera.rayThrough(glm::dvec2(0.0), 1.0);
+        const auto hit = cpu.pickFirstVisible(ray);
+        QVERIFY(hit.has_value());
+        // The centre ray meets the shell (radius 0.55..0.85 of the half box) before the centre.
+        const glm::dvec3 centre = s.camera.focalPoint;
+        const double d = glm::length(*hit - centre);
+        QVERIFY2(d > 3.0 && d < 14.0, qPrintable(QString::number(d)));
+        Ray away = ray;
+        away.direction = -ray.direction;
+        QVERIFY(!cpu.pickFirstVisible(away).has_value());
+    }
+};
+
+QTEST_MAIN(TestRaycastGolden)
+#include "tst_raycastgolden.moc"
