@@ -23,6 +23,8 @@ QString RaycastFeatures::defines() const
         d += QStringLiteral("#define SHADING\n");
     if (deform)
         d += QStringLiteral("#define DEFORM\n#define INVERSE_ITERATIONS %1\n").arg(std::max(1, inverseIterations));
+    if (neighbours && !deform)
+        d += QStringLiteral("#define NEIGHBOURS\n");
     if (skipping)
         d += QStringLiteral("#define SKIPPING\n");
     if (jitter)
@@ -33,6 +35,14 @@ QString RaycastFeatures::defines() const
 }
 
 namespace {
+
+// PALPATE_SHADER_DIR=resources/shaders reads the files from disk instead of the embedded copies, so shader
+// work needs no rebuild (Inviwo does the same in development).
+QString shaderPath(const QString &name)
+{
+    static const QString dir = qEnvironmentVariable("PALPATE_SHADER_DIR");
+    return dir.isEmpty() ? QStringLiteral(":/shaders/") + name : dir + QLatin1Char('/') + name;
+}
 
 bool expandIncludes(const QString &path, QString &out, int depth, QString *error)
 {
@@ -47,7 +57,7 @@ bool expandIncludes(const QString &path, QString &out, int depth, QString *error
     for (const QString &line : lines) {
         const QRegularExpressionMatch m = include.match(line);
         if (m.hasMatch()) {
-            if (!expandIncludes(QStringLiteral(":/shaders/") + m.captured(1), out, depth + 1, error))
+            if (!expandIncludes(shaderPath(m.captured(1)), out, depth + 1, error))
                 return false;
         } else {
             out += line;
@@ -83,8 +93,8 @@ QOpenGLShaderProgram *RaycastProgramCache::program(const RaycastFeatures &featur
     if (it != m_programs.end())
         return it->second.get();
     auto prog = std::make_unique<QOpenGLShaderProgram>();
-    const QString vert = assemble(QStringLiteral(":/shaders/raycast.vert"), QString(), error);
-    const QString frag = assemble(QStringLiteral(":/shaders/raycast.frag"), features.defines(), error);
+    const QString vert = assemble(shaderPath(QStringLiteral("raycast.vert")), QString(), error);
+    const QString frag = assemble(shaderPath(QStringLiteral("raycast.frag")), features.defines(), error);
     if (vert.isEmpty() || frag.isEmpty())
         return nullptr;
     if (!prog->addShaderFromSourceCode(QOpenGLShader::Vertex, vert) || !prog->addShaderFromSourceCode(QOpenGLShader::Fragment, frag)

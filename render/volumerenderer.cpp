@@ -16,7 +16,7 @@ Q_LOGGING_CATEGORY(lcRenderer, "palpate.render.renderer")
 namespace palpate {
 
 namespace {
-enum TextureUnit { VolumeUnit = 0, TfUnit = 1, OccupancyUnit = 2, FieldUnit = 3 };
+enum TextureUnit { VolumeUnit = 0, TfUnit = 1, OccupancyUnit = 2, FieldUnit = 3, PlusUnit = 4, MinusUnit = 5 };
 
 QVector3D qv(const glm::vec3 &v)
 {
@@ -86,6 +86,7 @@ void VolumeRenderer::releaseGL()
     m_tfTexture.release(*m_gl);
     m_occupancy.release(*m_gl);
     m_fieldTexture.release(*m_gl);
+    m_neighbours.release(*m_gl);
     m_programs.clear();
     m_timer.release(*m_gl);
     if (m_vao)
@@ -130,6 +131,13 @@ void VolumeRenderer::setTextureBudget(std::int64_t bytes)
     m_volumeDirty = true;
 }
 
+void VolumeRenderer::setNeighbourBudget(std::int64_t bytes)
+{
+    m_neighbourBudget = bytes;
+    if (m_gl && bytes < (m_neighbours.valid() ? NeighbourTextures::bytesNeeded(*m_neighbours.source()) : 0))
+        m_neighbours.release(*m_gl);
+}
+
 bool VolumeRenderer::syncVolume()
 {
     if (!m_volumeDirty && m_volume == m_volumeTexture.source() && (!m_volume || m_volume->revision() == m_volumeTexture.sourceRevision()))
@@ -138,6 +146,7 @@ bool VolumeRenderer::syncVolume()
     QString error;
     const bool ok = m_volumeTexture.upload(*m_gl, m_volume, m_budget, &error);
     m_occupancy.setVolume(m_volumeTexture.sampled());
+    m_neighbours.release(*m_gl);
     m_volumeDirty = false;
     if (!ok) {
         m_error = error;
@@ -204,6 +213,8 @@ void VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &camera, 
 
     p.setUniformValue("u_volume", int(VolumeUnit));
     p.setUniformValue("u_tf", int(TfUnit));
+    p.setUniformValue("u_neighPlus", int(PlusUnit));
+    p.setUniformValue("u_neighMinus", int(MinusUnit));
     if (skipping) {
         p.setUniformValue("u_occupancy", int(OccupancyUnit));
         p.setUniformValue("u_brickScale", qv(m_occupancy.brickScale()));
@@ -255,6 +266,11 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
     features.shading = settings.shading;
     features.deform = deform;
     features.inverseIterations = std::clamp(settings.inverseIterations, 1, 16);
+    const bool shadedUndeformed = settings.shading && !deform
+        && (settings.blendMode == BlendMode::Composite || settings.blendMode == BlendMode::Isosurface);
+    if (shadedUndeformed && !m_neighbours.valid() && m_neighbourBudget > 0)
+        m_neighbours.upload(gl, *m_volumeTexture.sampled(), m_neighbourBudget);
+    features.neighbours = shadedUndeformed && m_neighbours.valid();
     features.skipping = skipping;
     features.jitter = settings.jitter;
     features.clipPlane = settings.clip.enabled;
@@ -285,6 +301,10 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
     gl.glBindTexture(GL_TEXTURE_3D, skipping ? m_occupancy.id() : 0);
     gl.glActiveTexture(GL_TEXTURE0 + FieldUnit);
     gl.glBindTexture(GL_TEXTURE_3D, deform ? m_fieldTexture.id() : 0);
+    gl.glActiveTexture(GL_TEXTURE0 + PlusUnit);
+    gl.glBindTexture(GL_TEXTURE_3D, features.neighbours ? m_neighbours.plus() : 0);
+    gl.glActiveTexture(GL_TEXTURE0 + MinusUnit);
+    gl.glBindTexture(GL_TEXTURE_3D, features.neighbours ? m_neighbours.minus() : 0);
     gl.glBindVertexArray(m_vao);
     gl.glDrawArrays(GL_TRIANGLES, 0, 3);
     gl.glBindVertexArray(0);

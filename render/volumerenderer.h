@@ -8,6 +8,7 @@
 #include "core/volume.h"
 #include "render/displacementtexture.h"
 #include "render/gputimer.h"
+#include "render/neighbourtextures.h"
 #include "render/occupancytexture.h"
 #include "render/raycastprogram.h"
 #include "render/tftexture.h"
@@ -28,6 +29,8 @@ class VolumeRenderer : public QObject
     Q_OBJECT
 public:
     static constexpr std::int64_t defaultTextureBudget = std::int64_t(1) << 30; // 1 GiB of volume texture
+    // The shading speed-up's extra textures (8 texels per voxel); above this, shading takes seven fetches.
+    static constexpr std::int64_t defaultNeighbourBudget = std::int64_t(2) << 30;
 
     explicit VolumeRenderer(QObject *parent = nullptr);
     ~VolumeRenderer() override;
@@ -43,6 +46,8 @@ public:
     // After an operation changed nodes [nodeMin, nodeMax] (inclusive): only that box is uploaded.
     void displacementChanged(const glm::ivec3 &nodeMin, const glm::ivec3 &nodeMax);
     void setTextureBudget(std::int64_t bytes);
+    void setNeighbourBudget(std::int64_t bytes); // 0 turns the two-fetch shading off (tests compare both)
+    bool usingNeighbourTextures() const { return m_neighbours.valid(); }
 
     // Renders into framebuffer `fbo` (0 = default) of size `viewport` in device pixels.
     bool render(const Camera &camera, const RenderSettings &settings, const QSize &viewport, GLuint fbo);
@@ -79,6 +84,8 @@ private:
     VolumeTexture m_volumeTexture;
     TfTexture m_tfTexture;
     OccupancyTexture m_occupancy;
+    NeighbourTextures m_neighbours;
+    std::int64_t m_neighbourBudget = defaultNeighbourBudget;
     DisplacementTexture m_fieldTexture;
     RaycastProgramCache m_programs;
     GpuTimer m_timer;

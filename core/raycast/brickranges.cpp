@@ -2,6 +2,7 @@
 #include "core/raycast/brickranges.h"
 
 #include <QtConcurrent/QtConcurrentMap>
+#include <QtGlobal>
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +14,8 @@ namespace palpate {
 glm::ivec3 BrickRanges::defaultBrickSize(const glm::ivec3 &dims)
 {
     const int m = std::max({dims.x, dims.y, dims.z});
-    return glm::ivec3(std::clamp((m + 63) / 64, 4, 32));
+    static const int per = qEnvironmentVariableIntValue("PALPATE_BRICKS_PER_AXIS") > 0 ? qEnvironmentVariableIntValue("PALPATE_BRICKS_PER_AXIS") : 64;
+    return glm::ivec3(std::clamp((m + per - 1) / per, 2, 32));
 }
 
 BrickRanges BrickRanges::compute(const Volume &volume, const glm::ivec3 &brickSize)

@@ -15,11 +15,14 @@ bool blendStep(inout BlendState s, Ray ray, float t, vec3 y, float valid)
 {
     vec3 x;
     float inside;
-    vec4 c = textureLod(u_tf, sampleValue(y, x, inside), 0.0);
-    float a = c.a * inside * valid;
 #ifdef SHADING
-    c.rgb = shade(c.rgb, gradientAt(y, x));
+    vec3 g;
+    vec4 c = textureLod(u_tf, sampleValueGradient(y, x, inside, g), 0.0);
+    c.rgb = shade(c.rgb, g);
+#else
+    vec4 c = textureLod(u_tf, sampleValue(y, x, inside), 0.0);
 #endif
+    float a = c.a * inside * valid;
     s.acc += vec4(c.rgb * a, a) * (1.0 - s.acc.a);
     return s.acc.a > ERT_THRESHOLD;
 }

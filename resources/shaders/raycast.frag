@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The ray-casting skeleton. ShaderProgram puts the feature #defines (BLEND_*, SHADING, DEFORM,
-// INVERSE_ITERATIONS, SKIPPING, JITTER, CLIP_PLANE) after #version and expands the #include lines. Each part
+// INVERSE_ITERATIONS, NEIGHBOURS, SKIPPING, JITTER, CLIP_PLANE) after #version and expands the #include lines. Each part
 // fills one extension point; core/raycast/cpuraycaster.cpp computes the same function on the CPU.
 //
 // Samples sit at t0 + k * step along the ray, so empty-space skipping only ever drops samples, never moves

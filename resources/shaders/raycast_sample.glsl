@@ -45,6 +45,38 @@ vec3 gradientAt(vec3 y, vec3 x)
                 deformedValue(y, x, dy) - deformedValue(y, x, -dy),
                 deformedValue(y, x, dz) - deformedValue(y, x, -dz)) * u_gradScale;
 }
+#elif defined(NEIGHBOURS)
+// render/neighbourtextures.h: V(p) and V(p +- one texel) along each axis from two fetches.
+uniform sampler3D u_neighPlus;
+uniform sampler3D u_neighMinus;
+
+vec3 restPosition(vec3 y)
+{
+    return y;
+}
+
+float sampleValue(vec3 y, out vec3 x, out float inside)
+{
+    x = y;
+    inside = 1.0;
+    return volumeValue(y);
+}
+
+float sampleValueGradient(vec3 y, out vec3 x, out float inside, out vec3 gradient)
+{
+    x = y;
+    inside = 1.0;
+    vec4 plus = textureLod(u_neighPlus, y, 0.0);
+    vec3 minus = textureLod(u_neighMinus, y, 0.0).rgb;
+    gradient = (plus.gba - minus) * (u_valueScale * u_gradScale);
+    return plus.r * u_valueScale + u_valueOffset;
+}
+
+vec3 gradientAt(vec3 y, vec3 x)
+{
+    return (textureLod(u_neighPlus, x, 0.0).gba - textureLod(u_neighMinus, x, 0.0).rgb) * (u_valueScale * u_gradScale);
+}
+#define HAVE_SAMPLE_VALUE_GRADIENT
 #else
 vec3 restPosition(vec3 y)
 {
@@ -66,5 +98,14 @@ vec3 gradientAt(vec3 y, vec3 x)
     return vec3(volumeValue(x + dx) - volumeValue(x - dx),
                 volumeValue(x + dy) - volumeValue(x - dy),
                 volumeValue(x + dz) - volumeValue(x - dz)) * u_gradScale;
+}
+#endif
+
+#ifndef HAVE_SAMPLE_VALUE_GRADIENT
+float sampleValueGradient(vec3 y, out vec3 x, out float inside, out vec3 gradient)
+{
+    float v = sampleValue(y, x, inside);
+    gradient = gradientAt(y, x);
+    return v;
 }
 #endif

@@ -179,6 +179,24 @@ private Q_SLOTS:
         }
     }
 
+    void neighbourShadingMatchesSevenFetches()
+    {
+        // Two-fetch central differences (render/neighbourtextures.h) must give the seven-fetch image.
+        const Scene s = makeScene(VoxelType::Int16, glm::dvec3(0.8, 1.0, 1.6), glm::dmat3(1.0), -1000.0, 2000.0, false);
+        RenderSettings rs;
+        rs.shading = true;
+        const QImage two = renderGl(s, rs);
+        QVERIFY(m_gl.renderer().usingNeighbourTextures());
+        m_gl.renderer().setNeighbourBudget(0);
+        const QImage seven = renderGl(s, rs);
+        QVERIFY(!m_gl.renderer().usingNeighbourTextures());
+        m_gl.renderer().setNeighbourBudget(VolumeRenderer::defaultNeighbourBudget);
+        const double p = psnr(two, seven);
+        if (p < skippingPsnr)
+            QFAIL(qPrintable(QStringLiteral("neighbour shading differs: %1 dB; images in %2").arg(p).arg(writeDiffImages(QStringLiteral("neighbours"), two, seven))));
+        qInfo() << "neighbour vs seven-fetch shading PSNR" << p;
+    }
+
     void jitterOffIsDeterministic()
     {
         const Scene s = makeScene(VoxelType::UInt8, glm::dvec3(1.0), glm::dmat3(1.0), 0.0, 255.0, false);
