@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: MIT
+// The deformed GL ray caster (k inverse iterations per sample, grown ray bounds, deformed-space gradients,
+// dilated occupancy) against the CPU reference.
+#include "common/renderfixtures.h"
+#include "core/raycast/cpuraycaster.h"
+#include "render/offscreenrenderer.h"
+
+#include <QtTest>
+
+#include <cmath>
+
+using namespace palpate;
+using namespace palpate::test;
+
+namespace {
+
+// 35 dB: as in tst_raycastgolden; the displacement texture is RGB32F, so the field adds no error of its own
+// beyond single-precision trilinear weights.
+constexpr double goldenPsnr = 35.0;
+// 45 dB: skipping over the dilated occupancy only drops zero-opacity samples.
+constexpr double skippingPsnr = 45.0;
+constexpr int imageSize = 64;
+
+// A smooth bulge: tissue near a point on the +x side moves outward (+x) and up, by up to `amount` mm, so
+// part of the shell leaves the original box.
+void bulge(DisplacementField &f, double amount)
+{
+    const glm::dvec3 box = f.boxSizeMm();
+    const glm::dvec3 centre(0.85 * box.x, 0.5 * box.y, 0.55 * box.z);
+    const double radius = 0.35 * box.x;
+    for (int c = 0; c < f.nodes().z; ++c)
+        for (int b = 0; b < f.nodes().y; ++b)
+            for (int a = 0; a < f.nodes().x; ++a) {
+                const double r = glm::length(f.nodeRestPosition(a, b, c) - centre) / radius;
+                const double w = std::exp(-2.0 * r * r);
+                f.set(f.nodeIndex(a, b, c), glm::vec3(glm::dvec3(1.0, 0.0, 0.4) * (amount * w)));
+            }
+    f.touch();
+}
+
+} // namespace
+
+class TestRaycastDeform : public QObject
+{
+    Q_OBJECT
+
+private:
+    OffscreenRenderer m_gl;
+    VolumePtr m_volume;
+    TransferFunction m_tf;
+    Camera m_camera;
+
+    QImage renderGl(const RenderSettings &rs, const DisplacementField *field)
+    {
+        m_gl.renderer().setDisplacementField(field);
+        QString error;
+        if (!m_gl.draw(m_camera, rs, &error))
+            qWarning() << "GL draw failed:" << error;
+        return m_gl.image();
+    }
+
+    void compare(const QString &name, const QImage &gl, const QImage &cpu, double minPsnr)
+    {
+        const double p = psnr(gl, cpu);
+        if (p < minPsnr)
+            QFAIL(qPrintable(QStringLiteral("%1: PSNR %2 dB < %3 dB; images in %4").arg(name).arg(p).arg(minPsnr).arg(writeDiffImages(name, gl, cpu))));
+        qInfo().noquote() << name << "PSNR" << p << "dB";
+    }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QString error;
+        if (!m_gl.create(QSize(imageSize, imageSize), &error))
+            QSKIP(qPrintable(QStringLiteral("no OpenGL 3.3 core context: %1").arg(error)));
+        m_volume = makeShellVolume(glm::ivec3(28, 26, 30), VoxelType::UInt8, glm::dvec3(1.0, 1.1, 0.9));
+        m_tf = makeTestTf(0.0, 255.0);
+        m_camera = makeObliqueCamera(*m_volume);
+        m_camera.azimuth(40.0); // look at the bulge side
+        m_gl.renderer().setVolume(m_volume);
+        m_gl.renderer().setTransferFunction(m_tf);
+    }
+
+    void deformedMatchesCpu_data()
+    {
+        QTest::addColumn<int>("blend");
+        QTest::addColumn<bool>("shading");
+        QTest::addColumn<int>("iterations");
+        QTest::newRow("composite-k3") << int(BlendMode::Composite) << false << 3;
+        QTest::newRow("composite-shaded-k3") << int(BlendMode::Composite) << true << 3;
+        QTest::newRow("composite-shaded-k1") << int(BlendMode::Composite) << true << 1;
+        QTest::newRow("mip-k3") << int(BlendMode::Maximum) << false << 3;
+        QTest::newRow("iso-shaded-k2") << int(BlendMode::Isosurface) << true << 2;
+    }
+
+    void deformedMatchesCpu()
+    {
+        QFETCH(int, blend);
+        QFETCH(bool, shading);
+        QFETCH(int, iterations);
+        DisplacementField field(glm::ivec3(9, 8, 10), m_volume->geometry().boxSizeMm());
+        bulge(field, 7.0);
+        RenderSettings rs;
+        rs.blendMode = BlendMode(blend);
+        rs.shading = shading;
+        rs.inverseIterations = iterations;
+        rs.isoValue = 0.55 * 255.0;
+        const QImage gl = renderGl(rs, &field);
+        const QImage cpu = toQImage(CpuRayCaster(m_volume, m_tf, rs, &field).render(m_camera, imageSize, imageSize));
+        const QImage undeformed = toQImage(CpuRayCaster(m_volume, m_tf, rs).render(m_camera, imageSize, imageSize));
+        QVERIFY2(psnr(cpu, undeformed) < 40.0, "the deformation does not change the picture: the test shows nothing");
+        compare(QString::fromLatin1(QTest::currentDataTag()), gl, cpu, goldenPsnr);
+    }
+
+    void skippingAgreesUnderDeformation()
+    {
+        DisplacementField field(glm::ivec3(9, 8, 10), m_volume->geometry().boxSizeMm());
+        bulge(field, 5.0);
+        RenderSettings on;
+        on.shading = true;
+        RenderSettings off = on;
+        off.emptySpaceSkipping = false;
+        const QImage a = renderGl(on, &field);
+        const QImage b = renderGl(off, &field);
+        compare(QStringLiteral("deformed-skipping"), a, b, skippingPsnr);
+    }
+
+    void zeroFieldIsIdenticalToNone()
+    {
+        DisplacementField zero(glm::ivec3(9, 8, 10), m_volume->geometry().boxSizeMm());
+        for (bool shade : {false, true}) {
+            RenderSettings rs;
+            rs.shading = shade;
+            const QImage none = renderGl(rs, nullptr);
+            const QImage withZero = renderGl(rs, &zero);
+            QCOMPARE(withZero, none);
+        }
+    }
+
+    void dirtyBoxUploadsOnlyThatBox()
+    {
+        DisplacementField field(glm::ivec3(9, 8, 10), m_volume->geometry().boxSizeMm());
+        bulge(field, 3.0);
+        RenderSettings rs;
+        renderGl(rs, &field);
+        const std::int64_t before = m_gl.renderer().uploadedDisplacementNodes();
+        // Change a 2x3x2 block of nodes and report just that box.
+        for (int c = 4; c <= 5; ++c)
+            for (int b = 2; b <= 4; ++b)
+                for (int a = 6; a <= 7; ++a)
+                    field.set(field.nodeIndex(a, b, c), field.at(field.nodeIndex(a, b, c)) + glm::vec3(0.0f, 1.5f, 0.0f));
+        field.touch();
+        m_gl.renderer().displacementChanged(glm::ivec3(6, 2, 4), glm::ivec3(7, 4, 5));
+        const QImage gl = renderGl(rs, &field);
+        QCOMPARE(m_gl.renderer().uploadedDisplacementNodes() - before, std::int64_t(2 * 3 * 2));
+        const QImage cpu = toQImage(CpuRayCaster(m_volume, m_tf, rs, &field).render(m_camera, imageSize, imageSize));
+        compare(QStringLiteral("dirty-box"), gl, cpu, goldenPsnr);
+    }
+
+    void pickSeesTheDeformedVolume()
+    {
+        // Push the whole volume 6 mm along +x: the first visible point along a ray parallel to x moves with it.
+        DisplacementField field(glm::ivec3(4, 4, 4), m_volume->geometry().boxSizeMm());
+        for (std::int64_t i = 0; i < field.nodeCount(); ++i)
+            field.set(i, glm::vec3(6.0f, 0.0f, 0.0f));
+        field.touch();
+        const VolumeGeometry &g = m_volume->geometry();
+        const glm::dvec3 centre = g.indexToPhysical(glm::dvec3(g.dims - 1) * 0.5);
+        Ray ray;
+        ray.origin = centre + glm::dvec3(200.0, 0.0, 0.0);
+        ray.direction = glm::dvec3(-1.0, 0.0, 0.0);
+        const auto rest = CpuRayCaster(m_volume, m_tf, RenderSettings{}).pickFirstVisible(ray);
+        const auto moved = CpuRayCaster(m_volume, m_tf, RenderSettings{}, &field).pickFirstVisible(ray);
+        QVERIFY(rest && moved);
+        QVERIFY2(std::abs((moved->x - rest->x) - 6.0) < 0.75, qPrintable(QString::number(moved->x - rest->x)));
+    }
+};
+
+QTEST_MAIN(TestRaycastDeform)
+#include "tst_raycastdeform.moc"
