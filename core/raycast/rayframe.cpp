@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace palpate {
 
@@ -92,6 +93,30 @@ RayFrame makeRayFrame(const VolumeGeometry &g, double baseMinSpacing, const Came
     f.gradScale = glm::vec3(glm::dvec3(g.dims) / (2.0 * box));
     f.lightDir = glm::vec3(glm::normalize(dinv * -camera.direction()));
     return f;
+}
+
+std::optional<glm::dvec3> rayEntryPoint(const VolumeGeometry &g, const Ray &ray, double growMm)
+{
+    const glm::dmat3 dinv = glm::inverse(g.direction);
+    const glm::dvec3 o = dinv * (ray.origin - g.origin) + 0.5 * g.spacing; // box millimetres
+    const glm::dvec3 d = dinv * ray.direction;
+    const glm::dvec3 lo(-growMm), hi = g.boxSizeMm() + growMm;
+    double tNear = 0.0, tFar = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+        if (std::abs(d[a]) < 1e-15) {
+            if (o[a] < lo[a] || o[a] > hi[a])
+                return std::nullopt;
+            continue;
+        }
+        double t0 = (lo[a] - o[a]) / d[a], t1 = (hi[a] - o[a]) / d[a];
+        if (t0 > t1)
+            std::swap(t0, t1);
+        tNear = std::max(tNear, t0);
+        tFar = std::min(tFar, t1);
+    }
+    if (!(tNear <= tFar))
+        return std::nullopt;
+    return ray.origin + ray.direction * tNear;
 }
 
 glm::vec2 pixelToNdc(int x, int yFromTop, int width, int height)

@@ -7,6 +7,8 @@
 
 #include <glm/glm.hpp>
 
+#include <optional>
+
 namespace palpate {
 
 // A ray in volume texture coordinates; the parameter t along it is in world (LPS) millimetres.
@@ -49,6 +51,10 @@ struct RayFrame
 // volume as loaded, which sample and opacity unit distances are fractions of.
 RayFrame makeRayFrame(const VolumeGeometry &geometry, double baseMinSpacing, const Camera &camera, double aspect,
                       const RenderSettings &settings, double maxDisplacementMm);
+
+// Where a ray (LPS) enters the volume box grown by growMm on every side (t >= 0 only): the tools' first
+// guess before the TF-aware pick. nullopt when it misses.
+std::optional<glm::dvec3> rayEntryPoint(const VolumeGeometry &geometry, const Ray &rayLps, double growMm = 0.0);
 
 // Pixel centre (x right, y down from the top row) to normalised device coordinates (y up).
 glm::vec2 pixelToNdc(int x, int yFromTop, int width, int height);
