@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+// Interactive level of detail: converges on the target frame time without jumps, full quality when idle.
+#include "render/lodcontroller.h"
+
+#include <QtTest>
+
+#include <cmath>
+
+using namespace palpate;
+
+class TestLodController : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void idleIsFullQuality()
+    {
+        LodController lod;
+        QVERIFY(!lod.frameFinished(500.0));
+        QCOMPARE(lod.resolutionScale(), 1.0);
+        QCOMPARE(lod.sampleScale(), 1.0);
+    }
+
+    void convergesWithoutSnapping()
+    {
+        LodController lod;
+        lod.setTargetMs(50.0);
+        lod.setInteracting(true);
+        // A renderer whose frame time is proportional to pixels / sample scale: 200 ms at full quality.
+        double previous = lod.resolutionScale();
+        double ms = 0.0;
+        for (int i = 0; i < 30; ++i) {
+            ms = 200.0 * lod.resolutionScale() * lod.resolutionScale() / lod.sampleScale();
+            lod.frameFinished(ms);
+            QVERIFY2(lod.resolutionScale() >= previous * 0.75 - 1e-9, "resolution dropped by more than 25% in one frame");
+            previous = lod.resolutionScale();
+        }
+        QVERIFY2(std::abs(ms - 50.0) < 5.0, qPrintable(QString::number(ms)));
+        QVERIFY(std::abs(lod.resolutionScale() - 0.5) < 0.05);
+        lod.setInteracting(false);
+        QCOMPARE(lod.resolutionScale(), 1.0);
+    }
+
+    void verySlowFramesAlsoCoarsenSampling()
+    {
+        LodController lod;
+        lod.setInteracting(true);
+        for (int i = 0; i < 40; ++i)
+            lod.frameFinished(5000.0);
+        QCOMPARE(lod.resolutionScale(), LodController::minResolution);
+        QCOMPARE(lod.sampleScale(), LodController::maxSampleScale);
+        for (int i = 0; i < 40; ++i)
+            lod.frameFinished(1.0);
+        QCOMPARE(lod.resolutionScale(), 1.0);
+        QCOMPARE(lod.sampleScale(), 1.0);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestLodController)
+#include "tst_lodcontroller.moc"
