@@ -5,7 +5,11 @@
 
 #include <glm/glm.hpp>
 
+#include <QByteArray>
+#include <QString>
+
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace palpate {
@@ -56,6 +60,17 @@ public:
 
     // A ramp over the 2nd-98th percentile of the histogram: a default that shows something on any volume.
     static TransferFunction defaultRamp(const Histogram &histogram);
+
+    // JSON form (see transferfunctionjson.cpp): {"format": "palpate-transfer-function", "version": 1,
+    // "points": [{"value", "color": [r, g, b], "opacity"}], "stiffness": [{"value", "stiffness"}]}.
+    // Extra keys (a preset's "name", "id", "modality") are ignored. Values round-trip exactly.
+    static constexpr int kJsonVersion = 1;
+    static std::optional<TransferFunction> fromJson(const QByteArray &json, QString *error = nullptr);
+    QByteArray toJson() const;
+    // File forms of the above; the error names the path. A failed load returns nothing, so the caller's
+    // current TF stays as it was; save goes through QSaveFile.
+    static std::optional<TransferFunction> loadFromFile(const QString &path, QString *error = nullptr);
+    bool saveToFile(const QString &path, QString *error = nullptr) const;
 
     bool operator==(const TransferFunction &o) const { return m_points == o.m_points && m_stiffness == o.m_stiffness; }
 
