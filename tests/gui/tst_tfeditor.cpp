@@ -160,6 +160,22 @@ private Q_SLOTS:
         QVERIFY(m_dock->transferFunction() == after);
     }
 
+    void dragEmitsLiveWhileMoving()
+    {
+        QSignalSpy spy(m_dock.get(), &TransferFunctionDock::transferFunctionChanged);
+        const QPoint start = toPoint(m_editor->pointPosition(2));
+        QTest::mousePress(m_editor, Qt::LeftButton, Qt::NoModifier, start);
+        QTest::mouseMove(m_editor, start + QPoint(5, -5));
+        QTest::qWait(3 * TransferFunctionDock::kThrottleMs);
+        QTest::mouseMove(m_editor, start + QPoint(10, -10));
+        QTRY_VERIFY(spy.count() >= 2); // the renderer follows during the drag, not only on release
+        QVERIFY(spy.last().at(0).value<TransferFunction>() == m_dock->transferFunction());
+        const int duringDrag = spy.count();
+        QTest::mouseRelease(m_editor, Qt::LeftButton, Qt::NoModifier, start + QPoint(10, -10));
+        QCOMPARE(spy.count(), duringDrag + 1); // always a final one on release
+        QCOMPARE(m_stack->count(), 1);
+    }
+
     void dragKeepsPointBetweenNeighbours()
     {
         const QPoint start = toPoint(m_editor->pointPosition(1));

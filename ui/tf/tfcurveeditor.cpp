@@ -36,7 +36,7 @@ TfCurveEditor::TfCurveEditor(TfPointModel *model, QWidget *parent) : QWidget(par
     Q_ASSERT(model);
     setObjectName(QStringLiteral("tfCurveEditor"));
     setFocusPolicy(Qt::StrongFocus);
-    setMouseTracking(false);
+    setMouseTracking(true); // for the hover cursor over points
     setToolTip(tr("Drag points; double-click to add; Delete removes; Shift+drag: window/level; wheel: zoom"));
     connect(model, &TfPointModel::transferFunctionChanged, this, &TfCurveEditor::onModelChanged);
     connect(model, &QAbstractItemModel::modelReset, this, &TfCurveEditor::onModelChanged);
@@ -283,6 +283,10 @@ void TfCurveEditor::mousePressEvent(QMouseEvent *event)
 void TfCurveEditor::mouseMoveEvent(QMouseEvent *event)
 {
     if (m_drag == Drag::None) {
+        const QPointF pos = event->position();
+        const bool overPoint = m_stiffnessEditing ? hitStiffnessPoint(pos) >= 0 : hitPoint(pos) >= 0;
+        const bool overStop = !m_stiffnessEditing && hitColorStop(pos) >= 0;
+        setCursor(overPoint ? Qt::SizeAllCursor : overStop ? Qt::SizeHorCursor : Qt::ArrowCursor);
         QWidget::mouseMoveEvent(event);
         return;
     }

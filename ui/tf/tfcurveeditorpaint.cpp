@@ -111,6 +111,8 @@ void TfCurveEditor::paintAxes(QPainter &p, const QRectF &plot) const
         const double y = m_stiffnessEditing ? stiffnessToY(a) : opacityToY(a);
         p.drawText(QRectF(0, y - 7, plot.left() - 4, 14), Qt::AlignRight | Qt::AlignVCenter, QString::number(a));
     }
+    p.drawText(plot.adjusted(6, 2, -6, 0), Qt::AlignRight | Qt::AlignTop,
+               m_stiffnessEditing ? tr("stiffness (0 soft, 1 rigid)") : tr("opacity (square-root scale)"));
     const double labelTop = colorBarRect().bottom() + 1;
     for (double v = std::ceil(m_viewLo / step) * step; v <= m_viewHi; v += step) {
         const double shown = std::abs(v) < step * 1e-6 ? 0.0 : v;
@@ -150,7 +152,11 @@ void TfCurveEditor::paintOpacityCurve(QPainter &p, const QRectF &plot, bool acti
     p.drawPolyline(line);
     if (!active)
         return;
+    // Handles at the plot's edges (opacity 0 or 1) are drawn whole.
+    p.setClipping(false);
     for (int i = 0; i < int(tf.points().size()); ++i) {
+        if (!plot.adjusted(-kHitRadius, -kHitRadius, kHitRadius, kHitRadius).contains(pointPosition(i)))
+            continue;
         const bool selected = i == m_selected;
         const double r = selected ? 6.5 : 5.0;
         p.setPen(QPen(selected ? palette().color(QPalette::Highlight) : lineColor, selected ? 2.5 : 1.2));
@@ -172,7 +178,10 @@ void TfCurveEditor::paintStiffnessCurve(QPainter &p, const QRectF &plot) const
     p.setPen(QPen(kStiffnessColor, 2.0));
     p.setBrush(Qt::NoBrush);
     p.drawPolyline(line);
+    p.setClipping(false);
     for (int i = 0; i < int(curve.size()); ++i) {
+        if (!plot.adjusted(-kHitRadius, -kHitRadius, kHitRadius, kHitRadius).contains(stiffnessPointPosition(i)))
+            continue;
         const bool selected = i == m_selected;
         const double r = selected ? 6.0 : 4.5;
         p.setPen(QPen(selected ? palette().color(QPalette::Highlight) : kStiffnessColor.darker(), selected ? 2.5 : 1.2));

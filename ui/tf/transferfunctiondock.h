@@ -25,7 +25,8 @@ class TfPointModel;
 // at most once per kThrottleMs during a drag and always once when the drag ends.
 //
 // Child objectNames: tfPresetCombo, tfLoadButton, tfSaveButton, tfLogScaleCheck, tfStiffnessCheck,
-// tfZoomDataButton, tfFitButton, tfCurveEditor, tfPointTable, tfRemovePointAction, tfStatusLabel.
+// tfZoomDataButton, tfFitButton, tfSplitter, tfCurveEditor, tfPointTable, tfRemovePointAction,
+// tfStatusLabel; a colour cell opens a QColorDialog "tfColorDialog", number cells a "tfNumberEditor".
 class TransferFunctionDock : public QDockWidget
 {
     Q_OBJECT
