@@ -176,6 +176,38 @@ private Q_SLOTS:
         QCOMPARE(m_stack->count(), 1);
     }
 
+    void undoDuringDragWins()
+    {
+        QVERIFY(m_model->setData(m_model->index(1, TfPointModel::OpacityColumn), 0.2));
+        const TransferFunction edited = m_model->transferFunction();
+        const QPoint start = toPoint(m_editor->pointPosition(2));
+        QTest::mousePress(m_editor, Qt::LeftButton, Qt::NoModifier, start);
+        QTest::mouseMove(m_editor, start + QPoint(5, -20));
+        m_stack->undo(); // e.g. Ctrl+Z with the mouse still down
+        QVERIFY(m_model->transferFunction() == testTf());
+        QTest::mouseMove(m_editor, start + QPoint(8, -30));
+        QTest::mouseRelease(m_editor, Qt::LeftButton, Qt::NoModifier, start + QPoint(8, -30));
+        QVERIFY(m_model->transferFunction() == testTf());
+        QCOMPARE(m_stack->count(), 1);
+        m_stack->redo();
+        QVERIFY(m_model->transferFunction() == edited);
+    }
+
+    void doubleClickOnPointOpensColourDialog()
+    {
+        QTest::mouseDClick(m_editor, Qt::LeftButton, Qt::NoModifier, toPoint(m_editor->pointPosition(2)));
+        QCOMPARE(m_model->rowCount(), 4); // no point added
+        QCOMPARE(m_editor->selectedPoint(), 2);
+        auto *dialog = m_dock->findChild<QColorDialog *>(QStringLiteral("tfColorDialog"));
+        QVERIFY(dialog);
+        QVERIFY(dialog->isVisible());
+        QCOMPARE(dialog->currentColor().rgb(), TfPointModel::toQColor(testTf().points()[2].color).rgb());
+        dialog->setCurrentColor(QColor(0, 0, 255));
+        dialog->accept();
+        QCOMPARE(m_model->transferFunction().points()[2].color, glm::vec3(0.0f, 0.0f, 1.0f));
+        QCOMPARE(m_stack->count(), 1);
+    }
+
     void dragKeepsPointBetweenNeighbours()
     {
         const QPoint start = toPoint(m_editor->pointPosition(1));

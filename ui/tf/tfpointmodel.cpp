@@ -28,6 +28,9 @@ glm::vec3 TfPointModel::fromQColor(const QColor &c)
 
 void TfPointModel::setTransferFunction(const TransferFunction &tf)
 {
+    // An undo (or a new volume) in the middle of a drag wins: the rest of the drag is ignored, so the
+    // drag's command cannot overwrite what the user just undid.
+    m_interacting = false;
     replace(tf);
 }
 

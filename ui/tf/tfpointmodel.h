@@ -26,7 +26,8 @@ public:
     const TransferFunction &transferFunction() const { return m_tf; }
     QUndoStack *undoStack() const { return m_undoStack; }
 
-    // Replaces the TF without an undo entry (a new volume, or an undo command applying its state).
+    // Replaces the TF without an undo entry (a new volume, or an undo command applying its state); ends
+    // a drag in progress without a command.
     void setTransferFunction(const TransferFunction &tf);
     // One undoable edit from the current TF to `tf`; nothing is pushed when they are equal.
     void applyEdit(const TransferFunction &tf, const QString &text);
