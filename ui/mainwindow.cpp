@@ -4,12 +4,15 @@
 #include "core/io/volumeinfo.h"
 #include "core/io/volumeloader.h"
 #include "ui/controlsdialog.h"
+#include "ui/metadatapanel.h"
+#include "ui/tf/transferfunctiondock.h"
 #include "ui/viewmenu.h"
 #include "ui/volumeopener.h"
 #include "ui/volumeview.h"
 #include "ui/workspace.h"
 
 #include <QAction>
+#include <QDockWidget>
 #include <QApplication>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -37,9 +40,33 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), m_workspace(new W
     connect(m_workspace, &Workspace::transferFunctionChanged, m_view, &VolumeView::setTransferFunction);
     connect(m_workspace, &Workspace::unsavedChangesChanged, this, &MainWindow::updateTitle);
 
+    createDocks();
     createMenus();
     createStatusBar();
     updateTitle();
+}
+
+void MainWindow::createDocks()
+{
+    m_tfDock = new TransferFunctionDock(m_workspace->undoStack(), this);
+    addDockWidget(Qt::RightDockWidgetArea, m_tfDock);
+    connect(m_tfDock, &TransferFunctionDock::transferFunctionChanged, m_workspace, &Workspace::setTransferFunction);
+    connect(m_workspace, &Workspace::transferFunctionChanged, m_tfDock, [this](const TransferFunction &tf) {
+        if (!(m_tfDock->transferFunction() == tf))
+            m_tfDock->setTransferFunction(tf);
+    });
+    connect(m_workspace, &Workspace::volumeChanged, m_tfDock, [this](const ConstVolumePtr &v) {
+        if (v)
+            m_tfDock->setVolumeHistogram(v->histogram(), v->minValue(), v->maxValue());
+    });
+
+    auto *metadataDock = new QDockWidget(tr("Metadata"), this);
+    metadataDock->setObjectName(QStringLiteral("metadataDock"));
+    m_metadataPanel = new MetadataPanel(metadataDock);
+    metadataDock->setWidget(m_metadataPanel);
+    addDockWidget(Qt::RightDockWidgetArea, metadataDock);
+    tabifyDockWidget(m_tfDock, metadataDock);
+    m_tfDock->raise();
 }
 
 MainWindow::~MainWindow() = default;
@@ -70,7 +97,13 @@ void MainWindow::createMenus()
     quit->setObjectName(QStringLiteral("actionQuit"));
     quit->setShortcut(QKeySequence::Quit);
 
-    menuBar()->addMenu(createViewMenu(this, m_view));
+    QMenu *viewMenu = createViewMenu(this, m_view);
+    viewMenu->addSeparator();
+    QMenu *panels = viewMenu->addMenu(tr("&Panels"));
+    panels->setObjectName(QStringLiteral("panelsMenu"));
+    for (QDockWidget *dock : findChildren<QDockWidget *>())
+        panels->addAction(dock->toggleViewAction());
+    menuBar()->addMenu(viewMenu);
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->setObjectName(QStringLiteral("helpMenu"));
@@ -153,6 +186,7 @@ void MainWindow::applyLoadResult(const LoadResult &result, const QString &source
 {
     m_lastError.clear();
     m_workspace->setVolume(result.volume, source, options);
+    m_metadataPanel->setVolume(result.volume, source, result.warnings);
 }
 
 void MainWindow::updateTitle()

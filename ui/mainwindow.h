@@ -11,6 +11,8 @@ class QActionGroup;
 
 namespace palpate {
 
+class MetadataPanel;
+class TransferFunctionDock;
 class VolumeView;
 class Workspace;
 
@@ -40,6 +42,7 @@ public Q_SLOTS:
     void showOpenFolderDialog();
 
 private:
+    void createDocks();
     void createMenus();
     void createStatusBar();
     void applyLoadResult(const LoadResult &result, const QString &source, const LoadOptions &options);
@@ -48,6 +51,8 @@ private:
 
     Workspace *m_workspace = nullptr;
     VolumeView *m_view = nullptr;
+    TransferFunctionDock *m_tfDock = nullptr;
+    MetadataPanel *m_metadataPanel = nullptr;
     QLabel *m_volumeLabel = nullptr;
     QLabel *m_noticeLabel = nullptr;
     QString m_lastError;

@@ -53,7 +53,7 @@ QMenu *createViewMenu(QWidget *parent, VolumeView *view)
     addToggle(menu, QObject::tr("&Orthographic Projection"), QStringLiteral("actionOrthographic"),
               view->camera().orthographic, [view](bool on) {
                   view->camera().orthographic = on;
-                  view->update();
+                  view->cameraChanged();
               });
     menu->addSeparator();
 
@@ -80,16 +80,14 @@ QMenu *createViewMenu(QWidget *parent, VolumeView *view)
         group->addAction(a);
         QObject::connect(a, &QAction::triggered, view, [view, mode = m.mode] {
             view->renderSettings().blendMode = mode;
-            view->settingsChanged();
-            view->update();
+            view->applySettings();
         });
     }
 
     auto setting = [view](auto member) {
         return [view, member](bool on) {
             view->renderSettings().*member = on;
-            view->settingsChanged();
-            view->update();
+            view->applySettings();
         };
     };
     const RenderSettings &rs = view->renderSettings();

@@ -54,7 +54,7 @@ QString volumeInfoText(const Volume &volume, const QString &source)
              .arg(vecText(g.direction[0]), vecText(g.direction[1]), vecText(g.direction[2]));
     s += QStringLiteral("range:      %1 .. %2\n").arg(volume.minValue(), 0, 'g', 8).arg(volume.maxValue(), 0, 'g', 8);
     for (auto it = volume.metadata.cbegin(); it != volume.metadata.cend(); ++it)
-        s += QStringLiteral("%1: %2\n").arg(it.key(), -11).arg(it.value());
+        s += QStringLiteral("%1 %2\n").arg(it.key() + QLatin1Char(':'), -11).arg(it.value());
     return s;
 }
 

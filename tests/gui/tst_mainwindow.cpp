@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: MIT
+// The first window: opens a file through the same path as File ▸ Open, renders a non-empty frame, and keeps
+// the current volume when an open fails.
+#include "core/io/rawwriter.h"
+#include "core/phantom/sphericalshell.h"
+#include "ui/mainwindow.h"
+#include "ui/volumeview.h"
+#include "ui/workspace.h"
+
+#include "common/guitestmain.h"
+
+#include <QLabel>
+#include <QMessageBox>
+#include <QTemporaryDir>
+#include <QTimer>
+
+using namespace palpate;
+
+namespace {
+
+bool hasContent(const QImage &img)
+{
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x)
+            if (qGray(img.pixel(x, y)) > 24)
+                return true;
+    return false;
+}
+
+// Answers the next message box (exec() blocks the test otherwise) and remembers its text.
+void acceptNextMessageBox(QString *text)
+{
+    QTimer::singleShot(0, [text] {
+        for (QWidget *w : QApplication::topLevelWidgets()) {
+            if (auto *box = qobject_cast<QMessageBox *>(w); box && box->isVisible()) {
+                *text = box->informativeText();
+                box->accept();
+                return;
+            }
+        }
+        acceptNextMessageBox(text);
+    });
+}
+
+} // namespace
+
+class TestMainWindow : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void opensFileAndRendersFrame()
+    {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        VolumePtr shell = sphericalShell(40);
+        QVERIFY(shell);
+        const QString path = dir.filePath(QStringLiteral("shell_40x40x40_uint8.raw"));
+        QVERIFY(writeRawVolume(*shell, path, RawHeaderKind::Nhdr).ok());
+
+        MainWindow window;
+        window.resize(640, 480);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openVolume(path));
+        QCOMPARE(window.workspace()->volume()->dims(), glm::ivec3(40));
+        QVERIFY(window.findChild<QLabel *>(QStringLiteral("volumeLabel"))->text().contains(QStringLiteral("40×40×40")));
+        QVERIFY(window.windowTitle().contains(QStringLiteral("shell_40x40x40_uint8.raw")));
+
+        window.volumeView()->renderSettings().lodResolutionScale = 1.0;
+        const QImage frame = window.volumeView()->grabFramebuffer();
+        QVERIFY(!frame.isNull());
+        QVERIFY2(hasContent(frame), "the rendered frame is black");
+    }
+
+    void failedOpenKeepsCurrentVolume()
+    {
+        QTemporaryDir dir;
+        // A NRRD header promising 8 voxels followed by 2 bytes: definitely broken, nothing to ask the user.
+        const QString bad = dir.filePath(QStringLiteral("truncated.nrrd"));
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n\n12");
+        f.close();
+
+        MainWindow window;
+        window.show();
+        QVERIFY(window.openVolumeQuietly(QStringLiteral("phantom:shell:24")).ok());
+        const ConstVolumePtr before = window.workspace()->volume();
+
+        QString shown;
+        acceptNextMessageBox(&shown);
+        QVERIFY(!window.openVolume(bad));
+        QCOMPARE(window.workspace()->volume(), before);
+        QVERIFY2(shown.contains(bad), qPrintable(shown));
+        QVERIFY(!window.lastError().isEmpty());
+    }
+};
+
+PALPATE_GUI_TEST_MAIN(TestMainWindow)
+#include "tst_mainwindow.moc"
