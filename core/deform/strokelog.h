@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <QString>
+
+#include <glm/glm.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace palpate {
+
+// One user operation on the deformation, in box mm (see DisplacementField): a grab at a material point with
+// a radius and a drag vector, a push by a sphere (centre in deformed space, radius), or a reset.
+struct Stroke
+{
+    enum class Kind { Grab, Push, Reset };
+    Kind kind = Kind::Grab;
+    glm::dvec3 point{0.0};
+    glm::dvec3 vector{0.0}; // grab: the drag in mm; unused otherwise
+    double radius = 0.0;
+
+    bool operator==(const Stroke &) const = default;
+
+    // "grab px py pz vx vy vz r": doubles printed with 17 significant digits, so parsing gives them back exactly.
+    QString toText() const;
+    static std::optional<Stroke> fromText(const QString &text);
+};
+
+// The ordered list of strokes that built a deformation; saved with the state (DeformationStateFile).
+class StrokeLog
+{
+public:
+    const std::vector<Stroke> &strokes() const { return m_strokes; }
+    int size() const { return int(m_strokes.size()); }
+    bool isEmpty() const { return m_strokes.empty(); }
+    void append(const Stroke &s) { m_strokes.push_back(s); }
+    bool removeLast(const Stroke &s); // undo: drops the last stroke if it is s
+    void clear() { m_strokes.clear(); }
+
+    // Strokes joined by ';'. fromText() fails (nullopt) on any malformed stroke.
+    QString toText() const;
+    static std::optional<StrokeLog> fromText(const QString &text);
+
+    bool operator==(const StrokeLog &) const = default;
+
+private:
+    std::vector<Stroke> m_strokes;
+};
+
+} // namespace palpate
