@@ -4,9 +4,16 @@
 #include <QtGlobal>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 
 namespace palpate {
+
+namespace {
+// Rounds of sweeps before an inhomogeneous solve hands over to the Dijkstra wave (both are exact; the wave
+// is cheaper when the stiffness makes paths wind).
+constexpr int maxSweepRounds = 24;
+} // namespace
 
 void ChainMail::configure(const glm::ivec3 &nodes, const glm::dvec3 &nodeSpacingMm, const ChainMailParams &params)
 {
@@ -37,6 +44,7 @@ void ChainMail::setStiffness(std::vector<float> stiffness)
     for (float &s : stiffness)
         s = std::clamp(std::isfinite(s) ? s : 0.0f, 0.0f, 1.0f);
     m_stiffness = std::move(stiffness);
+    m_uniform = std::all_of(m_stiffness.begin(), m_stiffness.end(), [&](float v) { return v == m_stiffness.front(); });
 }
 
 void ChainMail::setPinned(std::vector<std::uint8_t> pinned)
@@ -54,12 +62,174 @@ bool ChainMail::solve(DisplacementField &field, const std::vector<Seed> &seeds, 
         m_seedStart[i] = field.at(seeds[i].node);
     bool ok = true;
     for (int k = 0; k < 3 && ok; ++k) {
-        ok = wave<true>(field, k, seeds, recorder);
-        if (ok)
-            ok = wave<false>(field, k, seeds, recorder);
+        SweepResult r = sweepWave<true>(field, k, seeds, recorder);
+        ok = r == SweepResult::NotConverged ? wave<true>(field, k, seeds, recorder) : r == SweepResult::Done;
+        if (!ok)
+            break;
+        r = sweepWave<false>(field, k, seeds, recorder);
+        ok = r == SweepResult::NotConverged ? wave<false>(field, k, seeds, recorder) : r == SweepResult::Done;
     }
     field.touch();
     return ok;
+}
+
+template <bool Raise>
+bool ChainMail::sweepBox(int k, const glm::ivec3 &lo, const glm::ivec3 &hi)
+{
+    const glm::ivec3 B = hi - lo + 1;
+    const std::int64_t bs[3] = {1, B.x, std::int64_t(B.x) * B.y};
+    double *V = m_box.data();
+    const float *S = m_uniform ? nullptr : m_boxStiff.data();
+    const double uf = 1.0 - double(stiffness(0));
+    bool changed = false;
+    for (int a = 0; a < 3; ++a) {
+        if (B[a] < 2)
+            continue;
+        // Forward (from i-1 to i) and backward (from i+1 to i) link slacks; see wave() for the directions.
+        const double wf = Raise ? m_base[k][a][0] : m_base[k][a][1];
+        const double wb = Raise ? m_base[k][a][1] : m_base[k][a][0];
+        const int b1 = (a + 1) % 3, b2 = (a + 2) % 3;
+        const std::int64_t st = bs[a];
+        for (int j2 = 0; j2 < B[b2]; ++j2) {
+            for (int j1 = 0; j1 < B[b1]; ++j1) {
+                double *line = V + j1 * bs[b1] + j2 * bs[b2];
+                const float *sl = S ? S + j1 * bs[b1] + j2 * bs[b2] : nullptr;
+                for (int i = 1; i < B[a]; ++i) {
+                    const double f = sl ? 1.0 - 0.5 * (double(sl[(i - 1) * st]) + double(sl[i * st])) : uf;
+                    const double cand = Raise ? line[(i - 1) * st] - wf * f : line[(i - 1) * st] + wf * f;
+                    if (Raise ? cand > line[i * st] : cand < line[i * st]) {
+                        line[i * st] = cand;
+                        changed = true;
+                    }
+                }
+                for (int i = B[a] - 2; i >= 0; --i) {
+                    const double f = sl ? 1.0 - 0.5 * (double(sl[(i + 1) * st]) + double(sl[i * st])) : uf;
+                    const double cand = Raise ? line[(i + 1) * st] - wb * f : line[(i + 1) * st] + wb * f;
+                    if (Raise ? cand > line[i * st] : cand < line[i * st]) {
+                        line[i * st] = cand;
+                        changed = true;
+                    }
+                }
+            }
+        }
+    }
+    return changed;
+}
+
+template <bool Raise>
+ChainMail::SweepResult ChainMail::sweepWave(DisplacementField &field, int k, const std::vector<Seed> &seeds, DeltaRecorder &recorder)
+{
+    std::vector<glm::vec3> &u = field.mutableValues();
+    auto better = [](double cand, double cur) { return Raise ? cand > cur : cand < cur; };
+    const std::int64_t sx = m_nodes.x, sxy = std::int64_t(m_nodes.x) * m_nodes.y;
+    auto coords = [&](std::int64_t i) { return glm::ivec3(int(i % sx), int((i / sx) % m_nodes.y), int(i / sxy)); };
+    glm::ivec3 slo(INT_MAX), shi(-1);
+    double maxMove = 0.0;
+    bool any = false;
+    for (std::size_t si = 0; si < seeds.size(); ++si) {
+        const double t = seeds[si].target[k];
+        const double cur = u[std::size_t(seeds[si].node)][k];
+        if (!better(t, m_seedStart[si][k]) || !better(t, cur))
+            continue;
+        any = true;
+        const glm::ivec3 c = coords(seeds[si].node);
+        slo = glm::min(slo, c);
+        shi = glm::max(shi, c);
+        maxMove = std::max(maxMove, std::abs(t - cur));
+    }
+    if (!any)
+        return SweepResult::Done;
+    // The box the move can reach through links of the node stiffness (uniform) or of soft tissue (otherwise;
+    // stiffer links carry it further, which the face check below catches).
+    const double factor = m_uniform ? 1.0 - double(stiffness(0)) : 1.0;
+    glm::ivec3 lo, hi;
+    for (int a = 0; a < 3; ++a) {
+        const double wHigh = (Raise ? m_base[k][a][0] : m_base[k][a][1]) * factor;
+        const double wLow = (Raise ? m_base[k][a][1] : m_base[k][a][0]) * factor;
+        lo[a] = wLow > 0.0 ? std::max(0, slo[a] - int(std::ceil(maxMove / wLow)) - 1) : 0;
+        hi[a] = wHigh > 0.0 ? std::min(m_nodes[a] - 1, shi[a] + int(std::ceil(maxMove / wHigh)) + 1) : m_nodes[a] - 1;
+    }
+    glm::ivec3 B;
+    std::int64_t bs[3];
+    auto global = [&](int x, int y, int z) { return std::size_t((lo.x + x) + sx * (lo.y + y) + sxy * (lo.z + z)); };
+    for (;;) {
+        B = hi - lo + 1;
+        bs[0] = 1;
+        bs[1] = B.x;
+        bs[2] = std::int64_t(B.x) * B.y;
+        m_box.resize(std::size_t(bs[2] * B.z));
+        if (!m_uniform)
+            m_boxStiff.resize(m_box.size());
+        std::size_t b = 0;
+        for (int z = 0; z < B.z; ++z)
+            for (int y = 0; y < B.y; ++y) {
+                const std::size_t g0 = global(0, y, z);
+                for (int x = 0; x < B.x; ++x, ++b) {
+                    m_box[b] = u[g0 + std::size_t(x)][k];
+                    if (!m_uniform)
+                        m_boxStiff[b] = m_stiffness[g0 + std::size_t(x)];
+                }
+            }
+        for (std::size_t si = 0; si < seeds.size(); ++si) {
+            const double t = seeds[si].target[k];
+            if (!better(t, m_seedStart[si][k]))
+                continue;
+            const glm::ivec3 c = coords(seeds[si].node) - lo;
+            double &v = m_box[std::size_t(c.x + bs[1] * c.y + bs[2] * c.z)];
+            if (better(t, v))
+                v = t;
+        }
+        bool converged = false;
+        for (int round = 0; round < maxSweepRounds && !converged; ++round)
+            converged = !sweepBox<Raise>(k, lo, hi) || m_uniform;
+        if (!converged)
+            return SweepResult::NotConverged;
+        // Grow the box past any face (inside the grid) where the wave arrived: it may go on beyond.
+        bool grow = false;
+        for (int a = 0; a < 3; ++a) {
+            const int b1 = (a + 1) % 3, b2 = (a + 2) % 3;
+            for (int side = 0; side < 2; ++side) {
+                if (side == 0 ? lo[a] == 0 : hi[a] == m_nodes[a] - 1)
+                    continue;
+                const int fa = side == 0 ? 0 : B[a] - 1;
+                bool touched = false;
+                for (int j2 = 0; j2 < B[b2] && !touched; ++j2)
+                    for (int j1 = 0; j1 < B[b1] && !touched; ++j1) {
+                        glm::ivec3 c;
+                        c[a] = fa;
+                        c[b1] = j1;
+                        c[b2] = j2;
+                        touched = m_box[std::size_t(c.x + bs[1] * c.y + bs[2] * c.z)] != double(u[global(c.x, c.y, c.z)][k]);
+                    }
+                if (!touched)
+                    continue;
+                grow = true;
+                const int step = std::max(4, B[a]);
+                if (side == 0)
+                    lo[a] = std::max(0, lo[a] - step);
+                else
+                    hi[a] = std::min(m_nodes[a] - 1, hi[a] + step);
+            }
+        }
+        if (!grow)
+            break;
+    }
+    std::size_t b = 0;
+    for (int z = 0; z < B.z; ++z)
+        for (int y = 0; y < B.y; ++y) {
+            const std::size_t g0 = global(0, y, z);
+            for (int x = 0; x < B.x; ++x, ++b) {
+                const std::size_t g = g0 + std::size_t(x);
+                const float nv = float(m_box[b]);
+                if (nv == u[g][k])
+                    continue;
+                if (isPinned(std::int64_t(g)))
+                    return SweepResult::PinnedHit;
+                recorder.note(std::int64_t(g), u[g]);
+                u[g][k] = nv;
+            }
+        }
+    return SweepResult::Done;
 }
 
 template <bool Raise>

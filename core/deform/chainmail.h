@@ -20,6 +20,12 @@ namespace palpate {
 // when it leaves the queue, correct for any mix of stiffnesses, and local because a node that need not move
 // stops the wave (the previous state already met every link). Lowering is the mirror image. Every node
 // moves at most once per wave and every link holds afterwards (up to float rounding of the stored values).
+//
+// The same function is computed faster by sweeps: within a node box around the seeds, running max (min)
+// passes forward and backward along x, then y, then z. For uniform stiffness the weighted-L1 path metric is
+// separable and one round is exact; otherwise rounds repeat until nothing changes (a label-correcting solve
+// of the same constraints), and after a bounded number of rounds the Dijkstra wave takes over. The box starts
+// at the reach of the largest move through the softest links and grows wherever the wave touches its faces.
 class ChainMail
 {
 public:
@@ -61,6 +67,11 @@ public:
     double maxViolationMm(const DisplacementField &field) const;
 
 private:
+    enum class SweepResult { Done, PinnedHit, NotConverged };
+    template <bool Raise>
+    SweepResult sweepWave(DisplacementField &field, int component, const std::vector<Seed> &seeds, DeltaRecorder &recorder);
+    template <bool Raise>
+    bool sweepBox(int component, const glm::ivec3 &lo, const glm::ivec3 &hi);
     template <bool Raise>
     bool wave(DisplacementField &field, int component, const std::vector<Seed> &seeds, DeltaRecorder &recorder);
 
@@ -84,6 +95,9 @@ private:
     std::uint32_t m_wave = 0;
     std::vector<HeapEntry> m_heap;
     std::vector<glm::vec3> m_seedStart;
+    bool m_uniform = true; // every node equally stiff: one round of axis sweeps is exact
+    std::vector<double> m_box;      // the sweep's values over its node box
+    std::vector<float> m_boxStiff;  // and the stiffness there, when not uniform
 };
 
 } // namespace palpate

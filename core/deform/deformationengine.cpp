@@ -151,6 +151,20 @@ DeformationDelta DeformationEngine::grab(const glm::dvec3 &point, double radiusM
                 if (w > 0.0)
                     region.push_back({m_field.nodeIndex(a, b, c), w});
             }
+    // Scale the falloff so that it interpolates to 1 at the grabbed point: the material point then follows
+    // the drag exactly whatever the node spacing, instead of by the falloff at the nearest nodes.
+    const glm::dvec3 g = glm::clamp(point / h, glm::dvec3(0.0), glm::dvec3(n - 1));
+    const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(g)), n - 2);
+    const glm::dvec3 f = g - glm::dvec3(i0);
+    double atPoint = 0.0;
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::ivec3 o(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
+        const glm::dvec3 b = glm::mix(1.0 - f, f, glm::dvec3(o));
+        atPoint += b.x * b.y * b.z * grabWeight(glm::length(m_field.nodeRestPosition(i0.x + o.x, i0.y + o.y, i0.z + o.z) - point), r);
+    }
+    if (atPoint > 1e-6)
+        for (Node &nd : region)
+            nd.weight = std::min(1.0, nd.weight / atPoint);
     auto makeSeeds = [&](double scale) {
         std::vector<ChainMail::Seed> seeds;
         seeds.reserve(region.size());
@@ -161,49 +175,74 @@ DeformationDelta DeformationEngine::grab(const glm::dvec3 &point, double radiusM
     return runOperation(makeSeeds, Stroke{Stroke::Kind::Grab, point, dragMm, radiusMm});
 }
 
-DeformationDelta DeformationEngine::push(const glm::dvec3 &centre, double radiusMm)
+std::vector<ChainMail::Seed> DeformationEngine::pushSeeds(const glm::dvec3 &centre, double radiusMm, double scale) const
 {
-    if (m_field.isEmpty() || !(radiusMm > 0.0) || !std::isfinite(radiusMm) || !std::isfinite(centre.x + centre.y + centre.z))
-        return {};
     const glm::dvec3 h = m_field.nodeSpacingMm();
     const glm::ivec3 n = m_field.nodes();
     // A node inside the sphere now sits within |u| of its rest position, so only this rest box can hold one.
     const double reach = radiusMm + double(m_maxDisplacementBound) + 1e-6;
     const glm::ivec3 lo = glm::clamp(glm::ivec3(glm::ceil((centre - reach) / h)), glm::ivec3(0), n - 1);
     const glm::ivec3 hi = glm::clamp(glm::ivec3(glm::floor((centre + reach) / h)), glm::ivec3(0), n - 1);
-    struct Node
+    struct Inside
     {
         std::int64_t index;
-        glm::vec3 target;
+        glm::dvec3 rest, offset; // offset: deformed position - centre
     };
-    std::vector<Node> inside;
+    std::vector<Inside> inside;
+    glm::dvec3 mean(0.0);
     for (int c = lo.z; c <= hi.z; ++c)
         for (int b = lo.y; b <= hi.y; ++b)
             for (int a = lo.x; a <= hi.x; ++a) {
                 const std::int64_t i = m_field.nodeIndex(a, b, c);
                 const glm::dvec3 rest = m_field.nodeRestPosition(a, b, c);
-                const glm::dvec3 p = rest + glm::dvec3(m_field.at(i));
-                const glm::dvec3 d = p - centre;
-                const double len = glm::length(d);
-                if (len >= radiusMm)
+                const glm::dvec3 d = rest + glm::dvec3(m_field.at(i)) - centre;
+                if (glm::dot(d, d) >= radiusMm * radiusMm)
                     continue;
-                // A node exactly at the centre leaves along the axis it is nearest to leaving by: +z.
-                const glm::dvec3 dir = len > 1e-9 ? d / len : glm::dvec3(0.0, 0.0, 1.0);
-                inside.push_back({i, glm::vec3(centre + dir * radiusMm - rest)});
+                inside.push_back({i, rest, d});
+                mean += d;
             }
-    auto makeSeeds = [&](double scale) {
-        std::vector<ChainMail::Seed> seeds;
-        seeds.reserve(inside.size());
-        for (const Node &nd : inside) {
-            const glm::vec3 cur = m_field.at(nd.index);
-            seeds.push_back({nd.index, cur + float(scale) * (nd.target - cur)});
-        }
+    std::vector<ChainMail::Seed> seeds;
+    if (inside.empty())
         return seeds;
-    };
-    return runOperation(makeSeeds, Stroke{Stroke::Kind::Push, centre, glm::dvec3(0.0), radiusMm});
+    mean /= double(inside.size());
+    const bool radial = glm::length(mean) < 0.25 * radiusMm;
+    const glm::dvec3 axis = radial ? glm::dvec3(0.0) : glm::normalize(mean);
+    for (const Inside &in : inside) {
+        glm::dvec3 exit;
+        if (radial) {
+            const double len = glm::length(in.offset);
+            exit = (len > 1e-9 ? in.offset / len : glm::dvec3(0.0, 0.0, 1.0)) * radiusMm;
+        } else {
+            // |d + s*axis| = r, leaving by the nearer side of the chord.
+            const double da = glm::dot(in.offset, axis);
+            const double root = std::sqrt(std::max(0.0, da * da - glm::dot(in.offset, in.offset) + radiusMm * radiusMm));
+            exit = in.offset + (da >= 0.0 ? -da + root : -da - root) * axis;
+        }
+        const glm::vec3 cur = m_field.at(in.index);
+        const glm::vec3 target(centre + exit - in.rest);
+        seeds.push_back({in.index, cur + float(scale) * (target - cur)});
+    }
+    return seeds;
 }
 
-DeformationDelta DeformationEngine::runOperation(const SeedMaker &makeSeeds, const Stroke &stroke)
+DeformationDelta DeformationEngine::push(const glm::dvec3 &centre, double radiusMm)
+{
+    if (m_field.isEmpty() || !(radiusMm > 0.0) || !std::isfinite(radiusMm) || !std::isfinite(centre.x + centre.y + centre.z))
+        return {};
+    // The seeds for every scale come from the field before the operation; follow-ups from the current one.
+    const DisplacementField *f = &m_field;
+    const std::vector<ChainMail::Seed> full = pushSeeds(centre, radiusMm, 1.0);
+    auto makeSeeds = [&](double scale) {
+        std::vector<ChainMail::Seed> seeds = full;
+        for (ChainMail::Seed &s : seeds)
+            s.target = f->at(s.node) + float(scale) * (s.target - f->at(s.node));
+        return seeds;
+    };
+    auto followUp = [&] { return pushSeeds(centre, radiusMm, 1.0); };
+    return runOperation(makeSeeds, Stroke{Stroke::Kind::Push, centre, glm::dvec3(0.0), radiusMm}, followUp);
+}
+
+DeformationDelta DeformationEngine::runOperation(const SeedMaker &makeSeeds, const Stroke &stroke, const FollowUp &followUp)
 {
     m_recorder.begin(m_field.nodeCount());
     std::vector<ChainMail::Seed> seeds = makeSeeds(1.0);
@@ -221,8 +260,28 @@ DeformationDelta DeformationEngine::runOperation(const SeedMaker &makeSeeds, con
         }
         scale = ok;
         seeds = makeSeeds(scale);
-        if (scale > 0.0 && !m_mail.solve(m_field, seeds, m_recorder))
-            m_recorder.restore(m_field), scale = 0.0;
+        if (scale > 0.0 && !m_mail.solve(m_field, seeds, m_recorder)) {
+            m_recorder.restore(m_field);
+            scale = 0.0;
+        }
+    }
+    for (int round = 0; followUp && scale == 1.0 && round < 3; ++round) {
+        std::vector<ChainMail::Seed> more = followUp();
+        if (more.empty())
+            break;
+        // Keep what the operation has reached so far, in case pinned nodes refuse the follow-up.
+        const std::size_t kept = m_recorder.touched().size();
+        std::vector<glm::vec3> sofar(kept);
+        for (std::size_t i = 0; i < kept; ++i)
+            sofar[i] = m_field.at(m_recorder.touched()[i].node);
+        if (m_mail.solve(m_field, more, m_recorder)) {
+            seeds.insert(seeds.end(), more.begin(), more.end());
+            continue;
+        }
+        const std::vector<NodeDelta> &t = m_recorder.touched();
+        for (std::size_t i = 0; i < t.size(); ++i)
+            m_field.set(t[i].node, i < kept ? sofar[i] : t[i].before);
+        break;
     }
     if (m_mail.params().relaxIterations > 0 && scale > 0.0) {
         std::vector<std::int64_t> nodes;

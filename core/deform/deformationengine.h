@@ -46,7 +46,10 @@ public:
     // Grab: nodes within radiusMm (at least one node spacing) of the material point move by w(d) * dragMm,
     // w(d) = (1 - (d/r)^2)^2, then ChainMail spreads the move.
     DeformationDelta grab(const glm::dvec3 &materialPointBoxMm, double radiusMm, const glm::dvec3 &dragMm);
-    // Push: nodes whose deformed position lies inside the sphere go to its surface, then ChainMail.
+    // Push: nodes whose deformed position lies inside the sphere go to its surface, then ChainMail. They leave
+    // along the sphere's mean outward direction over the covered nodes (radially when the sphere is buried
+    // and that mean is short), so that neighbours do not tear apart; nodes the wave pulls back inside are
+    // pushed out again, up to three times.
     DeformationDelta push(const glm::dvec3 &centreBoxMm, double radiusMm);
     // Reset: every node back to zero.
     DeformationDelta reset();
@@ -67,7 +70,11 @@ public:
 
 private:
     using SeedMaker = std::function<std::vector<ChainMail::Seed>(double scale)>;
-    DeformationDelta runOperation(const SeedMaker &makeSeeds, const Stroke &stroke);
+    using FollowUp = std::function<std::vector<ChainMail::Seed>()>;
+    // Seeds the field (scaled down when pinned nodes stop the full operation), propagates, then asks followUp
+    // (when given) for seeds that still need moving, a few times, and relaxes.
+    DeformationDelta runOperation(const SeedMaker &makeSeeds, const Stroke &stroke, const FollowUp &followUp = {});
+    std::vector<ChainMail::Seed> pushSeeds(const glm::dvec3 &centre, double radiusMm, double scale) const;
     void rebuildMail();
     void sampleStiffness();
     void updatePins();

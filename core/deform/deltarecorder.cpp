@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "core/deform/deltarecorder.h"
 
-#include <algorithm>
 
 namespace palpate {
 
@@ -30,6 +29,9 @@ DeformationDelta DeltaRecorder::finish(const DisplacementField &field)
     DeformationDelta delta;
     const glm::ivec3 n = field.nodes();
     glm::ivec3 lo(n), hi(-1);
+    // Compact in place and copy once at the exact size: a delta can hold the whole grid, and growing it by
+    // doubling costs more than the ChainMail wave that made it.
+    std::size_t kept = 0;
     for (NodeDelta &d : m_nodes) {
         d.after = field.at(d.node);
         if (d.after == d.before)
@@ -39,10 +41,10 @@ DeformationDelta DeltaRecorder::finish(const DisplacementField &field)
         const int c = int(d.node / (std::int64_t(n.x) * n.y));
         lo = glm::min(lo, glm::ivec3(a, b, c));
         hi = glm::max(hi, glm::ivec3(a, b, c));
-        delta.nodes.push_back(d);
+        m_nodes[kept++] = d;
     }
-    std::sort(delta.nodes.begin(), delta.nodes.end(), [](const NodeDelta &x, const NodeDelta &y) { return x.node < y.node; });
-    if (!delta.nodes.empty()) {
+    delta.nodes.assign(m_nodes.begin(), m_nodes.begin() + std::ptrdiff_t(kept));
+    if (kept > 0) {
         delta.dirtyMin = lo;
         delta.dirtyMax = hi;
     }
