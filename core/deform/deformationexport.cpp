@@ -6,7 +6,9 @@
 #include <QFile>
 #include <QTemporaryDir>
 
-#include <nifti1_io.h>
+// nifti2_io, not nifti1_io: palpate_nifti links libnifti2 first, which exports the same nifti_* names for its
+// 64-bit nifti_image, so the nifti1 header would describe the wrong struct.
+#include <nifti2_io.h>
 #include <zlib.h>
 
 #include <cstring>
@@ -49,32 +51,32 @@ std::optional<DeformationExport::Format> DeformationExport::formatForPath(const 
     return std::nullopt;
 }
 
-bool DeformationExport::write(const QString &path, const InverseDisplacement &field, QString *error)
+bool DeformationExport::write(const QString &path, const InverseDisplacement &field, QString *error, bool compress)
 {
     const std::optional<Format> f = formatForPath(path);
     if (!f) {
         *error = QStringLiteral("%1: unknown extension (use .nrrd, .mha or .nii.gz)").arg(path);
         return false;
     }
-    return write(path, field, *f, error);
+    return write(path, field, *f, error, compress);
 }
 
-bool DeformationExport::write(const QString &path, const InverseDisplacement &field, Format format, QString *error)
+bool DeformationExport::write(const QString &path, const InverseDisplacement &field, Format format, QString *error, bool compress)
 {
     if (!checkField(path, field, error))
         return false;
     switch (format) {
     case Format::Nrrd:
-        return writeNrrd(path, field, error);
+        return writeNrrd(path, field, compress, error);
     case Format::MetaImage:
-        return writeMetaImage(path, field, error);
+        return writeMetaImage(path, field, compress, error);
     case Format::Nifti:
         return writeNifti(path, field, error);
     }
     return false;
 }
 
-bool DeformationExport::writeNrrd(const QString &path, const InverseDisplacement &f, QString *error)
+bool DeformationExport::writeNrrd(const QString &path, const InverseDisplacement &f, bool compress, QString *error)
 {
     std::unique_ptr<Nrrd, NrrdDeleter> n(nrrdNew());
     void *data = const_cast<glm::vec3 *>(f.d.data());
@@ -98,30 +100,35 @@ bool DeformationExport::writeNrrd(const QString &path, const InverseDisplacement
     }
     QByteArray bytes;
     QString why;
-    if (!teemio::writeGzipNrrd(n.get(), &bytes, &why)) {
+    if (!teemio::writeNrrd(n.get(), compress, &bytes, &why)) {
         *error = QStringLiteral("%1: %2").arg(path, why);
         return false;
     }
     return teemio::saveAtomically(path, bytes, error);
 }
 
-bool DeformationExport::writeMetaImage(const QString &path, const InverseDisplacement &f, QString *error)
+bool DeformationExport::writeMetaImage(const QString &path, const InverseDisplacement &f, bool compress, QString *error)
 {
     const auto *raw = reinterpret_cast<const Bytef *>(f.d.data());
     const uLong rawSize = uLong(f.d.size() * sizeof(glm::vec3));
-    QByteArray packed(qsizetype(compressBound(rawSize)), Qt::Uninitialized);
-    uLongf packedSize = uLongf(packed.size());
-    if (compress2(reinterpret_cast<Bytef *>(packed.data()), &packedSize, raw, rawSize, 6) != Z_OK) {
-        *error = QStringLiteral("%1: zlib could not compress the data").arg(path);
-        return false;
+    QByteArray packed;
+    if (compress) {
+        packed.resize(qsizetype(compressBound(rawSize)));
+        uLongf packedSize = uLongf(packed.size());
+        if (compress2(reinterpret_cast<Bytef *>(packed.data()), &packedSize, raw, rawSize, 6) != Z_OK) {
+            *error = QStringLiteral("%1: zlib could not compress the data").arg(path);
+            return false;
+        }
+        packed.resize(qsizetype(packedSize));
+    } else {
+        packed = QByteArray(reinterpret_cast<const char *>(raw), qsizetype(rawSize));
     }
-    packed.resize(qsizetype(packedSize));
     const glm::dmat3 &d = f.direction;
     // MetaIO writes TransformMatrix one axis direction after another (ITK's direction matrix transposed);
     // ElementDataFile must come last, the data follows its line.
     QString header;
     header += QStringLiteral("ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n");
-    header += QStringLiteral("CompressedData = True\nCompressedDataSize = %1\n").arg(packedSize);
+    header += compress ? QStringLiteral("CompressedData = True\nCompressedDataSize = %1\n").arg(packed.size()) : QStringLiteral("CompressedData = False\n");
     header += QStringLiteral("TransformMatrix = %1 %2 %3 %4 %5 %6 %7 %8 %9\n")
                   .arg(num(d[0][0]), num(d[0][1]), num(d[0][2]), num(d[1][0]), num(d[1][1]), num(d[1][2]), num(d[2][0]), num(d[2][1]), num(d[2][2]));
     header += QStringLiteral("Offset = %1 %2 %3\n").arg(num(f.origin.x), num(f.origin.y), num(f.origin.z));
@@ -134,7 +141,7 @@ bool DeformationExport::writeMetaImage(const QString &path, const InverseDisplac
 
 bool DeformationExport::writeNifti(const QString &path, const InverseDisplacement &f, QString *error)
 {
-    int dim[8] = {5, f.dims.x, f.dims.y, f.dims.z, 1, 3, 1, 1};
+    const std::int64_t dim[8] = {5, f.dims.x, f.dims.y, f.dims.z, 1, 3, 1, 1};
     std::unique_ptr<nifti_image, void (*)(nifti_image *)> nim(nifti_make_new_nim(dim, NIFTI_TYPE_FLOAT32, 1), nifti_image_free);
     if (!nim) {
         *error = QStringLiteral("%1: nifticlib could not make the image").arg(path);
@@ -150,28 +157,27 @@ bool DeformationExport::writeNifti(const QString &path, const InverseDisplacemen
     std::strncpy(nim->intent_name, "LPS vectors", sizeof(nim->intent_name) - 1);
     std::strncpy(nim->descrip, "Palpate inverse displacement d(y)=phi^-1(y)-y, LPS mm", sizeof(nim->descrip) - 1);
     nim->xyz_units = NIFTI_UNITS_MM;
-    nim->pixdim[1] = nim->dx = float(f.spacing.x);
-    nim->pixdim[2] = nim->dy = float(f.spacing.y);
-    nim->pixdim[3] = nim->dz = float(f.spacing.z);
+    nim->pixdim[1] = nim->dx = f.spacing.x;
+    nim->pixdim[2] = nim->dy = f.spacing.y;
+    nim->pixdim[3] = nim->dz = f.spacing.z;
     // Grid geometry in RAS: negate the L and P rows of the LPS affine.
-    mat44 m;
+    nifti_dmat44 m{};
     for (int r = 0; r < 3; ++r) {
         const double flip = r < 2 ? -1.0 : 1.0;
         for (int c = 0; c < 3; ++c)
-            m.m[r][c] = float(flip * f.direction[c][r] * f.spacing[c]);
-        m.m[r][3] = float(flip * f.origin[r]);
+            m.m[r][c] = flip * f.direction[c][r] * f.spacing[c];
+        m.m[r][3] = flip * f.origin[r];
     }
-    m.m[3][0] = m.m[3][1] = m.m[3][2] = 0.0f;
-    m.m[3][3] = 1.0f;
+    m.m[3][3] = 1.0;
     nim->sform_code = NIFTI_XFORM_SCANNER_ANAT;
     nim->sto_xyz = m;
-    nim->sto_ijk = nifti_mat44_inverse(m);
+    nim->sto_ijk = nifti_dmat44_inverse(m);
     nim->qform_code = NIFTI_XFORM_SCANNER_ANAT;
-    nifti_mat44_to_quatern(m, &nim->quatern_b, &nim->quatern_c, &nim->quatern_d, &nim->qoffset_x, &nim->qoffset_y, &nim->qoffset_z,
+    nifti_dmat44_to_quatern(m, &nim->quatern_b, &nim->quatern_c, &nim->quatern_d, &nim->qoffset_x, &nim->qoffset_y, &nim->qoffset_z,
                            nullptr, nullptr, nullptr, &nim->qfac);
-    nim->qto_xyz = nifti_quatern_to_mat44(nim->quatern_b, nim->quatern_c, nim->quatern_d, nim->qoffset_x, nim->qoffset_y, nim->qoffset_z,
+    nim->qto_xyz = nifti_quatern_to_dmat44(nim->quatern_b, nim->quatern_c, nim->quatern_d, nim->qoffset_x, nim->qoffset_y, nim->qoffset_z,
                                           nim->dx, nim->dy, nim->dz, nim->qfac);
-    nim->qto_ijk = nifti_mat44_inverse(nim->qto_xyz);
+    nim->qto_ijk = nifti_dmat44_inverse(nim->qto_xyz);
     nim->pixdim[0] = nim->qfac;
 
     // nifticlib writes only to a named file: write into a private temporary folder, then commit the bytes.
@@ -186,7 +192,7 @@ bool DeformationExport::writeNifti(const QString &path, const InverseDisplacemen
         *error = QStringLiteral("%1: nifticlib refused the file name").arg(path);
         return false;
     }
-    nim->nifti_type = NIFTI_FTYPE_NIFTI1_1;
+    nim->nifti_type = NIFTI_FTYPE_NIFTI1_1; // NIfTI-1: what ITK 5.2, ANTs and nibabel all read
     nifti_image_write(nim.get());
     QFile written(tmpPath);
     if (!written.open(QIODevice::ReadOnly) || written.size() < 352) {

@@ -134,7 +134,7 @@ bool DeformationStateFile::save(const QString &path, const DeformationState &sta
     }
     QByteArray bytes;
     QString why;
-    if (!teemio::writeGzipNrrd(n.get(), &bytes, &why)) {
+    if (!teemio::writeNrrd(n.get(), true, &bytes, &why)) {
         *error = QStringLiteral("%1: %2").arg(path, why);
         return false;
     }

@@ -26,7 +26,7 @@ QString takeError()
     return msg.isEmpty() ? QStringLiteral("unknown teem error") : msg;
 }
 
-bool writeGzipNrrd(const Nrrd *nrrd, QByteArray *out, QString *error)
+bool writeNrrd(const Nrrd *nrrd, bool gzip, QByteArray *out, QString *error)
 {
     char *buffer = nullptr;
     std::size_t size = 0;
@@ -36,7 +36,7 @@ bool writeGzipNrrd(const Nrrd *nrrd, QByteArray *out, QString *error)
         return false;
     }
     NrrdIoState *nio = nrrdIoStateNew();
-    nio->encoding = nrrdEncodingGzip;
+    nio->encoding = gzip ? nrrdEncodingGzip : nrrdEncodingRaw;
     nio->zlibLevel = 6;
     const int rc = nrrdWrite(mem, nrrd, nio);
     nrrdIoStateNix(nio);
