@@ -78,39 +78,58 @@ bool ChainMail::sweepBox(int k, const glm::ivec3 &lo, const glm::ivec3 &hi)
 {
     const glm::ivec3 B = hi - lo + 1;
     const std::int64_t bs[3] = {1, B.x, std::int64_t(B.x) * B.y};
-    double *V = m_box.data();
+    float *V = m_box.data();
     const float *S = m_uniform ? nullptr : m_boxStiff.data();
-    const double uf = 1.0 - double(stiffness(0));
+    const float uf = 1.0f - stiffness(0);
     bool changed = false;
+    // One step of the running max (min): dst = max(dst, src - w * f), over n contiguous values when the link
+    // runs along y or z (so it vectorises), or one value along x.
+    auto step = [&](float *dst, const float *src, const float *sd, const float *ss, std::int64_t n, float w) {
+        if (!S) {
+            const float ww = w * uf;
+            for (std::int64_t j = 0; j < n; ++j) {
+                const float cand = Raise ? src[j] - ww : src[j] + ww;
+                dst[j] = Raise ? std::max(dst[j], cand) : std::min(dst[j], cand);
+            }
+            return;
+        }
+        bool ch = false;
+        for (std::int64_t j = 0; j < n; ++j) {
+            const float cand = Raise ? src[j] - w * (1.0f - 0.5f * (sd[j] + ss[j])) : src[j] + w * (1.0f - 0.5f * (sd[j] + ss[j]));
+            const bool better = Raise ? cand > dst[j] : cand < dst[j];
+            dst[j] = better ? cand : dst[j];
+            ch |= better;
+        }
+        changed |= ch;
+    };
     for (int a = 0; a < 3; ++a) {
         if (B[a] < 2)
             continue;
         // Forward (from i-1 to i) and backward (from i+1 to i) link slacks; see wave() for the directions.
-        const double wf = Raise ? m_base[k][a][0] : m_base[k][a][1];
-        const double wb = Raise ? m_base[k][a][1] : m_base[k][a][0];
-        const int b1 = (a + 1) % 3, b2 = (a + 2) % 3;
-        const std::int64_t st = bs[a];
-        for (int j2 = 0; j2 < B[b2]; ++j2) {
-            for (int j1 = 0; j1 < B[b1]; ++j1) {
-                double *line = V + j1 * bs[b1] + j2 * bs[b2];
-                const float *sl = S ? S + j1 * bs[b1] + j2 * bs[b2] : nullptr;
-                for (int i = 1; i < B[a]; ++i) {
-                    const double f = sl ? 1.0 - 0.5 * (double(sl[(i - 1) * st]) + double(sl[i * st])) : uf;
-                    const double cand = Raise ? line[(i - 1) * st] - wf * f : line[(i - 1) * st] + wf * f;
-                    if (Raise ? cand > line[i * st] : cand < line[i * st]) {
-                        line[i * st] = cand;
-                        changed = true;
-                    }
-                }
-                for (int i = B[a] - 2; i >= 0; --i) {
-                    const double f = sl ? 1.0 - 0.5 * (double(sl[(i + 1) * st]) + double(sl[i * st])) : uf;
-                    const double cand = Raise ? line[(i + 1) * st] - wb * f : line[(i + 1) * st] + wb * f;
-                    if (Raise ? cand > line[i * st] : cand < line[i * st]) {
-                        line[i * st] = cand;
-                        changed = true;
-                    }
-                }
+        const float wf = float(Raise ? m_base[k][a][0] : m_base[k][a][1]);
+        const float wb = float(Raise ? m_base[k][a][1] : m_base[k][a][0]);
+        if (a == 0) {
+            for (std::int64_t r = 0; r < std::int64_t(B.y) * B.z; ++r) {
+                float *line = V + r * B.x;
+                const float *sl = S ? S + r * B.x : nullptr;
+                for (int i = 1; i < B.x; ++i)
+                    step(line + i, line + i - 1, sl ? sl + i : nullptr, sl ? sl + i - 1 : nullptr, 1, wf);
+                for (int i = B.x - 2; i >= 0; --i)
+                    step(line + i, line + i + 1, sl ? sl + i : nullptr, sl ? sl + i + 1 : nullptr, 1, wb);
             }
+            continue;
+        }
+        // Along y: rows of B.x values, per z; along z: planes of B.x*B.y values.
+        const std::int64_t run = a == 1 ? B.x : bs[2];
+        const int outer = a == 1 ? B.z : 1;
+        const std::int64_t st = bs[a];
+        for (int o = 0; o < outer; ++o) {
+            float *base = V + (a == 1 ? o * bs[2] : 0);
+            const float *sbase = S ? S + (a == 1 ? o * bs[2] : 0) : nullptr;
+            for (int i = 1; i < B[a]; ++i)
+                step(base + i * st, base + (i - 1) * st, sbase ? sbase + i * st : nullptr, sbase ? sbase + (i - 1) * st : nullptr, run, wf);
+            for (int i = B[a] - 2; i >= 0; --i)
+                step(base + i * st, base + (i + 1) * st, sbase ? sbase + i * st : nullptr, sbase ? sbase + (i + 1) * st : nullptr, run, wb);
         }
     }
     return changed;
@@ -175,9 +194,9 @@ ChainMail::SweepResult ChainMail::sweepWave(DisplacementField &field, int k, con
             if (!better(t, m_seedStart[si][k]))
                 continue;
             const glm::ivec3 c = coords(seeds[si].node) - lo;
-            double &v = m_box[std::size_t(c.x + bs[1] * c.y + bs[2] * c.z)];
+            float &v = m_box[std::size_t(c.x + bs[1] * c.y + bs[2] * c.z)];
             if (better(t, v))
-                v = t;
+                v = float(t);
         }
         bool converged = false;
         for (int round = 0; round < maxSweepRounds && !converged; ++round)
@@ -199,7 +218,7 @@ ChainMail::SweepResult ChainMail::sweepWave(DisplacementField &field, int k, con
                         c[a] = fa;
                         c[b1] = j1;
                         c[b2] = j2;
-                        touched = m_box[std::size_t(c.x + bs[1] * c.y + bs[2] * c.z)] != double(u[global(c.x, c.y, c.z)][k]);
+                        touched = m_box[std::size_t(c.x + bs[1] * c.y + bs[2] * c.z)] != u[global(c.x, c.y, c.z)][k];
                     }
                 if (!touched)
                     continue;
@@ -215,20 +234,27 @@ ChainMail::SweepResult ChainMail::sweepWave(DisplacementField &field, int k, con
             break;
     }
     std::size_t b = 0;
+    glm::ivec3 dlo(INT_MAX), dhi(-1);
     for (int z = 0; z < B.z; ++z)
         for (int y = 0; y < B.y; ++y) {
             const std::size_t g0 = global(0, y, z);
             for (int x = 0; x < B.x; ++x, ++b) {
                 const std::size_t g = g0 + std::size_t(x);
-                const float nv = float(m_box[b]);
+                const float nv = m_box[b];
                 if (nv == u[g][k])
                     continue;
-                if (isPinned(std::int64_t(g)))
+                if (isPinned(std::int64_t(g))) {
+                    recorder.extendDirtyBox(dlo + lo, dhi + lo);
                     return SweepResult::PinnedHit;
+                }
                 recorder.note(std::int64_t(g), u[g]);
                 u[g][k] = nv;
+                dlo = glm::min(dlo, glm::ivec3(x, y, z));
+                dhi = glm::max(dhi, glm::ivec3(x, y, z));
             }
         }
+    if (dhi.x >= 0)
+        recorder.extendDirtyBox(dlo + lo, dhi + lo);
     return SweepResult::Done;
 }
 
@@ -275,6 +301,7 @@ bool ChainMail::wave(DisplacementField &field, int k, const std::vector<Seed> &s
         if (isPinned(e.node))
             return false;
         recorder.note(e.node, u[j]);
+        recorder.extendDirtyBox(glm::ivec3(e.x, e.y, e.z), glm::ivec3(e.x, e.y, e.z));
         u[j][k] = float(v);
         const int c[3] = {e.x, e.y, e.z};
         for (int a = 0; a < 3; ++a) {
@@ -337,6 +364,7 @@ void ChainMail::relax(DisplacementField &field, const std::vector<std::int64_t> 
             }
             if (nu != u[std::size_t(j)]) {
                 recorder.note(j, u[std::size_t(j)]);
+                recorder.extendDirtyBox(glm::ivec3(c[0], c[1], c[2]), glm::ivec3(c[0], c[1], c[2]));
                 u[std::size_t(j)] = nu;
             }
         }

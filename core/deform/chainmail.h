@@ -96,7 +96,7 @@ private:
     std::vector<HeapEntry> m_heap;
     std::vector<glm::vec3> m_seedStart;
     bool m_uniform = true; // every node equally stiff: one round of axis sweeps is exact
-    std::vector<double> m_box;      // the sweep's values over its node box
+    std::vector<float> m_box;       // the sweep's values over its node box (float, as stored: one rounding per link)
     std::vector<float> m_boxStiff;  // and the stiffness there, when not uniform
 };
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/deform/deltarecorder.h"
 
+#include <algorithm>
+#include <limits>
 
 namespace palpate {
 
@@ -15,6 +17,10 @@ void DeltaRecorder::begin(std::int64_t nodeCount)
         m_op = 1;
     }
     m_nodes.clear();
+    if (m_nodes.capacity() == 0) // the last delta took the buffer: start at its size rather than doubling up
+        m_nodes.reserve(m_lastSize);
+    m_lo = glm::ivec3(std::numeric_limits<int>::max());
+    m_hi = glm::ivec3(-1);
 }
 
 void DeltaRecorder::restore(DisplacementField &field) const
@@ -27,28 +33,23 @@ void DeltaRecorder::restore(DisplacementField &field) const
 DeformationDelta DeltaRecorder::finish(const DisplacementField &field)
 {
     DeformationDelta delta;
-    const glm::ivec3 n = field.nodes();
-    glm::ivec3 lo(n), hi(-1);
-    // Compact in place and copy once at the exact size: a delta can hold the whole grid, and growing it by
-    // doubling costs more than the ChainMail wave that made it.
+    // Compact in place and hand the buffer over: a delta can hold the whole grid, and copying it costs more
+    // than the ChainMail wave that made it.
     std::size_t kept = 0;
     for (NodeDelta &d : m_nodes) {
         d.after = field.at(d.node);
         if (d.after == d.before)
             continue;
-        const int a = int(d.node % n.x);
-        const int b = int((d.node / n.x) % n.y);
-        const int c = int(d.node / (std::int64_t(n.x) * n.y));
-        lo = glm::min(lo, glm::ivec3(a, b, c));
-        hi = glm::max(hi, glm::ivec3(a, b, c));
         m_nodes[kept++] = d;
     }
-    delta.nodes.assign(m_nodes.begin(), m_nodes.begin() + std::ptrdiff_t(kept));
+    m_nodes.resize(kept);
+    m_lastSize = kept;
+    delta.nodes.swap(m_nodes);
     if (kept > 0) {
-        delta.dirtyMin = lo;
-        delta.dirtyMax = hi;
+        delta.dirtyMin = glm::clamp(m_lo, glm::ivec3(0), field.nodes() - 1);
+        delta.dirtyMax = glm::clamp(m_hi, glm::ivec3(0), field.nodes() - 1);
     }
-    m_nodes.clear();
+    m_nodes = {};
     return delta;
 }
 
