@@ -40,7 +40,6 @@ private:
     std::uint32_t m_op = 0;
     std::vector<NodeDelta> m_nodes;
     glm::ivec3 m_lo{0}, m_hi{-1};
-    std::size_t m_lastSize = 0;
 };
 
 } // namespace palpate
