@@ -15,7 +15,9 @@
 #include <QJsonObject>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <memory>
 
 namespace {
 
@@ -52,34 +54,40 @@ struct Stats
     int samples = 0;
 };
 
-Stats measureGrab(DeformationEngine &engine, double dragMm, bool quick)
+// Samples the two engines alternately, so that both see the same load on a shared machine.
+std::vector<Stats> measureGrab(const std::vector<DeformationEngine *> &engines, double dragMm, bool quick)
 {
-    const glm::dvec3 centre = 0.5 * engine.volumeGeometry().boxSizeMm();
     const glm::dvec3 drag = dragMm * glm::dvec3(0.8, 0.6, 0.0); // a drag in the view plane, two components
-    std::vector<double> ms;
+    std::vector<std::vector<double>> ms(engines.size());
+    std::vector<Stats> stats(engines.size());
     QElapsedTimer budget;
     budget.start();
-    Stats s;
     const int minSamples = quick ? 3 : 7, maxSamples = quick ? 10 : 41;
-    const qint64 budgetMs = quick ? 300 : 2000;
+    const qint64 budgetMs = quick ? 600 : 4000;
     for (int i = -1; i < maxSamples; ++i) { // i = -1 warms the caches and scratch buffers
-        QElapsedTimer t;
-        t.start();
-        const DeformationDelta d = engine.grab(centre, 15.0, drag);
-        const double elapsed = double(t.nsecsElapsed()) * 1e-6;
-        engine.revert(d); // back to the undeformed grid, untimed: every sample is the same first step
-        s.moved = d.nodes.size();
-        if (i < 0)
-            continue;
-        ms.push_back(elapsed);
-        if (int(ms.size()) >= minSamples && budget.elapsed() > budgetMs)
+        for (std::size_t e = 0; e < engines.size(); ++e) {
+            DeformationEngine &engine = *engines[e];
+            const glm::dvec3 centre = 0.5 * engine.volumeGeometry().boxSizeMm();
+            QElapsedTimer t;
+            t.start();
+            const DeformationDelta d = engine.grab(centre, 15.0, drag);
+            const double elapsed = double(t.nsecsElapsed()) * 1e-6;
+            engine.revert(d); // back to the undeformed grid, untimed: every sample is the same first step
+            stats[e].moved = d.nodes.size();
+            if (i >= 0)
+                ms[e].push_back(elapsed);
+        }
+        if (int(ms[0].size()) >= minSamples && budget.elapsed() > budgetMs)
             break;
     }
-    std::sort(ms.begin(), ms.end());
-    s.samples = int(ms.size());
-    s.median = ms[ms.size() / 2];
-    s.p95 = ms[std::min(ms.size() - 1, std::size_t(std::ceil(0.95 * double(ms.size())) - 1))];
-    return s;
+    for (std::size_t e = 0; e < engines.size(); ++e) {
+        std::vector<double> &v = ms[e];
+        std::sort(v.begin(), v.end());
+        stats[e].samples = int(v.size());
+        stats[e].median = v[v.size() / 2];
+        stats[e].p95 = v[std::min(v.size() - 1, std::size_t(std::ceil(0.95 * double(v.size())) - 1))];
+    }
+    return stats;
 }
 
 int runDeform(const QStringList &args)
@@ -101,23 +109,30 @@ int runDeform(const QStringList &args)
     QJsonArray rows;
     std::printf("%-12s %-12s %8s %10s %10s %10s %8s %12s\n", "grid", "volume", "drag_mm", "median_ms", "p95_ms", "moved", "samples",
                 "stiffness_ms");
-    for (int vn : {64, 512}) {
-        const VolumePtr volume = phantom(vn);
-        if (!volume)
+    const int volumeSizes[2] = {64, 512};
+    VolumePtr volumes[2];
+    for (int v = 0; v < 2; ++v)
+        if (!(volumes[v] = phantom(volumeSizes[v])))
             return 1;
-        for (int g : {16, 32, 64, 128}) {
-            DeformationEngine engine(volume->geometry(), g);
+    for (int g : {16, 32, 64, 128}) {
+        std::vector<std::unique_ptr<DeformationEngine>> engines;
+        double stiffMs[2];
+        for (int v = 0; v < 2; ++v) {
+            engines.push_back(std::make_unique<DeformationEngine>(volumes[v]->geometry(), g));
             QElapsedTimer t;
             t.start();
-            engine.setStiffnessSource(volume, tf); // sampled here, once per grid
-            const double stiffMs = double(t.nsecsElapsed()) * 1e-6;
-            for (double drag : {10.0, 30.0}) {
-                const Stats s = measureGrab(engine, drag, quick);
-                const glm::ivec3 n = engine.nodes();
+            engines.back()->setStiffnessSource(volumes[v], tf); // sampled here, once per grid
+            stiffMs[v] = double(t.nsecsElapsed()) * 1e-6;
+        }
+        for (double drag : {10.0, 30.0}) {
+            const std::vector<Stats> st = measureGrab({engines[0].get(), engines[1].get()}, drag, quick);
+            for (int v = 0; v < 2; ++v) {
+                const Stats &s = st[std::size_t(v)];
+                const glm::ivec3 n = engines[std::size_t(v)]->nodes();
                 const QString grid = QStringLiteral("%1x%2x%3").arg(n.x).arg(n.y).arg(n.z);
-                const QString vol = QStringLiteral("%1x%1x%1").arg(vn);
+                const QString vol = QStringLiteral("%1x%1x%1").arg(volumeSizes[v]);
                 std::printf("%-12s %-12s %8.0f %10.3f %10.3f %10zu %8d %12.1f\n", qPrintable(grid), qPrintable(vol), drag, s.median, s.p95,
-                            s.moved, s.samples, stiffMs);
+                            s.moved, s.samples, stiffMs[v]);
                 std::fflush(stdout);
                 rows.append(QJsonObject{{QStringLiteral("grid"), grid},
                                         {QStringLiteral("volume"), vol},
