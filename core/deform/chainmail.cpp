@@ -108,6 +108,35 @@ bool ChainMail::sweepBox(int k, const glm::ivec3 &lo, const glm::ivec3 &hi)
         // Forward (from i-1 to i) and backward (from i+1 to i) link slacks; see wave() for the directions.
         const float wf = float(Raise ? m_base[k][a][0] : m_base[k][a][1]);
         const float wb = float(Raise ? m_base[k][a][1] : m_base[k][a][0]);
+        if (a == 0 && !S) {
+            // Each row is a dependency chain (max after subtract); run eight rows side by side so the chains
+            // overlap instead of waiting on each other.
+            constexpr int lanes = 8;
+            const std::int64_t rows = std::int64_t(B.y) * B.z;
+            const float wwf = wf * uf, wwb = wb * uf;
+            std::int64_t r = 0;
+            for (; r + lanes <= rows; r += lanes) {
+                float *line = V + r * B.x;
+                for (int i = 1; i < B.x; ++i)
+                    for (int l = 0; l < lanes; ++l) {
+                        float *p = line + l * B.x + i;
+                        *p = Raise ? std::max(*p, p[-1] - wwf) : std::min(*p, p[-1] + wwf);
+                    }
+                for (int i = B.x - 2; i >= 0; --i)
+                    for (int l = 0; l < lanes; ++l) {
+                        float *p = line + l * B.x + i;
+                        *p = Raise ? std::max(*p, p[1] - wwb) : std::min(*p, p[1] + wwb);
+                    }
+            }
+            for (; r < rows; ++r) {
+                float *line = V + r * B.x;
+                for (int i = 1; i < B.x; ++i)
+                    step(line + i, line + i - 1, nullptr, nullptr, 1, wf);
+                for (int i = B.x - 2; i >= 0; --i)
+                    step(line + i, line + i + 1, nullptr, nullptr, 1, wb);
+            }
+            continue;
+        }
         if (a == 0) {
             for (std::int64_t r = 0; r < std::int64_t(B.y) * B.z; ++r) {
                 float *line = V + r * B.x;
