@@ -1,0 +1,428 @@
+// SPDX-License-Identifier: MIT
+#include "core/deform/chainmail.h"
+
+#include <QtGlobal>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+
+namespace palpate {
+
+namespace {
+// Rounds of sweeps before an inhomogeneous solve hands over to the Dijkstra wave (both are exact; the wave
+// is cheaper when the stiffness makes paths wind).
+constexpr int maxSweepRounds = 24;
+} // namespace
+
+void ChainMail::configure(const glm::ivec3 &nodes, const glm::dvec3 &nodeSpacingMm, const ChainMailParams &params)
+{
+    m_nodes = nodes;
+    m_params = params;
+    for (int k = 0; k < 3; ++k) {
+        for (int a = 0; a < 3; ++a) {
+            const double h = nodeSpacingMm[a];
+            // Along the link's own axis the far node may run ahead by the stretch and fall back by the
+            // compression; across it, either way by the shear.
+            m_base[k][a][1] = (k == a ? params.stretch : params.shear) * h;
+            m_base[k][a][0] = (k == a ? params.compression : params.shear) * h;
+        }
+    }
+    const std::size_t n = std::size_t(nodes.x) * std::size_t(nodes.y) * std::size_t(nodes.z);
+    if (m_stiffness.size() != n)
+        m_stiffness.clear();
+    if (m_pinned.size() != n)
+        m_pinned.clear();
+    m_seen.assign(n, 0u);
+    m_done.assign(n, 0u);
+    m_best.assign(n, 0.0);
+    m_wave = 0;
+}
+
+void ChainMail::setStiffness(std::vector<float> stiffness)
+{
+    for (float &s : stiffness)
+        s = std::clamp(std::isfinite(s) ? s : 0.0f, 0.0f, 1.0f);
+    m_stiffness = std::move(stiffness);
+    m_uniform = std::all_of(m_stiffness.begin(), m_stiffness.end(), [&](float v) { return v == m_stiffness.front(); });
+}
+
+void ChainMail::setPinned(std::vector<std::uint8_t> pinned)
+{
+    m_pinned = std::move(pinned);
+}
+
+bool ChainMail::solve(DisplacementField &field, const std::vector<Seed> &seeds, DeltaRecorder &recorder)
+{
+    Q_ASSERT(field.nodes() == m_nodes);
+    // A seed raises or lowers a component by where its target lies from the value before the operation, so
+    // a seed lifted past its own target by a stronger neighbour is not pulled back by the lowering wave.
+    m_seedStart.resize(seeds.size());
+    for (std::size_t i = 0; i < seeds.size(); ++i)
+        m_seedStart[i] = field.at(seeds[i].node);
+    bool ok = true;
+    for (int k = 0; k < 3 && ok; ++k) {
+        SweepResult r = sweepWave<true>(field, k, seeds, recorder);
+        ok = r == SweepResult::NotConverged ? wave<true>(field, k, seeds, recorder) : r == SweepResult::Done;
+        if (!ok)
+            break;
+        r = sweepWave<false>(field, k, seeds, recorder);
+        ok = r == SweepResult::NotConverged ? wave<false>(field, k, seeds, recorder) : r == SweepResult::Done;
+    }
+    field.touch();
+    return ok;
+}
+
+template <bool Raise>
+bool ChainMail::sweepBox(int k, const glm::ivec3 &lo, const glm::ivec3 &hi)
+{
+    const glm::ivec3 B = hi - lo + 1;
+    const std::int64_t bs[3] = {1, B.x, std::int64_t(B.x) * B.y};
+    float *V = m_box.data();
+    const float *S = m_uniform ? nullptr : m_boxStiff.data();
+    const float uf = 1.0f - stiffness(0);
+    bool changed = false;
+    // One step of the running max (min): dst = max(dst, src - w * f), over n contiguous values when the link
+    // runs along y or z (so it vectorises), or one value along x.
+    auto step = [&](float *dst, const float *src, const float *sd, const float *ss, std::int64_t n, float w) {
+        if (!S) {
+            const float ww = w * uf;
+            for (std::int64_t j = 0; j < n; ++j) {
+                const float cand = Raise ? src[j] - ww : src[j] + ww;
+                dst[j] = Raise ? std::max(dst[j], cand) : std::min(dst[j], cand);
+            }
+            return;
+        }
+        bool ch = false;
+        for (std::int64_t j = 0; j < n; ++j) {
+            const float cand = Raise ? src[j] - w * (1.0f - 0.5f * (sd[j] + ss[j])) : src[j] + w * (1.0f - 0.5f * (sd[j] + ss[j]));
+            const bool better = Raise ? cand > dst[j] : cand < dst[j];
+            dst[j] = better ? cand : dst[j];
+            ch |= better;
+        }
+        changed |= ch;
+    };
+    for (int a = 0; a < 3; ++a) {
+        if (B[a] < 2)
+            continue;
+        // Forward (from i-1 to i) and backward (from i+1 to i) link slacks; see wave() for the directions.
+        const float wf = float(Raise ? m_base[k][a][0] : m_base[k][a][1]);
+        const float wb = float(Raise ? m_base[k][a][1] : m_base[k][a][0]);
+        if (a == 0 && !S) {
+            // Each row is a dependency chain (max after subtract); run eight rows side by side so the chains
+            // overlap instead of waiting on each other.
+            constexpr int lanes = 8;
+            const std::int64_t rows = std::int64_t(B.y) * B.z;
+            const float wwf = wf * uf, wwb = wb * uf;
+            std::int64_t r = 0;
+            for (; r + lanes <= rows; r += lanes) {
+                float *line = V + r * B.x;
+                for (int i = 1; i < B.x; ++i)
+                    for (int l = 0; l < lanes; ++l) {
+                        float *p = line + l * B.x + i;
+                        *p = Raise ? std::max(*p, p[-1] - wwf) : std::min(*p, p[-1] + wwf);
+                    }
+                for (int i = B.x - 2; i >= 0; --i)
+                    for (int l = 0; l < lanes; ++l) {
+                        float *p = line + l * B.x + i;
+                        *p = Raise ? std::max(*p, p[1] - wwb) : std::min(*p, p[1] + wwb);
+                    }
+            }
+            for (; r < rows; ++r) {
+                float *line = V + r * B.x;
+                for (int i = 1; i < B.x; ++i)
+                    step(line + i, line + i - 1, nullptr, nullptr, 1, wf);
+                for (int i = B.x - 2; i >= 0; --i)
+                    step(line + i, line + i + 1, nullptr, nullptr, 1, wb);
+            }
+            continue;
+        }
+        if (a == 0) {
+            for (std::int64_t r = 0; r < std::int64_t(B.y) * B.z; ++r) {
+                float *line = V + r * B.x;
+                const float *sl = S ? S + r * B.x : nullptr;
+                for (int i = 1; i < B.x; ++i)
+                    step(line + i, line + i - 1, sl ? sl + i : nullptr, sl ? sl + i - 1 : nullptr, 1, wf);
+                for (int i = B.x - 2; i >= 0; --i)
+                    step(line + i, line + i + 1, sl ? sl + i : nullptr, sl ? sl + i + 1 : nullptr, 1, wb);
+            }
+            continue;
+        }
+        // Along y: rows of B.x values, per z; along z: planes of B.x*B.y values.
+        const std::int64_t run = a == 1 ? B.x : bs[2];
+        const int outer = a == 1 ? B.z : 1;
+        const std::int64_t st = bs[a];
+        for (int o = 0; o < outer; ++o) {
+            float *base = V + (a == 1 ? o * bs[2] : 0);
+            const float *sbase = S ? S + (a == 1 ? o * bs[2] : 0) : nullptr;
+            for (int i = 1; i < B[a]; ++i)
+                step(base + i * st, base + (i - 1) * st, sbase ? sbase + i * st : nullptr, sbase ? sbase + (i - 1) * st : nullptr, run, wf);
+            for (int i = B[a] - 2; i >= 0; --i)
+                step(base + i * st, base + (i + 1) * st, sbase ? sbase + i * st : nullptr, sbase ? sbase + (i + 1) * st : nullptr, run, wb);
+        }
+    }
+    return changed;
+}
+
+template <bool Raise>
+ChainMail::SweepResult ChainMail::sweepWave(DisplacementField &field, int k, const std::vector<Seed> &seeds, DeltaRecorder &recorder)
+{
+    std::vector<glm::vec3> &u = field.mutableValues();
+    auto better = [](double cand, double cur) { return Raise ? cand > cur : cand < cur; };
+    const std::int64_t sx = m_nodes.x, sxy = std::int64_t(m_nodes.x) * m_nodes.y;
+    auto coords = [&](std::int64_t i) { return glm::ivec3(int(i % sx), int((i / sx) % m_nodes.y), int(i / sxy)); };
+    glm::ivec3 slo(INT_MAX), shi(-1);
+    double maxMove = 0.0;
+    bool any = false;
+    for (std::size_t si = 0; si < seeds.size(); ++si) {
+        const double t = seeds[si].target[k];
+        const double cur = u[std::size_t(seeds[si].node)][k];
+        if (!better(t, m_seedStart[si][k]) || !better(t, cur))
+            continue;
+        any = true;
+        const glm::ivec3 c = coords(seeds[si].node);
+        slo = glm::min(slo, c);
+        shi = glm::max(shi, c);
+        maxMove = std::max(maxMove, std::abs(t - cur));
+    }
+    if (!any)
+        return SweepResult::Done;
+    // The box the move can reach through links of the node stiffness (uniform) or of soft tissue (otherwise;
+    // stiffer links carry it further, which the face check below catches).
+    const double factor = m_uniform ? 1.0 - double(stiffness(0)) : 1.0;
+    glm::ivec3 lo, hi;
+    for (int a = 0; a < 3; ++a) {
+        const double wHigh = (Raise ? m_base[k][a][0] : m_base[k][a][1]) * factor;
+        const double wLow = (Raise ? m_base[k][a][1] : m_base[k][a][0]) * factor;
+        lo[a] = wLow > 0.0 ? std::max(0, slo[a] - int(std::ceil(maxMove / wLow)) - 1) : 0;
+        hi[a] = wHigh > 0.0 ? std::min(m_nodes[a] - 1, shi[a] + int(std::ceil(maxMove / wHigh)) + 1) : m_nodes[a] - 1;
+    }
+    glm::ivec3 B;
+    std::int64_t bs[3];
+    auto global = [&](int x, int y, int z) { return std::size_t((lo.x + x) + sx * (lo.y + y) + sxy * (lo.z + z)); };
+    for (;;) {
+        B = hi - lo + 1;
+        bs[0] = 1;
+        bs[1] = B.x;
+        bs[2] = std::int64_t(B.x) * B.y;
+        m_box.resize(std::size_t(bs[2] * B.z));
+        if (!m_uniform)
+            m_boxStiff.resize(m_box.size());
+        std::size_t b = 0;
+        for (int z = 0; z < B.z; ++z)
+            for (int y = 0; y < B.y; ++y) {
+                const std::size_t g0 = global(0, y, z);
+                for (int x = 0; x < B.x; ++x, ++b) {
+                    m_box[b] = u[g0 + std::size_t(x)][k];
+                    if (!m_uniform)
+                        m_boxStiff[b] = m_stiffness[g0 + std::size_t(x)];
+                }
+            }
+        for (std::size_t si = 0; si < seeds.size(); ++si) {
+            const double t = seeds[si].target[k];
+            if (!better(t, m_seedStart[si][k]))
+                continue;
+            const glm::ivec3 c = coords(seeds[si].node) - lo;
+            float &v = m_box[std::size_t(c.x + bs[1] * c.y + bs[2] * c.z)];
+            if (better(t, v))
+                v = float(t);
+        }
+        bool converged = false;
+        for (int round = 0; round < maxSweepRounds && !converged; ++round)
+            converged = !sweepBox<Raise>(k, lo, hi) || m_uniform;
+        if (!converged)
+            return SweepResult::NotConverged;
+        // Grow the box past any face (inside the grid) where the wave arrived: it may go on beyond.
+        bool grow = false;
+        for (int a = 0; a < 3; ++a) {
+            const int b1 = (a + 1) % 3, b2 = (a + 2) % 3;
+            for (int side = 0; side < 2; ++side) {
+                if (side == 0 ? lo[a] == 0 : hi[a] == m_nodes[a] - 1)
+                    continue;
+                const int fa = side == 0 ? 0 : B[a] - 1;
+                bool touched = false;
+                for (int j2 = 0; j2 < B[b2] && !touched; ++j2)
+                    for (int j1 = 0; j1 < B[b1] && !touched; ++j1) {
+                        glm::ivec3 c;
+                        c[a] = fa;
+                        c[b1] = j1;
+                        c[b2] = j2;
+                        touched = m_box[std::size_t(c.x + bs[1] * c.y + bs[2] * c.z)] != u[global(c.x, c.y, c.z)][k];
+                    }
+                if (!touched)
+                    continue;
+                grow = true;
+                const int step = std::max(4, B[a]);
+                if (side == 0)
+                    lo[a] = std::max(0, lo[a] - step);
+                else
+                    hi[a] = std::min(m_nodes[a] - 1, hi[a] + step);
+            }
+        }
+        if (!grow)
+            break;
+    }
+    std::size_t b = 0;
+    glm::ivec3 dlo(INT_MAX), dhi(-1);
+    for (int z = 0; z < B.z; ++z)
+        for (int y = 0; y < B.y; ++y) {
+            const std::size_t g0 = global(0, y, z);
+            for (int x = 0; x < B.x; ++x, ++b) {
+                const std::size_t g = g0 + std::size_t(x);
+                const float nv = m_box[b];
+                if (nv == u[g][k])
+                    continue;
+                if (isPinned(std::int64_t(g))) {
+                    recorder.extendDirtyBox(dlo + lo, dhi + lo);
+                    return SweepResult::PinnedHit;
+                }
+                recorder.note(std::int64_t(g), u[g]);
+                u[g][k] = nv;
+                dlo = glm::min(dlo, glm::ivec3(x, y, z));
+                dhi = glm::max(dhi, glm::ivec3(x, y, z));
+            }
+        }
+    if (dhi.x >= 0)
+        recorder.extendDirtyBox(dlo + lo, dhi + lo);
+    return SweepResult::Done;
+}
+
+template <bool Raise>
+bool ChainMail::wave(DisplacementField &field, int k, const std::vector<Seed> &seeds, DeltaRecorder &recorder)
+{
+    std::vector<glm::vec3> &u = field.mutableValues();
+    // Raising wants the largest value first (it is final), lowering the smallest: key = -value or value.
+    auto better = [](double cand, double cur) { return Raise ? cand > cur : cand < cur; };
+    auto cmp = [](const HeapEntry &x, const HeapEntry &y) { return x.key > y.key; };
+    if (++m_wave == 0) {
+        std::fill(m_seen.begin(), m_seen.end(), 0u);
+        std::fill(m_done.begin(), m_done.end(), 0u);
+        m_wave = 1;
+    }
+    const std::uint32_t w = m_wave;
+    m_heap.clear();
+    const std::int64_t sx = m_nodes.x;
+    for (std::size_t si = 0; si < seeds.size(); ++si) {
+        const Seed &s = seeds[si];
+        const std::size_t i = std::size_t(s.node);
+        const double t = s.target[k];
+        if (!better(t, m_seedStart[si][k]) || !better(t, u[i][k]) || (m_seen[i] == w && !better(t, m_best[i])))
+            continue;
+        m_seen[i] = w;
+        m_best[i] = t;
+        const std::int64_t n = s.node;
+        m_heap.push_back({Raise ? -t : t, std::int32_t(n), std::uint16_t(n % sx), std::uint16_t((n / sx) % m_nodes.y),
+                          std::uint16_t(n / (sx * m_nodes.y))});
+    }
+    if (m_heap.empty())
+        return true;
+    std::make_heap(m_heap.begin(), m_heap.end(), cmp);
+    const std::int64_t stride[3] = {1, sx, sx * m_nodes.y};
+    while (!m_heap.empty()) {
+        std::pop_heap(m_heap.begin(), m_heap.end(), cmp);
+        const HeapEntry e = m_heap.back();
+        m_heap.pop_back();
+        const std::size_t j = std::size_t(e.node);
+        const double v = Raise ? -e.key : e.key;
+        if (m_done[j] == w || v != m_best[j])
+            continue; // already final, or a stale entry superseded by a better one
+        m_done[j] = w;
+        if (isPinned(e.node))
+            return false;
+        recorder.note(e.node, u[j]);
+        recorder.extendDirtyBox(glm::ivec3(e.x, e.y, e.z), glm::ivec3(e.x, e.y, e.z));
+        u[j][k] = float(v);
+        const int c[3] = {e.x, e.y, e.z};
+        for (int a = 0; a < 3; ++a) {
+            for (int sign = -1; sign <= 1; sign += 2) {
+                const int ca = c[a] + sign;
+                if (ca < 0 || ca >= m_nodes[a])
+                    continue;
+                const std::int64_t nb = e.node + sign * stride[a];
+                const std::size_t ni = std::size_t(nb);
+                if (m_done[ni] == w)
+                    continue;
+                // Raise: u_nb >= u_j - slack(nb -> j); lower: u_nb <= u_j + slack(j -> nb).
+                const double cand = Raise ? v - slack(nb, e.node, a, -sign, k) : v + slack(e.node, nb, a, sign, k);
+                const double cur = m_seen[ni] == w ? m_best[ni] : double(u[ni][k]);
+                if (!better(cand, cur))
+                    continue;
+                m_seen[ni] = w;
+                m_best[ni] = cand;
+                HeapEntry ne{Raise ? -cand : cand, std::int32_t(nb), e.x, e.y, e.z};
+                (a == 0 ? ne.x : a == 1 ? ne.y : ne.z) = std::uint16_t(ca);
+                m_heap.push_back(ne);
+                std::push_heap(m_heap.begin(), m_heap.end(), cmp);
+            }
+        }
+    }
+    return true;
+}
+
+void ChainMail::relax(DisplacementField &field, const std::vector<std::int64_t> &nodes, const std::vector<std::uint8_t> &fixed,
+                      int iterations, DeltaRecorder &recorder) const
+{
+    std::vector<glm::vec3> &u = field.mutableValues();
+    const std::int64_t sx = m_nodes.x;
+    const std::int64_t stride[3] = {1, sx, sx * m_nodes.y};
+    const glm::dvec3 h = field.nodeSpacingMm();
+    const glm::dvec3 wgt = 1.0 / (h * h); // the physical Laplacian's weights
+    for (int it = 0; it < iterations; ++it) {
+        for (std::size_t idx = 0; idx < nodes.size(); ++idx) {
+            const std::int64_t j = nodes[idx];
+            if ((!fixed.empty() && fixed[idx]) || isPinned(j))
+                continue;
+            const int c[3] = {int(j % sx), int((j / sx) % m_nodes.y), int(j / stride[2])};
+            glm::vec3 nu = u[std::size_t(j)];
+            for (int k = 0; k < 3; ++k) {
+                double sum = 0.0, wsum = 0.0, lo = -1e300, hi = 1e300;
+                for (int a = 0; a < 3; ++a) {
+                    for (int sign = -1; sign <= 1; sign += 2) {
+                        if (c[a] + sign < 0 || c[a] + sign >= m_nodes[a])
+                            continue;
+                        const std::int64_t nb = j + sign * stride[a];
+                        const double un = u[std::size_t(nb)][k];
+                        sum += wgt[a] * un;
+                        wsum += wgt[a];
+                        hi = std::min(hi, un + slack(nb, j, a, -sign, k));
+                        lo = std::max(lo, un - slack(j, nb, a, sign, k));
+                    }
+                }
+                if (wsum > 0.0 && lo <= hi)
+                    nu[k] = float(std::clamp(sum / wsum, lo, hi));
+            }
+            if (nu != u[std::size_t(j)]) {
+                recorder.note(j, u[std::size_t(j)]);
+                recorder.extendDirtyBox(glm::ivec3(c[0], c[1], c[2]), glm::ivec3(c[0], c[1], c[2]));
+                u[std::size_t(j)] = nu;
+            }
+        }
+    }
+    field.touch();
+}
+
+double ChainMail::maxViolationMm(const DisplacementField &field) const
+{
+    const std::vector<glm::vec3> &u = field.values();
+    const std::int64_t sx = m_nodes.x;
+    const std::int64_t stride[3] = {1, sx, sx * m_nodes.y};
+    double worst = 0.0;
+    for (int z = 0; z < m_nodes.z; ++z)
+        for (int y = 0; y < m_nodes.y; ++y)
+            for (int x = 0; x < m_nodes.x; ++x) {
+                const int c[3] = {x, y, z};
+                const std::int64_t i = field.nodeIndex(x, y, z);
+                for (int a = 0; a < 3; ++a) {
+                    if (c[a] + 1 >= m_nodes[a])
+                        continue;
+                    const std::int64_t j = i + stride[a];
+                    for (int k = 0; k < 3; ++k) {
+                        const double d = double(u[std::size_t(j)][k]) - double(u[std::size_t(i)][k]);
+                        worst = std::max({worst, d - slack(i, j, a, +1, k), -d - slack(j, i, a, -1, k)});
+                    }
+                }
+            }
+    return worst;
+}
+
+} // namespace palpate
