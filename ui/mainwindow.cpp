@@ -39,6 +39,10 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), m_workspace(new W
     });
     connect(m_workspace, &Workspace::transferFunctionChanged, m_view, &VolumeView::setTransferFunction);
     connect(m_workspace, &Workspace::unsavedChangesChanged, this, &MainWindow::updateTitle);
+    m_view->setDisplacementField(&m_workspace->deformation().field());
+    connect(m_workspace, &Workspace::deformationChanged, m_view, &VolumeView::displacementChanged);
+    connect(m_workspace, &Workspace::deformationReplaced, m_view,
+            [this] { m_view->setDisplacementField(&m_workspace->deformation().field()); });
 
     createDocks();
     createMenus();

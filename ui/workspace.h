@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "core/deform/deformationengine.h"
 #include "core/io/loadoptions.h"
 #include "core/tf/transferfunction.h"
 #include "core/volume.h"
@@ -17,6 +18,8 @@ class Workspace : public QObject
 {
     Q_OBJECT
 public:
+    static constexpr int kDefaultGridNodes = 32; // per axis, adjusted per axis for near-isotropic node spacing
+
     explicit Workspace(QObject *parent = nullptr);
 
     ConstVolumePtr volume() const { return m_volume; }
@@ -28,6 +31,20 @@ public:
     const TransferFunction &transferFunction() const { return m_tf; }
     void setTransferFunction(const TransferFunction &tf);
 
+    // The deformation of the current volume. Views read its field(); every change goes through the calls
+    // below so that deformationChanged() reports the dirty node box (uploaded with glTexSubImage3D).
+    const DeformationEngine &deformation() const { return m_deformation; }
+    DeformationDelta grab(const glm::dvec3 &materialPointBoxMm, double radiusMm, const glm::dvec3 &dragMm);
+    DeformationDelta push(const glm::dvec3 &centreBoxMm, double radiusMm);
+    DeformationDelta resetDeformation();
+    void applyDeformationDelta(const DeformationDelta &delta);  // redo
+    void revertDeformationDelta(const DeformationDelta &delta); // undo
+    // Resamples the field onto another node grid (the whole field changes: deformationReplaced()).
+    void setDeformationResolution(const glm::ivec3 &nodes);
+    bool setDeformationParams(const ChainMailParams &params);
+    // Replaces the whole deformation (a loaded state); refused with *error when it was made for another volume.
+    bool setDeformationState(DeformationState state, QString *error);
+
     QUndoStack *undoStack() { return &m_undo; }
     bool hasUnsavedChanges() const { return !m_undo.isClean(); }
     void markSaved() { m_undo.setClean(); }
@@ -36,12 +53,19 @@ Q_SIGNALS:
     void volumeChanged(palpate::ConstVolumePtr volume);
     void transferFunctionChanged(const palpate::TransferFunction &tf);
     void unsavedChangesChanged(bool unsaved);
+    // Nodes in [nodeMin, nodeMax] (inclusive) changed.
+    void deformationChanged(const glm::ivec3 &nodeMin, const glm::ivec3 &nodeMax);
+    // The field was replaced (new volume, resolution, loaded state): re-read all of it.
+    void deformationReplaced();
 
 private:
     VolumePtr m_volume;
     QString m_source;
     LoadOptions m_loadOptions;
+    void emitDelta(const DeformationDelta &delta);
+
     TransferFunction m_tf;
+    DeformationEngine m_deformation;
     QUndoStack m_undo;
 };
 
