@@ -4,7 +4,7 @@
 #include "core/io/volumeloader.h"
 #include "core/raycast/camera.h"
 #include "core/raycast/rendersettings.h"
-#include "core/tf/transferfunction.h"
+#include "core/tf/initialtransferfunction.h"
 #include "render/offscreenrenderer.h"
 
 #include <QImage>
@@ -60,7 +60,7 @@ int runRenderCommand(const CommandLine &cl)
         std::fprintf(stderr, "palpate: %s\n", qPrintable(r.message()));
         return 1;
     }
-    TransferFunction tf = TransferFunction::defaultRamp(r.volume->histogram());
+    TransferFunction tf = initialTransferFunction(*r.volume);
     if (!cl.transferFunction.isEmpty()) {
         QString error;
         const auto loaded = TransferFunction::loadFromFile(cl.transferFunction, &error);

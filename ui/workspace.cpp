@@ -2,6 +2,7 @@
 #include "ui/workspace.h"
 
 #include "core/deform/deformationgrid.h"
+#include "core/tf/initialtransferfunction.h"
 
 namespace palpate {
 
@@ -17,7 +18,7 @@ void Workspace::setVolume(VolumePtr volume, const QString &source, const LoadOpt
     m_source = source;
     m_loadOptions = options;
     m_undo.clear();
-    m_tf = m_volume ? TransferFunction::defaultRamp(m_volume->histogram()) : TransferFunction();
+    m_tf = m_volume ? initialTransferFunction(*m_volume) : TransferFunction();
     if (m_volume) {
         m_deformation.setVolume(m_volume->geometry(), DeformationGrid::nodeCountsFor(m_volume->geometry(), kDefaultGridNodes));
         m_deformation.setStiffnessSource(m_volume, m_tf);

@@ -133,6 +133,7 @@ VolumePtr sheppLogan3D(int n, QString *error)
                             QStringLiteral("3D modified Shepp–Logan head phantom (phantom3d), %1×%1×%1").arg(n));
     volume->metadata.insert(QStringLiteral("modality"), QStringLiteral("CT"));
     volume->metadata.insert(QStringLiteral("units"), QStringLiteral("HU"));
+    volume->metadata.insert(QStringLiteral("DefaultTransferFunction"), QStringLiteral("phantom-shepp-logan"));
     volume->metadata.insert(QStringLiteral("format"), QStringLiteral("built-in phantom"));
     return volume;
 }

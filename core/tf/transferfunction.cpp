@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/tf/transferfunction.h"
 
+#include "core/tf/initialtransferfunction.h"
+
 #include <algorithm>
 #include <atomic>
 
@@ -109,14 +111,7 @@ TransferFunction TransferFunction::defaultRamp(const Histogram &histogram)
         lo = histogram.lo;
         hi = histogram.hi > histogram.lo ? histogram.hi : histogram.lo + 1.0;
     }
-    TransferFunction tf;
-    tf.setPoints({
-        {lo, glm::vec3(0.0f), 0.0},
-        {lo + 0.25 * (hi - lo), glm::vec3(0.55f, 0.25f, 0.15f), 0.02},
-        {lo + 0.6 * (hi - lo), glm::vec3(0.9f, 0.6f, 0.35f), 0.25},
-        {hi, glm::vec3(1.0f, 0.97f, 0.9f), 0.8},
-    });
-    return tf;
+    return windowRamp(lo, hi);
 }
 
 } // namespace palpate
