@@ -31,8 +31,9 @@ void OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64
 {
     if (!m_volume || (!m_dirty && m_tableBake == tableBake && m_dilation == dilation))
         return;
-    const std::vector<std::uint8_t> occ = m_ranges.classify(table, dilation);
-    m_emptyFraction = occ.empty() ? 0.0 : double(std::count(occ.begin(), occ.end(), std::uint8_t(0))) / double(occ.size());
+    const std::vector<std::uint8_t> classified = m_ranges.classify(table, dilation);
+    m_emptyFraction = classified.empty() ? 0.0 : double(std::count(classified.begin(), classified.end(), std::uint8_t(0))) / double(classified.size());
+    const std::vector<std::uint8_t> occ = m_ranges.emptyDistance(classified);
     if (!m_id) {
         gl.glGenTextures(1, &m_id);
         gl.glBindTexture(GL_TEXTURE_3D, m_id);

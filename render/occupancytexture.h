@@ -7,8 +7,8 @@
 namespace palpate {
 
 // TF-aware empty-space skipping: brick min/max ranges computed once per volume, classified against the baked
-// TF table into an R8 3D texture (nearest filtering), re-classified when the table or the deformation's
-// dilation changes.
+// TF table, turned into each brick's Chebyshev distance to the nearest visible brick and uploaded as an R8 3D
+// texture (nearest filtering); re-classified when the table or the deformation's dilation changes.
 class OccupancyTexture
 {
 public:

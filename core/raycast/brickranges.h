@@ -32,6 +32,10 @@ struct BrickRanges
     // 255 where a brick may be visible under the table, 0 where it cannot; then dilated by `dilation` bricks
     // per axis (the deformation can pull tissue that far into an otherwise empty brick).
     std::vector<std::uint8_t> classify(const TfTable &table, const glm::ivec3 &dilation) const;
+
+    // Chebyshev distance, in bricks, from each brick to the nearest occupied one (0 = occupied, capped at 255):
+    // every brick within distance-1 of a brick is empty, so one lookup lets a ray leave that whole cube.
+    std::vector<std::uint8_t> emptyDistance(const std::vector<std::uint8_t> &occupancy) const;
 };
 
 } // namespace palpate

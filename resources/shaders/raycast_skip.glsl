@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Extension point "skip": jump over bricks the TF-aware occupancy marks empty (dilated by the largest
-// displacement when deformed). The jump lands on the first sample of the regular grid past the brick, so
+// displacement when deformed). The texture holds each brick's Chebyshev distance D to the nearest visible
+// brick, so the ray leaves the whole empty cube of radius D-1 around its brick in one step. The jump lands on the first sample of the regular grid past the brick, so
 // the samples that are taken are exactly those taken without skipping. No branch: llvmpipe predicates
 // branches anyway, so the skip is arithmetic and the saving is in loop iterations.
 
@@ -23,10 +24,11 @@ SkipState skipBegin(Ray r)
 void skipEmpty(SkipState s, Ray r, float t0, int kEnd, inout int k, inout vec3 y)
 {
     vec3 q = y * u_brickScale;
-    float occ = textureLod(u_occupancy, q * u_occScale, 0.0).r;
-    vec3 tq = (floor(q) + s.sgn - q) * s.inv;
+    float dist = floor(textureLod(u_occupancy, q * u_occScale, 0.0).r * 255.0 + 0.5);
+    vec3 bound = floor(q) + mix(vec3(1.0 - dist), vec3(dist), s.sgn);
+    vec3 tq = (bound - q) * s.inv;
     float tExit = max(min(min(tq.x, tq.y), tq.z), 0.0);
-    float jump = occ < 0.5 ? ceil(tExit / u_step) : 0.0;
+    float jump = dist > 0.5 ? ceil(tExit / u_step) : 0.0;
     k += int(min(jump, float(kEnd + 1 - k)));
     y = r.origin + r.dir * (t0 + float(k) * u_step);
 }
