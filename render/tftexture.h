@@ -19,12 +19,16 @@ public:
     GLuint id() const { return m_id; }
     const TfTable &table() const { return m_table; }
     std::uint64_t bakeCount() const { return m_bakes; } // tests check re-uploads happen only on change
+    // Changes only when which entries are transparent may have changed (TF, range, size), not with the
+    // opacity exponent: a new sample distance (LOD) keeps the empty-space occupancy.
+    std::uint64_t classificationKey() const { return m_classKey; }
 
 private:
     GLuint m_id = 0;
     TfTable m_table;
     std::uint64_t m_tfRevision = 0;
     std::uint64_t m_bakes = 0;
+    std::uint64_t m_classKey = 0;
 };
 
 } // namespace palpate

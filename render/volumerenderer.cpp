@@ -258,7 +258,7 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
         glm::ivec3 dilation(0);
         if (deform) // tissue can move at most maxMagnitude mm: any brick that far from an occupied one may be visible
             dilation = glm::ivec3(glm::ceil(glm::dvec3(m_fieldTexture.maxMagnitude()) / m_occupancy.brickSizeMm())) + 1;
-        m_occupancy.update(gl, m_tfTexture.table(), m_tfTexture.bakeCount(), dilation);
+        m_occupancy.update(gl, m_tfTexture.table(), m_tfTexture.classificationKey(), dilation);
     }
 
     RaycastFeatures features;

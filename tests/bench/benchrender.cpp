@@ -3,6 +3,7 @@
 // vtk_peer.py's (VTK 9.1's GPU ray caster) from one run on one machine.
 #include "benchregistry.h"
 
+#include "core/deform/displacementfield.h"
 #include "core/raycast/camera.h"
 #include "core/tf/transferfunction.h"
 #include "core/volume.h"
@@ -32,6 +33,7 @@ struct Options
     QStringList shading{QStringLiteral("off"), QStringLiteral("on")};
     QStringList blend{QStringLiteral("composite"), QStringLiteral("mip")};
     QStringList skipping{QStringLiteral("on"), QStringLiteral("off")};
+    QStringList deform{QStringLiteral("off")}; // "on": a smooth 10 mm bulge on a 32^3 grid, k = 3
     int frames = 15;
     int minFrames = 5;
     int warmup = 3;
@@ -97,6 +99,23 @@ Camera protocolCamera(const Volume &v)
     return c;
 }
 
+// A smooth bulge of up to `amount` mm toward the first camera, so the deformed path does real work.
+DisplacementField benchField(const Volume &v, double amount)
+{
+    DisplacementField f(glm::ivec3(32), v.geometry().boxSizeMm());
+    const glm::dvec3 box = f.boxSizeMm();
+    const glm::dvec3 centre = 0.5 * box + glm::dvec3(0.25, 0.15, 0.25) * box;
+    const double radius = 0.25 * glm::length(box);
+    for (int c = 0; c < 32; ++c)
+        for (int b = 0; b < 32; ++b)
+            for (int a = 0; a < 32; ++a) {
+                const double r = glm::length(f.nodeRestPosition(a, b, c) - centre) / radius;
+                f.set(f.nodeIndex(a, b, c), glm::vec3(glm::dvec3(0.5, 0.3, 0.8) * (amount * std::exp(-2.0 * r * r))));
+            }
+    f.touch();
+    return f;
+}
+
 double median(std::vector<double> v)
 {
     if (v.empty())
@@ -116,6 +135,7 @@ bool parse(const QStringList &args, Options &o)
         else if (a == QLatin1String("--shading")) o.shading = take().split(QLatin1Char(','));
         else if (a == QLatin1String("--blend")) o.blend = take().split(QLatin1Char(','));
         else if (a == QLatin1String("--skipping")) o.skipping = take().split(QLatin1Char(','));
+        else if (a == QLatin1String("--deform")) o.deform = take().split(QLatin1Char(','));
         else if (a == QLatin1String("--frames")) o.frames = take().toInt();
         else if (a == QLatin1String("--min-frames")) o.minFrames = take().toInt();
         else if (a == QLatin1String("--warmup")) o.warmup = take().toInt();
@@ -139,7 +159,7 @@ int runRender(const QStringList &args)
     Options o;
     if (!parse(args, o)) {
         std::fprintf(stderr, "usage: palpate-bench render --raw name_WxHxD_type.raw [--shading off,on] [--blend composite,mip]\n"
-                             "       [--skipping on,off] [--frames 15] [--warmup 3] [--repeats 2] [--sample-distance 0.5]\n"
+                             "       [--skipping on,off] [--deform off,on] [--frames 15] [--warmup 3] [--repeats 2] [--sample-distance 0.5]\n"
                              "       [--unit-distance 1] [--size 512] [--outdir DIR]\n");
         return 2;
     }
@@ -164,6 +184,8 @@ int runRender(const QStringList &args)
 
     QJsonArray summary;
     bool first = true;
+    const DisplacementField field = benchField(*volume, 10.0);
+    for (const QString &deform : o.deform)
     for (const QString &blend : o.blend)
         for (const QString &shade : o.shading)
             for (const QString &skip : o.skipping) {
@@ -178,7 +200,11 @@ int runRender(const QStringList &args)
                 s.jitter = false;
                 s.sampleDistance = o.sampleDistance;
                 s.opacityUnitDistance = o.unitDistance;
-                const QString name = QStringLiteral("palpate_%1_%2_%3_shade%4_skip%5").arg(dims, dtype, blend, s.shading ? QStringLiteral("on") : QStringLiteral("off"), skip);
+                const bool deformed = deform == QLatin1String("on");
+                off.renderer().setDisplacementField(deformed ? &field : nullptr);
+                QString name = QStringLiteral("palpate_%1_%2_%3_shade%4_skip%5").arg(dims, dtype, blend, s.shading ? QStringLiteral("on") : QStringLiteral("off"), skip);
+                if (deformed)
+                    name += QStringLiteral("_deform");
 
                 Camera cam = protocolCamera(*volume);
                 const Camera canonical = cam;
@@ -222,7 +248,7 @@ int runRender(const QStringList &args)
                             1000.0 / med, firstMs, 100.0 * off.renderer().emptyBrickFraction());
                 std::fflush(stdout);
                 summary.append(QJsonObject{{"name", name}, {"dims", dims}, {"dtype", dtype}, {"blend", blend},
-                                           {"shade", s.shading ? "on" : "off"}, {"skipping", skip}, {"median_ms", med},
+                                           {"shade", s.shading ? "on" : "off"}, {"skipping", skip}, {"deform", deform}, {"median_ms", med},
                                            {"block_medians_ms", blockMedians}, {"min_ms", *mn}, {"max_ms", *mx}, {"first_ms", firstMs},
                                            {"frames", int(all.size())}, {"sample_distance", o.sampleDistance}, {"gl_renderer", glRenderer}});
                 if (!o.outdir.isEmpty()) {

@@ -197,6 +197,24 @@ private Q_SLOTS:
         qInfo() << "neighbour vs seven-fetch shading PSNR" << p;
     }
 
+    void reducedResolutionIsStretchedToTheViewport()
+    {
+        // LOD while interacting: half the pixels, blitted up. Blurrier, never blank or misplaced.
+        const Scene s = makeScene(VoxelType::UInt8, glm::dvec3(1.0), glm::dmat3(1.0), 0.0, 255.0, false);
+        RenderSettings full;
+        full.shading = true;
+        RenderSettings coarse = full;
+        coarse.lodResolutionScale = 0.5;
+        coarse.lodSampleScale = 1.5;
+        const QImage a = renderGl(s, full);
+        const QImage b = renderGl(s, coarse);
+        QCOMPARE(b.size(), a.size());
+        // 20 dB: a half-resolution image of a 64-pixel view differs along every edge; a shifted or empty
+        // image would score far lower (the view is 40% background).
+        const double p = psnr(a, b);
+        QVERIFY2(p > 20.0 && p < 60.0, qPrintable(QString::number(p)));
+    }
+
     void jitterOffIsDeterministic()
     {
         const Scene s = makeScene(VoxelType::UInt8, glm::dvec3(1.0), glm::dmat3(1.0), 0.0, 255.0, false);
