@@ -29,6 +29,7 @@ void DisplacementTexture::uploadBox(GlFunctions &gl, const DisplacementField &fi
     gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     gl.glTexSubImage3D(GL_TEXTURE_3D, 0, lo.x, lo.y, lo.z, size.x, size.y, size.z, GL_RGB, GL_FLOAT, buf.data());
     m_uploadedNodes += std::int64_t(buf.size());
+    ++m_version;
 }
 
 bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)

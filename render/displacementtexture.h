@@ -22,6 +22,7 @@ public:
     bool active() const { return m_active; }
     float maxMagnitude() const { return m_maxMagnitude; }
     std::int64_t uploadedNodes() const { return m_uploadedNodes; } // total nodes sent, for tests
+    std::uint64_t version() const { return m_version; } // bumps on every upload: what depends on the values re-derives
 
 private:
     void uploadBox(GlFunctions &gl, const DisplacementField &field, const glm::ivec3 &lo, const glm::ivec3 &hi);
@@ -36,6 +37,7 @@ private:
     bool m_active = false;
     float m_maxMagnitude = 0.0f;
     std::int64_t m_uploadedNodes = 0;
+    std::uint64_t m_version = 0;
 };
 
 } // namespace palpate

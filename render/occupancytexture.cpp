@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "render/occupancytexture.h"
 
+#include "core/raycast/deformedoccupancy.h"
+
 #include <algorithm>
 
 namespace palpate {
@@ -27,11 +29,21 @@ glm::dvec3 OccupancyTexture::brickSizeMm() const
     return m_volume ? glm::dvec3(m_ranges.brickSize) * m_volume->geometry().spacing : glm::dvec3(1.0);
 }
 
-void OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64_t tableBake, const glm::ivec3 &dilation)
+void OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64_t tableBake, const DisplacementField *field,
+                              std::uint64_t fieldVersion)
 {
-    if (!m_volume || (!m_dirty && m_tableBake == tableBake && m_dilation == dilation))
+    const std::uint64_t fieldRevision = field ? fieldVersion : 0;
+    const bool restChanged = m_dirty || m_tableBake != tableBake;
+    if (!m_volume || (!restChanged && m_field == field && m_fieldRevision == fieldRevision))
         return;
-    const std::vector<std::uint8_t> classified = m_ranges.classify(table, dilation);
+    if (restChanged)
+        m_rest = m_ranges.classify(table, glm::ivec3(0));
+    const std::vector<std::uint8_t> classified = field
+        ? splatOccupancy(m_ranges, m_rest, brickReachMm(*field, m_ranges, brickSizeMm()), brickSizeMm(),
+                         0.5 * m_volume->geometry().spacing)
+        : m_rest;
+    m_field = field;
+    m_fieldRevision = fieldRevision;
     m_emptyFraction = classified.empty() ? 0.0 : double(std::count(classified.begin(), classified.end(), std::uint8_t(0))) / double(classified.size());
     const std::vector<std::uint8_t> occ = m_ranges.emptyDistance(classified);
     if (!m_id) {
@@ -50,7 +62,6 @@ void OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64
     gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, c.x, c.y, c.z, 0, GL_RED, GL_UNSIGNED_BYTE, occ.data());
     gl.glBindTexture(GL_TEXTURE_3D, 0);
     m_tableBake = tableBake;
-    m_dilation = dilation;
     m_dirty = false;
 }
 

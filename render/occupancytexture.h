@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "core/deform/displacementfield.h"
 #include "core/raycast/brickranges.h"
 #include "render/glfunctions.h"
 
@@ -13,7 +14,9 @@ class OccupancyTexture
 {
 public:
     void setVolume(const ConstVolumePtr &sampled);
-    void update(GlFunctions &gl, const TfTable &table, std::uint64_t tableBake, const glm::ivec3 &dilation);
+    // field: null when undeformed; fieldVersion (DisplacementTexture::version) says when to recompute.
+    void update(GlFunctions &gl, const TfTable &table, std::uint64_t classificationKey, const DisplacementField *field,
+                std::uint64_t fieldVersion);
     void release(GlFunctions &gl);
 
     GLuint id() const { return m_id; }
@@ -28,7 +31,9 @@ private:
     ConstVolumePtr m_volume;
     BrickRanges m_ranges;
     std::uint64_t m_tableBake = 0;
-    glm::ivec3 m_dilation{-1};
+    std::vector<std::uint8_t> m_rest; // classified in rest space
+    const DisplacementField *m_field = nullptr;
+    std::uint64_t m_fieldRevision = 0;
     bool m_dirty = true;
     double m_emptyFraction = 0.0;
 };

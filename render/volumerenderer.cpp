@@ -254,12 +254,9 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
     Q_UNUSED(rebaked);
     const bool deform = m_fieldTexture.sync(gl, m_field);
     const bool skipping = composite && settings.emptySpaceSkipping;
-    if (skipping) {
-        glm::ivec3 dilation(0);
-        if (deform) // tissue can move at most maxMagnitude mm: any brick that far from an occupied one may be visible
-            dilation = glm::ivec3(glm::ceil(glm::dvec3(m_fieldTexture.maxMagnitude()) / m_occupancy.brickSizeMm())) + 1;
-        m_occupancy.update(gl, m_tfTexture.table(), m_tfTexture.classificationKey(), dilation);
-    }
+    if (skipping)
+        m_occupancy.update(gl, m_tfTexture.table(), m_tfTexture.classificationKey(), deform ? m_field : nullptr,
+                            m_fieldTexture.version());
 
     RaycastFeatures features;
     features.blend = settings.blendMode;
