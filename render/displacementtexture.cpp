@@ -20,14 +20,15 @@ void DisplacementTexture::markDirty(const glm::ivec3 &nodeMin, const glm::ivec3 
 void DisplacementTexture::uploadBox(GlFunctions &gl, const DisplacementField &field, const glm::ivec3 &lo, const glm::ivec3 &hi)
 {
     const glm::ivec3 size = hi - lo + 1;
-    std::vector<glm::vec3> buf(std::size_t(size.x) * std::size_t(size.y) * std::size_t(size.z));
+    // Padded to RGBA: llvmpipe samples four-channel float textures with aligned loads.
+    std::vector<glm::vec4> buf(std::size_t(size.x) * std::size_t(size.y) * std::size_t(size.z));
     std::size_t o = 0;
     for (int c = lo.z; c <= hi.z; ++c)
         for (int b = lo.y; b <= hi.y; ++b)
             for (int a = lo.x; a <= hi.x; ++a)
-                buf[o++] = field.at(field.nodeIndex(a, b, c));
+                buf[o++] = glm::vec4(field.at(field.nodeIndex(a, b, c)), 0.0f);
     gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    gl.glTexSubImage3D(GL_TEXTURE_3D, 0, lo.x, lo.y, lo.z, size.x, size.y, size.z, GL_RGB, GL_FLOAT, buf.data());
+    gl.glTexSubImage3D(GL_TEXTURE_3D, 0, lo.x, lo.y, lo.z, size.x, size.y, size.z, GL_RGBA, GL_FLOAT, buf.data());
     m_uploadedNodes += std::int64_t(buf.size());
     ++m_version;
 }
@@ -56,7 +57,7 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
     }
     const glm::ivec3 n = field->nodes();
     if (!sameGrid) {
-        gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB32F, n.x, n.y, n.z, 0, GL_RGB, GL_FLOAT, nullptr);
+        gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA32F, n.x, n.y, n.z, 0, GL_RGBA, GL_FLOAT, nullptr);
         uploadBox(gl, *field, glm::ivec3(0), n - 1);
     } else if (m_haveDirty) {
         const glm::ivec3 lo = glm::clamp(m_dirtyMin, glm::ivec3(0), n - 1);

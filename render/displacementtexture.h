@@ -6,7 +6,7 @@
 
 namespace palpate {
 
-// The displacement grid as an RGB32F 3D texture holding exactly the field's values (mm), so the shader and
+// The displacement grid as an RGBA32F 3D texture (alpha unused) holding exactly the field's values (mm), so the shader and
 // the CPU reference interpolate the same numbers. After an operation only the dirty node box goes up, with
 // glTexSubImage3D.
 class DisplacementTexture

@@ -14,7 +14,7 @@ using namespace palpate::test;
 
 namespace {
 
-// 35 dB: as in tst_raycastgolden; the displacement texture is RGB32F, so the field adds no error of its own
+// 35 dB: as in tst_raycastgolden; the displacement texture is RGBA32F, so the field adds no error of its own
 // beyond single-precision trilinear weights.
 constexpr double goldenPsnr = 35.0;
 // 45 dB: skipping over the dilated occupancy only drops zero-opacity samples.
