@@ -4,8 +4,12 @@
 #include "core/io/volumeinfo.h"
 #include "core/io/volumeloader.h"
 #include "ui/controlsdialog.h"
+#include "ui/deformationactions.h"
+#include "ui/historydock.h"
 #include "ui/metadatapanel.h"
 #include "ui/tf/transferfunctiondock.h"
+#include "ui/tools/toolcontroller.h"
+#include "ui/unsavedchangesguard.h"
 #include "ui/viewmenu.h"
 #include "ui/volumeopener.h"
 #include "ui/volumeview.h"
@@ -14,6 +18,7 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QApplication>
+#include <QCloseEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QKeySequence>
@@ -21,6 +26,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QStatusBar>
+#include <QToolBar>
 
 namespace palpate {
 
@@ -44,6 +50,8 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), m_workspace(new W
     connect(m_workspace, &Workspace::deformationReplaced, m_view,
             [this] { m_view->setDisplacementField(&m_workspace->deformation().field()); });
 
+    m_tools = new ToolController(m_workspace, m_view, this);
+    addToolBar(m_tools->createToolBar(this));
     createDocks();
     createMenus();
     createStatusBar();
@@ -70,6 +78,7 @@ void MainWindow::createDocks()
     metadataDock->setWidget(m_metadataPanel);
     addDockWidget(Qt::RightDockWidgetArea, metadataDock);
     tabifyDockWidget(m_tfDock, metadataDock);
+    tabifyDockWidget(metadataDock, new HistoryDock(m_workspace->undoStack(), this));
     m_tfDock->raise();
 }
 
@@ -96,6 +105,9 @@ void MainWindow::createMenus()
         QAction *a = phantoms->addAction(label, this, [this, s = source] { openVolume(s); });
         a->setObjectName(QStringLiteral("actionOpen_") + QString(source).replace(u':', u'_'));
     }
+    m_deformActions = new DeformationActions(this, m_workspace, m_tools);
+    m_deformActions->addFileActions(file);
+    m_deformActions->addEditMenu(menuBar());
     file->addSeparator();
     QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setObjectName(QStringLiteral("actionQuit"));
@@ -108,6 +120,7 @@ void MainWindow::createMenus()
     for (QDockWidget *dock : findChildren<QDockWidget *>())
         panels->addAction(dock->toggleViewAction());
     menuBar()->addMenu(viewMenu);
+    m_deformActions->addDeformationMenu(menuBar());
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->setObjectName(QStringLiteral("helpMenu"));
@@ -154,6 +167,8 @@ void MainWindow::showOpenFolderDialog()
 
 bool MainWindow::openVolume(const QString &path, const LoadOptions &options)
 {
+    if (!m_deformActions->guard()->confirm(tr("open another volume")))
+        return false;
     const LoadResult result = VolumeOpener::open(this, path, options);
     if (result.cancelled)
         return false;
@@ -191,6 +206,14 @@ void MainWindow::applyLoadResult(const LoadResult &result, const QString &source
     m_lastError.clear();
     m_workspace->setVolume(result.volume, source, options);
     m_metadataPanel->setVolume(result.volume, source, result.warnings);
+}
+
+void MainWindow::closeEvent(QCloseEvent *event)
+{
+    if (m_deformActions->guard()->confirm(tr("close the window")))
+        QMainWindow::closeEvent(event);
+    else
+        event->ignore();
 }
 
 void MainWindow::updateTitle()

@@ -11,7 +11,9 @@ class QActionGroup;
 
 namespace palpate {
 
+class DeformationActions;
 class MetadataPanel;
+class ToolController;
 class TransferFunctionDock;
 class VolumeView;
 class Workspace;
@@ -27,6 +29,8 @@ public:
 
     Workspace *workspace() const { return m_workspace; }
     VolumeView *volumeView() const { return m_view; }
+    ToolController *toolController() const { return m_tools; }
+    DeformationActions *deformationActions() const { return m_deformActions; }
 
     // The path File ▸ Open takes (and `palpate FILE`): load off the GUI thread with progress, ask for what a
     // headerless file does not say, and on failure show the reason and keep the current volume.
@@ -40,6 +44,9 @@ public:
 public Q_SLOTS:
     void showOpenFileDialog();
     void showOpenFolderDialog();
+
+protected:
+    void closeEvent(QCloseEvent *event) override; // asks about unsaved deformation first
 
 private:
     void createDocks();
@@ -56,6 +63,8 @@ private:
     QLabel *m_volumeLabel = nullptr;
     QLabel *m_noticeLabel = nullptr;
     QString m_lastError;
+    ToolController *m_tools = nullptr;
+    DeformationActions *m_deformActions = nullptr;
 };
 
 } // namespace palpate
