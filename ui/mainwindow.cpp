@@ -4,6 +4,7 @@
 #include "core/io/volumeinfo.h"
 #include "core/io/volumeloader.h"
 #include "ui/controlsdialog.h"
+#include "ui/inspectioninstaller.h"
 #include "ui/metadatapanel.h"
 #include "ui/tf/transferfunctiondock.h"
 #include "ui/viewmenu.h"
@@ -47,6 +48,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), m_workspace(new W
     createDocks();
     createMenus();
     createStatusBar();
+    installInspection(this); // 2×2 slice/3D layout, sessions, recent files, export, preferences, drag and drop
     updateTitle();
 }
 

@@ -19,7 +19,7 @@ void Workspace::setVolume(VolumePtr volume, const QString &source, const LoadOpt
     m_undo.clear();
     m_tf = m_volume ? TransferFunction::defaultRamp(m_volume->histogram()) : TransferFunction();
     if (m_volume) {
-        m_deformation.setVolume(m_volume->geometry(), DeformationGrid::nodeCountsFor(m_volume->geometry(), kDefaultGridNodes));
+        m_deformation.setVolume(m_volume->geometry(), DeformationGrid::nodeCountsFor(m_volume->geometry(), m_defaultGridNodes));
         m_deformation.setStiffnessSource(m_volume, m_tf);
     }
     Q_EMIT volumeChanged(m_volume);

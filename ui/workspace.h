@@ -28,6 +28,10 @@ public:
     // Replaces the volume (a successful load): clears undo history and sets the default transfer function.
     void setVolume(VolumePtr volume, const QString &source, const LoadOptions &options);
 
+    // Nodes along the longest axis of the grid a newly set volume gets (Preferences; kDefaultGridNodes).
+    int defaultGridNodes() const { return m_defaultGridNodes; }
+    void setDefaultGridNodes(int nodes) { m_defaultGridNodes = nodes; }
+
     const TransferFunction &transferFunction() const { return m_tf; }
     void setTransferFunction(const TransferFunction &tf);
 
@@ -64,6 +68,7 @@ private:
     LoadOptions m_loadOptions;
     void emitDelta(const DeformationDelta &delta);
 
+    int m_defaultGridNodes = kDefaultGridNodes;
     TransferFunction m_tf;
     DeformationEngine m_deformation;
     QUndoStack m_undo;

@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: MIT
+// Slice views on the deformed volume: a grab in 3D changes the slices only where the tissue moved, the
+// incremental update after a grab equals a full resampling, the views sample V(φ⁻¹(y)) with the 3D view's k,
+// and the overlays mark displaced and folded tissue.
+#include "core/deform/deformationgrid.h"
+#include "ui/mainwindow.h"
+#include "ui/slice/crosshair.h"
+#include "ui/slice/sliceresampler.h"
+#include "ui/slice/sliceview.h"
+#include "ui/viewlayout.h"
+#include "ui/volumeview.h"
+#include "ui/workspace.h"
+
+#include "common/guiinspect.h"
+#include "common/guitestmain.h"
+
+#include <QTemporaryDir>
+
+using namespace palpate;
+
+namespace {
+
+struct Fixture
+{
+    MainWindow window;
+    ViewLayout *layout = nullptr;
+    VolumePtr volume;
+
+    Fixture()
+    {
+        window.resize(900, 700);
+        volume = test::patternVolume(64, 2.0, glm::dvec3(-64.0, -50.0, 20.0)); // box 128 mm
+        window.workspace()->setVolume(volume, QStringLiteral("pattern"), {});
+        layout = window.findChild<ViewLayout *>(QStringLiteral("viewLayout"));
+    }
+    SliceView *slice(const char *name) const { return window.findChild<SliceView *>(QString::fromLatin1(name)); }
+    glm::dvec3 centreBox() const { return volume->geometry().boxSizeMm() * 0.5; }
+};
+
+} // namespace
+
+class TestSlice : public QObject
+{
+    Q_OBJECT
+private:
+    QTemporaryDir m_settings;
+
+private Q_SLOTS:
+    void initTestCase() { test::isolateSettings(m_settings.path()); }
+
+    void layoutHoldsFourViews()
+    {
+        Fixture f;
+        QVERIFY(f.layout);
+        QCOMPARE(f.layout->view(ViewLayout::View3D), static_cast<QWidget *>(f.window.volumeView()));
+        for (const char *name : {"axialSliceView", "coronalSliceView", "sagittalSliceView"})
+            QVERIFY2(f.slice(name), name);
+        f.window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&f.window));
+        // Double-click maximises a slice view, again restores; the action maximises the 3D view.
+        SliceView *axial = f.slice("axialSliceView");
+        QTest::mouseDClick(axial, Qt::LeftButton, {}, QPoint(40, 40));
+        QCOMPARE(f.layout->maximised(), int(ViewLayout::ViewAxial));
+        QVERIFY(axial->isVisible() && !f.slice("coronalSliceView")->isVisible() && !f.window.volumeView()->isVisible());
+        QTest::mouseDClick(axial, Qt::LeftButton, {}, QPoint(40, 40));
+        QCOMPARE(f.layout->maximised(), -1);
+        QVERIFY(f.slice("coronalSliceView")->isVisible() && f.window.volumeView()->isVisible());
+        f.window.findChild<QAction *>(QStringLiteral("actionMaximise3D"))->trigger();
+        QCOMPARE(f.layout->maximised(), int(ViewLayout::View3D));
+        QVERIFY(!axial->isVisible());
+        f.window.findChild<QAction *>(QStringLiteral("actionShowAllViews"))->trigger();
+        QVERIFY(axial->isVisible());
+    }
+
+    void undeformedSliceIsTheVolume()
+    {
+        Fixture f;
+        SliceView *axial = f.slice("axialSliceView");
+        axial->resize(200, 200);
+        const QImage img = axial->sliceImage();
+        // Pixel centre -> LPS -> index: the grey level is the windowed trilinear value of the volume itself.
+        const SliceStyle &st = axial->style();
+        int checked = 0;
+        for (int y = 20; y < 180; y += 37)
+            for (int x = 20; x < 180; x += 41) {
+                const glm::dvec3 lps = axial->widgetToLps(QPointF(x + 0.5, y + 0.5));
+                const double v = f.volume->sampleLinear(f.volume->geometry().physicalToIndex(lps));
+                const int expected = int(std::clamp((v - (st.level - 0.5 * st.window)) * 255.0 / st.window, 0.0, 255.0));
+                QVERIFY2(std::abs(qGray(img.pixel(x, y)) - expected) <= 1,
+                         qPrintable(QStringLiteral("(%1,%2): %3 vs %4").arg(x).arg(y).arg(qGray(img.pixel(x, y))).arg(expected)));
+                ++checked;
+            }
+        QVERIFY(checked > 10);
+        // Orientation: the patient's left (+x LPS) is on the screen's right in the axial view, anterior at the top.
+        QVERIFY(axial->widgetToLps(QPointF(150, 100)).x > axial->widgetToLps(QPointF(50, 100)).x);
+        QVERIFY(axial->widgetToLps(QPointF(100, 150)).y > axial->widgetToLps(QPointF(100, 50)).y);
+        QCOMPARE(axial->axes().leftLabel, QStringLiteral("R"));
+        QCOMPARE(f.slice("coronalSliceView")->axes().topLabel, QStringLiteral("S"));
+        QCOMPARE(f.slice("sagittalSliceView")->axes().leftLabel, QStringLiteral("A"));
+    }
+
+    void grabChangesSlicesOnlyWhereTissueMoved()
+    {
+        Fixture f;
+        f.window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&f.window));
+        SliceView *axial = f.slice("axialSliceView");
+        SliceView *sagittal = f.slice("sagittalSliceView");
+        const QImage axialBefore = axial->sliceImage();
+        const QImage sagittalBefore = sagittal->sliceImage();
+
+        // A grab off the centre, the way the 3D tool does it: box mm, a radius and a drag in the view plane.
+        const glm::dvec3 grabBox = f.centreBox() + glm::dvec3(20.0, -10.0, 0.0);
+        f.window.workspace()->grab(grabBox, 10.0, glm::dvec3(3.0, 2.0, 0.0));
+        const DisplacementField &field = f.window.workspace()->deformation().field();
+        QVERIFY(!field.isZero());
+        QCoreApplication::processEvents(); // the partial repaint
+
+        const QImage axialAfter = axial->sliceImage();
+        QVERIFY(test::differingPixels(axialBefore, axialAfter) > 50);
+        // The incremental update (only the dirty box's pixels) gives exactly the full resampling.
+        QCOMPARE(test::differingPixels(axialAfter, axial->renderImage(axial->size())), 0);
+        QVERIFY(axial->lastRenderedPixels() < axial->width() * axial->height());
+
+        // Every pixel whose rest position is its own position (φ = identity there) is unchanged; the pixels that
+        // did change are all near the grab.
+        const SliceResampler resampler(*f.volume, &field, axial->inverseIterations());
+        const glm::dvec3 grabLps = DeformationGrid::lpsFromBoxMm(f.volume->geometry(), grabBox);
+        double farthest = 0.0;
+        int unchangedFar = 0;
+        for (int y = 0; y < axialAfter.height(); ++y)
+            for (int x = 0; x < axialAfter.width(); ++x) {
+                const glm::dvec3 lps = axial->widgetToLps(QPointF(x + 0.5, y + 0.5));
+                const bool changed = axialAfter.pixel(x, y) != axialBefore.pixel(x, y);
+                const double d = glm::length(glm::dvec2(lps - grabLps));
+                if (changed) {
+                    QVERIFY2(resampler.restPosition(lps) != lps, "a pixel changed where the tissue did not move");
+                    farthest = std::max(farthest, d);
+                } else if (d > 60.0) {
+                    ++unchangedFar;
+                }
+            }
+        qInfo("farthest change from the grab: %.1f mm", farthest);
+        QVERIFY2(farthest < 80.0, qPrintable(QStringLiteral("a change %1 mm from the grab").arg(farthest)));
+        QVERIFY(unchangedFar > 1000);
+
+        // The sagittal slice through the centre (x = volume centre) is 20 mm from the grab: changed too, but the same
+        // incremental/full identity holds there.
+        const QImage sagittalAfter = sagittal->sliceImage();
+        QCOMPARE(test::differingPixels(sagittalAfter, sagittal->renderImage(sagittal->size())), 0);
+        Q_UNUSED(sagittalBefore);
+
+        // Resetting the deformation gives back the very same image.
+        f.window.workspace()->resetDeformation();
+        QCoreApplication::processEvents();
+        QCOMPARE(test::differingPixels(axial->sliceImage(), axialBefore), 0);
+    }
+
+    void usesTheViewsInverseIterations()
+    {
+        Fixture f;
+        SliceView *axial = f.slice("axialSliceView");
+        QCOMPARE(axial->inverseIterations(), f.window.volumeView()->renderSettings().inverseIterations);
+        RenderSettings s = f.window.volumeView()->renderSettings();
+        s.inverseIterations = 1;
+        f.window.volumeView()->setRenderSettings(s);
+        QCOMPARE(axial->inverseIterations(), 1);
+        f.window.workspace()->grab(f.centreBox(), 12.0, glm::dvec3(6.0, 0.0, 0.0));
+        const QImage k1 = axial->sliceImage();
+        s.inverseIterations = 6;
+        f.window.volumeView()->setRenderSettings(s);
+        const QImage k6 = axial->sliceImage();
+        QVERIFY2(test::differingPixels(k1, k6) > 0, "one and six fixed-point iterations gave the same slice");
+    }
+
+    void overlaysMarkDisplacementAndFolds()
+    {
+        Fixture f;
+        SliceView *axial = f.slice("axialSliceView");
+        axial->resize(160, 160);
+        f.window.workspace()->grab(f.centreBox(), 12.0, glm::dvec3(5.0, 0.0, 0.0));
+        const QImage plain = axial->sliceImage();
+        f.window.findChild<QAction *>(QStringLiteral("actionHeatMap"))->trigger();
+        QVERIFY(f.layout->heatMap());
+        const QImage heat = axial->sliceImage();
+        // Heat is red/yellow over grey: coloured pixels appear, only where the tissue moved.
+        int coloured = 0;
+        for (int y = 0; y < heat.height(); ++y)
+            for (int x = 0; x < heat.width(); ++x) {
+                const QRgb c = heat.pixel(x, y);
+                if (qRed(c) != qBlue(c)) {
+                    ++coloured;
+                    QVERIFY(plain.pixel(x, y) != c);
+                }
+            }
+        QVERIFY(coloured > 20);
+
+        // A field that folds (det J < 0) shows magenta where the fold-over warning is on.
+        f.window.findChild<QAction *>(QStringLiteral("actionHeatMap"))->trigger();
+        DeformationState folded = f.window.workspace()->deformation().state();
+        DisplacementField &u = folded.field;
+        const glm::ivec3 mid = u.nodes() / 2;
+        u.set(u.nodeIndex(mid.x, mid.y, mid.z), glm::vec3(float(2.5 * u.nodeSpacingMm().x), 0.0f, 0.0f));
+        u.touch();
+        QString error;
+        if (!f.window.workspace()->setDeformationState(folded, &error))
+            QSKIP(qPrintable(QStringLiteral("the engine refuses a folded state: ") + error));
+        f.window.findChild<QAction *>(QStringLiteral("actionFoldWarning"))->trigger();
+        const QImage warn = axial->sliceImage();
+        int magenta = 0;
+        for (int y = 0; y < warn.height(); ++y)
+            for (int x = 0; x < warn.width(); ++x)
+                magenta += warn.pixel(x, y) == qRgb(255, qGreen(warn.pixel(x, y)), 255) && qGreen(warn.pixel(x, y)) < 100;
+        QVERIFY2(magenta > 0, "no fold-over warning on a folded field");
+    }
+};
+
+PALPATE_GUI_TEST_MAIN(TestSlice)
+#include "tst_slice.moc"

@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <QColor>
+
+class QSettings;
+
+namespace palpate {
+
+// The user's defaults, kept in QSettings ("preferences/..."): the deformation grid a new volume gets, the
+// interactive frame-time target, the inverse iterations of the deformed sampling and the 3D background.
+struct Preferences
+{
+    int gridNodes = 32;
+    double targetFrameMs = 50.0;
+    int inverseIterations = 3;
+    QColor background = Qt::black;
+
+    static Preferences load(); // from the default QSettings; out-of-range values fall back to the defaults
+    void save() const;
+    static Preferences load(QSettings &settings);
+    void save(QSettings &settings) const;
+
+    bool operator==(const Preferences &) const = default;
+};
+
+} // namespace palpate
