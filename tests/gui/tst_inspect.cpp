@@ -79,6 +79,7 @@ private Q_SLOTS:
         QCOMPARE(coronal->sliceIndex(), idx.y);  // coronal along y (A/P)
         QCOMPARE(axial->sliceIndex(), axialBefore);
         QVERIFY(idx.x != 24 && idx.y != 24);
+        if (qEnvironmentVariableIsSet("INSPECT_DUMP")) { f.window.workspace()->grab(f.centreBox(), 10.0, glm::dvec3(5.0, 3.0, 0.0)); f.layout->setHeatMap(true); QTest::qWait(300); f.window.grab().save(QStringLiteral("/tmp/inspect_window.png")); f.layout->setHeatMap(false); }
         const glm::dvec3 c = f.layout->crosshair()->position();
         QVERIFY(std::abs(c.x - lps.x) < 1e-9 && std::abs(c.y - lps.y) < 1e-9);
 
@@ -93,11 +94,14 @@ private Q_SLOTS:
         QVERIFY2(glm::dot(toMarker, ray.direction) > 1.0 - 1e-9, "the marker is not where the 3D view shows the crosshair");
 
         // The wheel scrolls the slice, and the other views follow the crosshair along that axis.
-        QTest::wheel(axial, QPointF(10, 10), QPoint(0, 120));
+        auto wheel = [axial](int delta) {
+            QWheelEvent e(QPointF(10, 10), axial->mapToGlobal(QPointF(10, 10)), QPoint(), QPoint(0, delta), Qt::NoButton,
+                          Qt::NoModifier, Qt::NoScrollPhase, false);
+            QApplication::sendEvent(axial, &e);
+        };
+        wheel(120);
         QCOMPARE(axial->sliceIndex(), axialBefore + 1);
-        QWheelEvent down(QPointF(10, 10), axial->mapToGlobal(QPointF(10, 10)), QPoint(), QPoint(0, -240), Qt::NoButton,
-                         Qt::NoModifier, Qt::NoScrollPhase, false);
-        QApplication::sendEvent(axial, &down);
+        wheel(-240);
         QCOMPARE(axial->sliceIndex(), axialBefore - 1);
         QTest::mouseClick(coronal, Qt::LeftButton, {}, QPoint(coronal->width() / 2, coronal->height() / 5));
         QVERIFY(axial->sliceIndex() > 30); // superior is at the top of the coronal view

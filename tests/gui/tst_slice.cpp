@@ -108,6 +108,7 @@ private Q_SLOTS:
         SliceView *sagittal = f.slice("sagittalSliceView");
         const QImage axialBefore = axial->sliceImage();
         const QImage sagittalBefore = sagittal->sliceImage();
+        axial->setRefineDelayMs(60000); // refined by hand below, however slow this machine is
 
         // A grab off the centre, the way the 3D tool does it: box mm, a radius and a drag in the view plane.
         const glm::dvec3 grabBox = f.centreBox() + glm::dvec3(20.0, -10.0, 0.0);
@@ -116,11 +117,37 @@ private Q_SLOTS:
         QVERIFY(!field.isZero());
         QCoreApplication::processEvents(); // the partial repaint
 
+        // While the deformation changes, moved tissue takes the inverse once per block (its offset reused within the
+        // block), so a changed pixel is at most one block from tissue that moved.
+        QVERIFY(axial->hasCoarsePixels());
+        const QImage coarse = axial->sliceImage();
+        QVERIFY(test::differingPixels(axialBefore, coarse) > 50);
+        {
+            const SliceResampler r(*f.volume, &field, axial->inverseIterations());
+            const int s = SliceView::kInteractiveStep;
+            auto moved = [&](int x, int y) {
+                const glm::dvec3 lps = axial->widgetToLps(QPointF(x + 0.5, y + 0.5));
+                return r.restPosition(lps) != lps;
+            };
+            for (int y = 0; y < coarse.height(); y += 2)
+                for (int x = 0; x < coarse.width(); x += 2) {
+                    if (coarse.pixel(x, y) == axialBefore.pixel(x, y) || moved(x, y))
+                        continue;
+                    bool near = false;
+                    for (int dy = -s; dy <= s && !near; ++dy)
+                        for (int dx = -s; dx <= s && !near; ++dx)
+                            near = moved(x + dx, y + dy);
+                    QVERIFY2(near, "the interactive pass changed tissue far from any that moved");
+                }
+        }
+        // Refined (after the delay, or now): exactly the full resampling, done on the dirty box's pixels only.
+        axial->refine();
+        QVERIFY(!axial->hasCoarsePixels());
         const QImage axialAfter = axial->sliceImage();
         QVERIFY(test::differingPixels(axialBefore, axialAfter) > 50);
-        // The incremental update (only the dirty box's pixels) gives exactly the full resampling.
         QCOMPARE(test::differingPixels(axialAfter, axial->renderImage(axial->size())), 0);
         QVERIFY(axial->lastRenderedPixels() < axial->width() * axial->height());
+        QVERIFY(test::differingPixels(coarse, axialAfter) > 0);
 
         // Every pixel whose rest position is its own position (φ = identity there) is unchanged; the pixels that
         // did change are all near the grab.
@@ -141,18 +168,19 @@ private Q_SLOTS:
                 }
             }
         qInfo("farthest change from the grab: %.1f mm", farthest);
-        QVERIFY2(farthest < 80.0, qPrintable(QStringLiteral("a change %1 mm from the grab").arg(farthest)));
+        QVERIFY2(farthest < 60.0, qPrintable(QStringLiteral("a change %1 mm from the grab").arg(farthest)));
         QVERIFY(unchangedFar > 1000);
 
         // The sagittal slice through the centre (x = volume centre) is 20 mm from the grab: changed too, but the same
         // incremental/full identity holds there.
+        QTRY_VERIFY(!sagittal->hasCoarsePixels()); // the refine timer
         const QImage sagittalAfter = sagittal->sliceImage();
         QCOMPARE(test::differingPixels(sagittalAfter, sagittal->renderImage(sagittal->size())), 0);
         Q_UNUSED(sagittalBefore);
 
         // Resetting the deformation gives back the very same image.
         f.window.workspace()->resetDeformation();
-        QCoreApplication::processEvents();
+        axial->refine();
         QCOMPARE(test::differingPixels(axial->sliceImage(), axialBefore), 0);
     }
 
@@ -166,6 +194,7 @@ private Q_SLOTS:
         f.window.volumeView()->setRenderSettings(s);
         QCOMPARE(axial->inverseIterations(), 1);
         f.window.workspace()->grab(f.centreBox(), 12.0, glm::dvec3(6.0, 0.0, 0.0));
+        axial->refine();
         const QImage k1 = axial->sliceImage();
         s.inverseIterations = 6;
         f.window.volumeView()->setRenderSettings(s);
@@ -179,9 +208,11 @@ private Q_SLOTS:
         SliceView *axial = f.slice("axialSliceView");
         axial->resize(160, 160);
         f.window.workspace()->grab(f.centreBox(), 12.0, glm::dvec3(5.0, 0.0, 0.0));
+        axial->refine();
         const QImage plain = axial->sliceImage();
         f.window.findChild<QAction *>(QStringLiteral("actionHeatMap"))->trigger();
         QVERIFY(f.layout->heatMap());
+        axial->refine();
         const QImage heat = axial->sliceImage();
         // Heat is red/yellow over grey: coloured pixels appear, only where the tissue moved.
         int coloured = 0;
@@ -206,6 +237,7 @@ private Q_SLOTS:
         if (!f.window.workspace()->setDeformationState(folded, &error))
             QSKIP(qPrintable(QStringLiteral("the engine refuses a folded state: ") + error));
         f.window.findChild<QAction *>(QStringLiteral("actionFoldWarning"))->trigger();
+        axial->refine();
         const QImage warn = axial->sliceImage();
         int magenta = 0;
         for (int y = 0; y < warn.height(); ++y)

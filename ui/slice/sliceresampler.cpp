@@ -37,6 +37,45 @@ inline std::optional<double> sampleBox(const T *d, const glm::ivec3 &n, const gl
     return c0 + (c1 - c0) * f.z;
 }
 
+// DisplacementField::sample with its operations in the same order (so the result is bit-identical), with the
+// per-call set-up (node spacing, bounds) hoisted out of the pixel loop.
+class FieldSampler
+{
+public:
+    explicit FieldSampler(const DisplacementField &f)
+        : m_u(f.values().data()), m_n(f.nodes()), m_spacing(f.nodeSpacingMm()), m_hi(glm::dvec3(f.nodes() - 1)),
+          m_sy(f.nodes().x), m_sz(std::int64_t(f.nodes().x) * f.nodes().y)
+    {
+    }
+    glm::dvec3 sample(const glm::dvec3 &boxMm) const
+    {
+        const glm::dvec3 g = glm::clamp(boxMm / m_spacing, glm::dvec3(0.0), m_hi);
+        const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(g)), m_n - 2);
+        const glm::dvec3 f = g - glm::dvec3(i0);
+        const glm::vec3 *c = m_u + (i0.x + m_sy * i0.y + m_sz * i0.z);
+        const std::int64_t y = m_sy, z = m_sz;
+        auto mix = [](const glm::dvec3 &a, const glm::dvec3 &b, double t) { return a * (1.0 - t) + b * t; };
+        const glm::dvec3 c00 = mix(glm::dvec3(c[0]), glm::dvec3(c[1]), f.x);
+        const glm::dvec3 c10 = mix(glm::dvec3(c[y]), glm::dvec3(c[y + 1]), f.x);
+        const glm::dvec3 c01 = mix(glm::dvec3(c[z]), glm::dvec3(c[z + 1]), f.x);
+        const glm::dvec3 c11 = mix(glm::dvec3(c[z + y]), glm::dvec3(c[z + y + 1]), f.x);
+        return mix(mix(c00, c10, f.y), mix(c01, c11, f.y), f.z);
+    }
+    glm::dvec3 inverse(const glm::dvec3 &y, int iterations) const
+    {
+        glm::dvec3 x = y;
+        for (int i = 0; i < iterations; ++i)
+            x = y - sample(x);
+        return x;
+    }
+
+private:
+    const glm::vec3 *m_u;
+    glm::ivec3 m_n;
+    glm::dvec3 m_spacing, m_hi;
+    std::int64_t m_sy, m_sz;
+};
+
 QRgb heatColour(double t)
 {
     // black-body style ramp: transparent -> red -> yellow
@@ -112,7 +151,8 @@ std::optional<double> SliceResampler::deformedValue(const glm::dvec3 &deformedLp
     });
 }
 
-void SliceResampler::render(QImage &image, const QRect &rect, const SliceFrame &frame, const SliceStyle &style) const
+void SliceResampler::render(QImage &image, const QRect &rect, const SliceFrame &frame, const SliceStyle &style,
+                            int inverseStep) const
 {
     const QRect r = rect.intersected(image.rect());
     if (r.isEmpty())
@@ -128,50 +168,74 @@ void SliceResampler::render(QImage &image, const QRect &rect, const SliceFrame &
     const bool heat = style.heatMap && m_field && heatMax > 0.0;
     const bool fold = style.foldWarning && m_field;
     const glm::dvec3 invSpacing = 1.0 / g.spacing;
+    const std::optional<FieldSampler> sampler = m_field ? std::optional<FieldSampler>(*m_field) : std::nullopt;
+
+    const int step = std::max(1, inverseStep);
 
     dispatchVoxelType(m_volume.voxelType(), [&](auto tag) {
         using T = decltype(tag);
         const T *data = m_volume.dataAs<T>();
-        auto row = [&](int y) {
-            auto *line = reinterpret_cast<QRgb *>(image.scanLine(y));
-            for (int x = r.left(); x <= r.right(); ++x) {
-                const glm::dvec3 yBox = b0 + double(x) * bx + double(y) * by;
-                const bool identity = identityAt(yBox);
-                const glm::dvec3 xBox = identity ? yBox : m_field->inverse(yBox, m_iterations);
-                const std::optional<double> v = sampleBox(data, g.dims, xBox * invSpacing - 0.5);
-                if (!v) {
-                    line[x] = qRgba(0, 0, 0, 255);
-                    continue;
-                }
-                const int grey = int(std::clamp((*v - lo) * scale, 0.0, 255.0));
-                int cr = grey, cg = grey, cb = grey;
-                if (!identity && heat) {
-                    const double t = glm::length(m_field->sample(xBox)) / heatMax;
-                    if (t > 0.01) {
-                        const QRgb h = heatColour(t);
-                        const double a = 0.65 * std::min(1.0, t * 1.5);
-                        cr = int(cr * (1 - a) + qRed(h) * a);
-                        cg = int(cg * (1 - a) + qGreen(h) * a);
-                        cb = int(cb * (1 - a) + qBlue(h) * a);
+        // One band of `step` rows (aligned to the image, so partial renders agree with full ones). With step > 1
+        // the inverse is taken once per step×step block, at its top-left pixel, and its offset X − y reused for
+        // the block's moved pixels; the volume is still sampled at every pixel and unmoved pixels stay exact.
+        auto band = [&](int bandIndex) {
+            const int y0 = std::max(r.top(), bandIndex * step), y1 = std::min(r.bottom(), bandIndex * step + step - 1);
+            const int bx0 = r.left() / step;
+            std::vector<glm::dvec3> offset(step > 1 ? std::size_t(r.right() / step - bx0 + 1) : 0);
+            std::vector<char> have(offset.size(), 0);
+            for (int y = y0; y <= y1; ++y) {
+                auto *line = reinterpret_cast<QRgb *>(image.scanLine(y));
+                for (int x = r.left(); x <= r.right(); ++x) {
+                    const glm::dvec3 yBox = b0 + double(x) * bx + double(y) * by;
+                    const bool identity = identityAt(yBox);
+                    glm::dvec3 xBox = yBox;
+                    if (!identity && step == 1) {
+                        xBox = sampler->inverse(yBox, m_iterations);
+                    } else if (!identity) {
+                        const std::size_t b = std::size_t(x / step - bx0);
+                        if (!have[b]) {
+                            const glm::dvec3 anchor = b0 + double(x / step * step) * bx + double(bandIndex * step) * by;
+                            offset[b] = sampler->inverse(anchor, m_iterations) - anchor;
+                            have[b] = 1;
+                        }
+                        xBox = yBox + offset[b];
                     }
+                    const std::optional<double> v = sampleBox(data, g.dims, xBox * invSpacing - 0.5);
+                    if (!v) {
+                        line[x] = qRgba(0, 0, 0, 255);
+                        continue;
+                    }
+                    const int grey = int(std::clamp((*v - lo) * scale, 0.0, 255.0));
+                    int cr = grey, cg = grey, cb = grey;
+                    if (!identity && heat) {
+                        const double t = glm::length(sampler->sample(xBox)) / heatMax;
+                        if (t > 0.01) {
+                            const QRgb h = heatColour(t);
+                            const double a = 0.65 * std::min(1.0, t * 1.5);
+                            cr = int(cr * (1 - a) + qRed(h) * a);
+                            cg = int(cg * (1 - a) + qGreen(h) * a);
+                            cb = int(cb * (1 - a) + qBlue(h) * a);
+                        }
+                    }
+                    if (!identity && fold && Jacobian::determinantAt(*m_field, xBox) <= 0.0) {
+                        cr = 255;
+                        cg = grey / 3;
+                        cb = 255;
+                    }
+                    line[x] = qRgba(cr, cg, cb, 255);
                 }
-                if (!identity && fold && Jacobian::determinantAt(*m_field, xBox) <= 0.0) {
-                    cr = 255;
-                    cg = grey / 3;
-                    cb = 255;
-                }
-                line[x] = qRgba(cr, cg, cb, 255);
             }
         };
+        const int firstBand = r.top() / step, lastBand = r.bottom() / step;
         if (r.width() * r.height() < 16384) {
-            for (int y = r.top(); y <= r.bottom(); ++y)
-                row(y);
+            for (int b = firstBand; b <= lastBand; ++b)
+                band(b);
             return;
         }
-        std::vector<int> rows(std::size_t(r.height()));
-        for (int i = 0; i < r.height(); ++i)
-            rows[std::size_t(i)] = r.top() + i;
-        QtConcurrent::blockingMap(rows, [&](int y) { row(y); });
+        std::vector<int> bands(std::size_t(lastBand - firstBand + 1));
+        for (std::size_t i = 0; i < bands.size(); ++i)
+            bands[i] = firstBand + int(i);
+        QtConcurrent::blockingMap(bands, [&](int b) { band(b); });
     });
 }
 

@@ -40,7 +40,9 @@ public:
     SliceResampler(const Volume &volume, const DisplacementField *field, int inverseIterations);
 
     // Fills `rect` of `image` (Format_ARGB32, the size the frame describes); rows run in parallel.
-    void render(QImage &image, const QRect &rect, const SliceFrame &frame, const SliceStyle &style) const;
+    // inverseStep > 1 (while the user drags): the inverse once per inverseStep² pixels of moved tissue, its
+    // offset reused across the block; 1: the exact function at every pixel.
+    void render(QImage &image, const QRect &rect, const SliceFrame &frame, const SliceStyle &style, int inverseStep = 1) const;
 
     // The tissue's rest position for a displayed position, both LPS mm.
     glm::dvec3 restPosition(const glm::dvec3 &deformedLps) const;

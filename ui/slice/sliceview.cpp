@@ -26,6 +26,14 @@ SliceView::SliceView(SliceOrientation orientation, Workspace *workspace, Crossha
     setMinimumSize(64, 64);
     connect(m_crosshair, &Crosshair::positionChanged, this, &SliceView::crosshairMoved);
     m_planeCoord = glm::dot(m_crosshair->position(), m_axes.normal);
+    m_refineTimer.setSingleShot(true);
+    m_refineTimer.setInterval(kRefineDelayMs);
+    connect(&m_refineTimer, &QTimer::timeout, this, [this] {
+        m_interactive = false;
+        m_dirty = m_dirty.united(m_coarse);
+        m_coarse = {};
+        update();
+    });
     volumeChanged();
 }
 
@@ -91,6 +99,8 @@ void SliceView::deformationChanged(const glm::ivec3 &nodeMin, const glm::ivec3 &
     const float newMax = f ? f->maxMagnitude() : 0.0f;
     const double grow = double(std::max(newMax, m_lastMaxDisplacement));
     m_lastMaxDisplacement = newMax;
+    m_interactive = true;
+    m_refineTimer.start();
     if (!f || !v || m_style.heatMap) { // the heat map is scaled by the largest |u|: all of it may change
         markAllDirty();
         return;
@@ -235,9 +245,23 @@ void SliceView::ensureImage()
         return;
     QElapsedTimer t;
     t.start();
-    SliceResampler(*v, field(), m_iterations).render(m_image, r, frameFor(size()), m_style);
+    SliceResampler(*v, field(), m_iterations).render(m_image, r, frameFor(size()), m_style, m_interactive ? kInteractiveStep : 1);
+    if (m_interactive)
+        m_coarse = m_coarse.united(r);
+    else
+        m_coarse = m_coarse.intersected(r) == m_coarse ? QRect() : m_coarse; // a full exact pass clears it
     m_lastRenderMs = double(t.nsecsElapsed()) * 1e-6;
     m_lastRenderedPixels = r.width() * r.height();
+}
+
+void SliceView::refine()
+{
+    m_refineTimer.stop();
+    m_interactive = false;
+    m_dirty = m_dirty.united(m_coarse);
+    m_coarse = {};
+    ensureImage();
+    update();
 }
 
 QImage SliceView::sliceImage()

@@ -9,6 +9,7 @@
 
 #include <QElapsedTimer>
 #include <QImage>
+#include <QTimer>
 #include <QWidget>
 
 namespace palpate {
@@ -48,6 +49,14 @@ public:
     // Widget (logical pixel) position <-> LPS mm of the displayed (deformed) space on this slice.
     glm::dvec3 widgetToLps(const QPointF &pos) const;
     QPointF lpsToWidget(const glm::dvec3 &lps) const;
+
+    // While the deformation keeps changing (a drag in 3D), moved tissue is resampled with the inverse taken once
+    // per kInteractiveStep² pixels; refineDelayMs after the last change those pixels are redone exactly.
+    static constexpr int kInteractiveStep = 3;
+    static constexpr int kRefineDelayMs = 150;
+    bool hasCoarsePixels() const { return !m_coarse.isEmpty() || m_interactive; }
+    void refine(); // now, instead of after the delay
+    void setRefineDelayMs(int ms) { m_refineTimer.setInterval(ms); }
 
     // The image as it is drawn now (rendered first if anything is pending), and one at another size for export.
     QImage sliceImage();
@@ -109,6 +118,9 @@ private:
     bool m_dirtyAll = true;
     double m_planeCoord = 0.0; // crosshair along the normal that m_image shows
     float m_lastMaxDisplacement = 0.0f;
+    bool m_interactive = false;
+    QRect m_coarse; // pixels drawn with the interactive step, to refine
+    QTimer m_refineTimer;
     double m_lastRenderMs = 0.0;
     int m_lastRenderedPixels = 0;
 
