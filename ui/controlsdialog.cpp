@@ -35,8 +35,17 @@ QList<QPair<QString, QString>> ControlsDialog::controls()
         {tr("Left click"), tr("Move the linked crosshair")},
         {tr("Wheel"), tr("Scroll slices")},
         {tr("Right drag"), tr("Window/level")},
+        {tr("Page Up / Page Down"), tr("Next / previous slice")},
+        {tr("Ctrl + left drag"), tr("Ruler pinned to the tissue: deformed and rest length in mm")},
+        {tr("Delete"), tr("Remove the view's ruler")},
+        {tr("Double-click"), tr("Maximise the view / show all views again")},
+        {tr("Alt+1 … Alt+4, Alt+0"), tr("Maximise the 3D, axial, coronal, sagittal view; show all views")},
+        {tr("Ctrl+Alt+H / Ctrl+Alt+J"), tr("Displacement heat map / fold-over warning (det J ≤ 0) on the slices")},
         {tr("Files"), {}},
         {tr("Ctrl+O / Ctrl+Shift+O"), tr("Open a volume file / a DICOM folder")},
+        {tr("Drop a file or folder"), tr("Open it (a .palpate file opens as a session)")},
+        {tr("Ctrl+Alt+O / Ctrl+Alt+S"), tr("Open / save a session (Ctrl+Alt+Shift+S: save as)")},
+        {tr("Ctrl+Shift+E"), tr("Export a view as PNG at a chosen resolution")},
         {tr("Ctrl+Q"), tr("Quit")},
     };
 }

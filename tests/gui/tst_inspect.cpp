@@ -79,7 +79,6 @@ private Q_SLOTS:
         QCOMPARE(coronal->sliceIndex(), idx.y);  // coronal along y (A/P)
         QCOMPARE(axial->sliceIndex(), axialBefore);
         QVERIFY(idx.x != 24 && idx.y != 24);
-        if (qEnvironmentVariableIsSet("INSPECT_DUMP")) { f.window.workspace()->grab(f.centreBox(), 10.0, glm::dvec3(5.0, 3.0, 0.0)); f.layout->setHeatMap(true); QTest::qWait(300); f.window.grab().save(QStringLiteral("/tmp/inspect_window.png")); f.layout->setHeatMap(false); }
         const glm::dvec3 c = f.layout->crosshair()->position();
         QVERIFY(std::abs(c.x - lps.x) < 1e-9 && std::abs(c.y - lps.y) < 1e-9);
 

@@ -320,15 +320,15 @@ void SliceView::drawOverlay(QPainter &p) const
     if (!v)
         return;
     p.setPen(Qt::white);
-    const QString title = tr("%1  %2/%3   W %4 L %5")
+    const QString title = tr("%1 %2/%3")
                               .arg(m_orientation == SliceOrientation::Axial     ? tr("Axial")
                                        : m_orientation == SliceOrientation::Coronal ? tr("Coronal")
                                                                                    : tr("Sagittal"))
                               .arg(sliceIndex() + 1)
-                              .arg(sliceCount())
-                              .arg(m_style.window, 0, 'g', 4)
-                              .arg(m_style.level, 0, 'g', 4);
+                              .arg(sliceCount());
     p.drawText(QPoint(m, fm.ascent() + m), title);
+    p.drawText(QPoint(m, height() - fm.descent() - m),
+               tr("W %1 L %2").arg(m_style.window, 0, 'g', 4).arg(m_style.level, 0, 'g', 4));
 
     const QPointF c = lpsToWidget(m_crosshair->position());
     p.setPen(QPen(QColor(0, 200, 255, 170), 1.0));
