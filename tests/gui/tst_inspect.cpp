@@ -6,6 +6,7 @@
 #include "ui/cursorinfo.h"
 #include "ui/mainwindow.h"
 #include "ui/preferences.h"
+#include "ui/preferencesdialog.h"
 #include "ui/recentfiles.h"
 #include "ui/screenshotaction.h"
 #include "ui/slice/crosshair.h"
@@ -18,7 +19,9 @@
 #include "common/guiinspect.h"
 #include "common/guitestmain.h"
 
+#include <QDoubleSpinBox>
 #include <QMimeData>
+#include <QSpinBox>
 #include <QSettings>
 #include <QTemporaryDir>
 
@@ -246,6 +249,18 @@ private Q_SLOTS:
         QCOMPARE(f.window.workspace()->deformation().nodes().x, 20);
         QVERIFY(f.window.findChild<QAction *>(QStringLiteral("actionPreferences")));
         QSettings().remove(QStringLiteral("preferences"));
+
+        // The dialog edits the same values.
+        PreferencesDialog dialog(p);
+        QCOMPARE(dialog.preferences(), p);
+        dialog.findChild<QSpinBox *>(QStringLiteral("gridNodesSpin"))->setValue(48);
+        dialog.findChild<QSpinBox *>(QStringLiteral("inverseIterationsSpin"))->setValue(2);
+        dialog.findChild<QDoubleSpinBox *>(QStringLiteral("targetFrameSpin"))->setValue(40.0);
+        const Preferences edited = dialog.preferences();
+        QCOMPARE(edited.gridNodes, 48);
+        QCOMPARE(edited.inverseIterations, 2);
+        QCOMPARE(edited.targetFrameMs, 40.0);
+        QCOMPARE(edited.background, p.background);
     }
 
     void dropOpensFilesAndRemembersThem()
