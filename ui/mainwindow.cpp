@@ -6,6 +6,7 @@
 #include "ui/controlsdialog.h"
 #include "ui/deformationactions.h"
 #include "ui/historydock.h"
+#include "ui/inspectioninstaller.h"
 #include "ui/metadatapanel.h"
 #include "ui/tf/transferfunctiondock.h"
 #include "ui/tools/toolcontroller.h"
@@ -55,6 +56,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), m_workspace(new W
     createDocks();
     createMenus();
     createStatusBar();
+    installInspection(this); // 2×2 slice/3D layout, sessions, recent files, export, preferences, drag and drop
     updateTitle();
 }
 
