@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // palpate-bench interact: latency from a mouse move to the updated frame on screen while the user drags tissue.
-//   palpate-bench interact [--volume SOURCE] [--tool grab|push] [--moves N] [--width W --height H] [--radius MM]
+//   palpate-bench interact [--volume SOURCE] [--tool grab|push|rotate] [--moves N] [--width W --height H] [--radius MM]
 // A W x H main window (default 1024 x 768) on the volume (default the 256^3 Shepp-Logan phantom) in Grab
 // mode; a press on the tissue under the centre of the view, then N mouse moves (real QMouseEvents sent to the
 // view, through its event() and the tool), each timed from the event to the next QOpenGLWidget::frameSwapped
@@ -104,7 +104,9 @@ int runInteract(const QStringList &args)
     }
     VolumeView *view = window.volumeView();
     ToolController *tools = window.toolController();
-    tools->setTool(tool == u"push" ? ToolController::Tool::Push : ToolController::Tool::Grab);
+    // rotate: the same drag orbiting the camera, for the render cost of the interactive level of detail alone.
+    const bool rotate = tool == u"rotate";
+    tools->setTool(rotate ? ToolController::Tool::Rotate : tool == u"push" ? ToolController::Tool::Push : ToolController::Tool::Grab);
     if (radius > 0.0)
         tools->setRadiusMm(radius);
     for (int i = 0; i < 3; ++i) { // the first frames upload the volume and compile shaders
@@ -114,25 +116,28 @@ int runInteract(const QStringList &args)
             return 1;
         }
     }
-    double gpuMs = -1.0;
-    QObject::connect(view, &VolumeView::frameRendered, view, [&](double ms) { gpuMs = ms; });
+    double gpuMs = -1.0, paintedAt = -1.0;
+    QElapsedTimer t;
+    QObject::connect(view, &VolumeView::frameRendered, view, [&](double ms) {
+        gpuMs = ms;
+        paintedAt = double(t.nsecsElapsed()) * 1e-6; // paintGL done: the rest is composition and swap
+    });
 
     const QPointF start = QRectF(view->rect()).center();
-    QElapsedTimer t;
     t.start();
     send(view, QEvent::MouseButtonPress, start, Qt::LeftButton);
     const double pressMs = double(t.nsecsElapsed()) * 1e-6;
-    if (!tools->strokeActive()) {
+    if (!rotate && !tools->strokeActive()) {
         std::fprintf(stderr, "nothing visible under the centre of the view\n");
         return 1;
     }
     waitForSwap(view);
-    std::vector<double> latency, handler, gpu;
+    std::vector<double> latency, handler, gpu, painted;
     for (int i = 1; i <= moves; ++i) {
         // Along an arc, 3 px per move, as a steady hand drags.
         const double a = 0.05 * i;
         const QPointF pos = start + QPointF(3.0 * i * std::cos(a), -1.5 * i * std::sin(a));
-        gpuMs = -1.0;
+        gpuMs = paintedAt = -1.0;
         t.restart();
         send(view, QEvent::MouseMove, pos, Qt::LeftButton);
         const double h = double(t.nsecsElapsed()) * 1e-6;
@@ -144,13 +149,15 @@ int runInteract(const QStringList &args)
         handler.push_back(h);
         if (gpuMs >= 0.0)
             gpu.push_back(gpuMs);
+        if (paintedAt >= 0.0)
+            painted.push_back(paintedAt);
     }
     t.restart();
     send(view, QEvent::MouseButtonRelease, start, Qt::NoButton);
     waitForSwap(view);
     const double refineMs = double(t.nsecsElapsed()) * 1e-6;
 
-    const Stats l = stats(latency), hs = stats(handler), g = stats(gpu);
+    const Stats l = stats(latency), hs = stats(handler), g = stats(gpu), p = stats(painted);
     const glm::ivec3 d = window.workspace()->volume()->dims();
     const glm::ivec3 n = window.workspace()->deformation().nodes();
     std::printf("interact: %s %dx%dx%d, grid %dx%dx%d, %s radius %.1f mm, window %dx%d (view %dx%d), %d moves\n",
@@ -158,6 +165,7 @@ int runInteract(const QStringList &args)
                 view->width(), view->height(), moves);
     std::printf("  move -> frame swapped  median %7.1f ms  p95 %7.1f ms  mean %7.1f  max %7.1f\n", l.median, l.p95, l.mean, l.max);
     std::printf("  event handler          median %7.1f ms  p95 %7.1f ms  (revert + ChainMail)\n", hs.median, hs.p95);
+ std::printf("  move -> paintGL done   median %7.1f ms  p95 %7.1f ms\n", p.median, p.p95);
     std::printf("  renderer GPU time      median %7.1f ms  p95 %7.1f ms  (%zu frames timed)\n", g.median, g.p95, gpu.size());
     std::printf("  press (pick)           %7.1f ms;  release -> refined frame %7.1f ms\n", pressMs, refineMs);
     return 0;

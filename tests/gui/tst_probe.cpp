@@ -5,6 +5,7 @@
 #include "core/deform/deformationgrid.h"
 #include "ui/deformationactions.h"
 #include "ui/mainwindow.h"
+#include "ui/tools/probeoverlay.h"
 #include "ui/tools/toolcontroller.h"
 #include "ui/tools/viewplane.h"
 #include "ui/volumeview.h"
@@ -209,6 +210,35 @@ private Q_SLOTS:
         QTest::keyClick(f.view, Qt::Key_R);
         QCOMPARE(f.tools->tool(), ToolController::Tool::Rotate);
         QVERIFY(f.window.findChild<QAction *>(QStringLiteral("actionToolRotate"))->isChecked());
+    }
+
+    void probeIsDrawnOverTheView()
+    {
+        Fixture f;
+        QVERIFY(f.open());
+        auto *overlay = f.view->findChild<ProbeOverlay *>(QStringLiteral("probeOverlay"));
+        QVERIFY(overlay);
+        QVERIFY(!overlay->isVisible()); // rotate: no probe
+        f.tools->setTool(ToolController::Tool::Grab);
+        QVERIFY(overlay->isVisible());
+        QCOMPARE(overlay->size(), f.view->size());
+        f.tools->setRadiusMm(6.0);
+        const QPoint centre = f.view->rect().center();
+        const std::optional<glm::dvec3> hit = f.view->pickFirstVisible(centre);
+        QVERIFY(hit);
+        QVERIFY(f.tools->grabTool().beginGrab(*hit, f.view->camera().direction()));
+        // The ring sits at the projected radius around the probe centre.
+        const QImage img = overlay->grab().toImage();
+        const double r = ViewPlane::projectedRadius(f.view->camera(), QSizeF(f.view->size()), *hit, 6.0);
+        const QPointF c = *ViewPlane::project(f.view->camera(), QSizeF(f.view->size()), *hit);
+        const QPoint onRing = (c + QPointF(r, 0.0)).toPoint();
+        const QPoint outside = (c + QPointF(r + 6.0, 0.0)).toPoint();
+        QVERIFY(r > 4.0);
+        QVERIFY2(qAlpha(img.pixel(onRing)) > 100, "no ring at the probe radius");
+        QCOMPARE(qAlpha(img.pixel(outside)), 0);
+        f.tools->grabTool().endStroke();
+        f.tools->setTool(ToolController::Tool::Rotate);
+        QVERIFY(!overlay->isVisible());
     }
 
     void undoIsDisabledDuringAStroke()
