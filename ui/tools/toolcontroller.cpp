@@ -60,16 +60,20 @@ ToolController::ToolController(Workspace *workspace, VolumeView *view, QWidget *
     window->addAction(m_larger);
 
     for (ProbeTool *t : {static_cast<ProbeTool *>(&m_grab), static_cast<ProbeTool *>(&m_push)}) {
-        t->onProbeMoved = [this] { m_overlay->update(); };
+        t->onProbeMoved = [this] {
+            if (m_overlay)
+                m_overlay->update();
+        };
         t->onStrokeActiveChanged = [this](bool active) {
             updateCursor();
-            m_overlay->update();
+            if (m_overlay)
+                m_overlay->update();
             Q_EMIT strokeActiveChanged(active);
         };
     }
     // The probe sits in LPS: redraw it when the camera moves.
     connect(m_view, &VolumeView::frameRendered, m_overlay, [this] {
-        if (m_overlay->isVisible())
+        if (m_overlay && m_overlay->isVisible())
             m_overlay->update();
     });
     connect(m_workspace, &Workspace::volumeChanged, this, &ToolController::volumeChanged);
@@ -82,7 +86,7 @@ ToolController::ToolController(Workspace *workspace, VolumeView *view, QWidget *
 
 ToolController::~ToolController()
 {
-    if (m_view->interaction() == &m_grab || m_view->interaction() == &m_push)
+    if (m_view && (m_view->interaction() == &m_grab || m_view->interaction() == &m_push))
         m_view->setInteraction(nullptr);
 }
 
@@ -113,9 +117,12 @@ void ToolController::setTool(Tool tool)
     m_tool = tool;
     m_actions[int(tool)]->setChecked(true);
     ProbeTool *probe = activeProbe();
-    m_view->setInteraction(probe);
-    m_view->setMouseTracking(probe != nullptr); // the probe follows the cursor before the press
-    m_overlay->setProbe(probe);
+    if (m_view) {
+        m_view->setInteraction(probe);
+        m_view->setMouseTracking(probe != nullptr); // the probe follows the cursor before the press
+    }
+    if (m_overlay)
+        m_overlay->setProbe(probe);
     updateCursor();
     Q_EMIT toolChanged(tool);
 }
@@ -147,6 +154,8 @@ void ToolController::volumeChanged()
 
 void ToolController::updateCursor()
 {
+    if (!m_view)
+        return;
     switch (m_tool) {
     case Tool::Rotate:
         m_view->setCursor(Qt::SizeAllCursor);

@@ -5,6 +5,7 @@
 #include "ui/tools/pushtool.h"
 
 #include <QObject>
+#include <QPointer>
 
 class QAction;
 class QActionGroup;
@@ -60,10 +61,10 @@ private:
     void volumeChanged();
 
     Workspace *m_workspace;
-    VolumeView *m_view;
+    QPointer<VolumeView> m_view; // a sibling in the window: it may go first when the window is destroyed
     GrabTool m_grab;
     PushTool m_push;
-    ProbeOverlay *m_overlay;
+    QPointer<ProbeOverlay> m_overlay; // the view's child
     Tool m_tool = Tool::Rotate;
     QActionGroup *m_group;
     QAction *m_actions[3] = {};
