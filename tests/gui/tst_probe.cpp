@@ -257,6 +257,19 @@ private Q_SLOTS:
         QTest::mouseRelease(f.view, Qt::LeftButton, {}, centre + QPoint(0, 12));
         QVERIFY(undo->isEnabled());
         QCOMPARE(f.ws->undoStack()->count(), 2);
+
+        // Escape mid-stroke takes the stroke back: the field as before the press, no undo step.
+        const std::vector<glm::vec3> before = f.ws->deformation().field().values();
+        QTest::mousePress(f.view, Qt::LeftButton, {}, centre);
+        QTest::mouseMove(f.view, centre + QPoint(15, 5));
+        QVERIFY(!sameBits(before, f.ws->deformation().field().values()));
+        f.tools->cancelStrokeAction()->trigger();
+        QVERIFY(sameBits(before, f.ws->deformation().field().values()));
+        QTest::mouseMove(f.view, centre + QPoint(25, 5));
+        QTest::mouseRelease(f.view, Qt::LeftButton, {}, centre + QPoint(25, 5));
+        QVERIFY(sameBits(before, f.ws->deformation().field().values()));
+        QCOMPARE(f.ws->undoStack()->count(), 2);
+        QVERIFY(undo->isEnabled());
     }
 };
 

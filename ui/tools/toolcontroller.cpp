@@ -58,6 +58,17 @@ ToolController::ToolController(Workspace *workspace, VolumeView *view, QWidget *
     connect(m_larger, &QAction::triggered, this, [this] { setRadiusMm(radiusMm() * radiusStepFactor); });
     window->addAction(m_smaller);
     window->addAction(m_larger);
+    m_cancel = new QAction(tr("Cancel Stroke"), this);
+    m_cancel->setObjectName(QStringLiteral("actionCancelStroke"));
+    m_cancel->setShortcut(QKeySequence(Qt::Key_Escape));
+    connect(m_cancel, &QAction::triggered, this, [this] {
+        if (ProbeTool *p = activeProbe(); p && p->strokeActive()) {
+            p->cancelStroke(); // the rest of the drag does nothing; the release makes no undo step
+            if (m_view)
+                m_view->setInteracting(false);
+        }
+    });
+    window->addAction(m_cancel);
 
     for (ProbeTool *t : {static_cast<ProbeTool *>(&m_grab), static_cast<ProbeTool *>(&m_push)}) {
         t->onProbeMoved = [this] {

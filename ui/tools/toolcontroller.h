@@ -21,7 +21,7 @@ class Workspace;
 
 // The interaction modes of the 3D view and their controls: Rotate (the view's own orbit), Grab and Push, as
 // checkable actions with the single-key shortcuts R, G and P; the probe radius in mm (a spin box, and [ and ]
-// to shrink or grow it); the cursor of each mode; and the probe drawn over the view.
+// to shrink or grow it); Escape to take back the stroke in progress; the cursor of each mode; and the probe drawn over the view.
 class ToolController : public QObject
 {
     Q_OBJECT
@@ -43,6 +43,7 @@ public:
     QAction *toolAction(Tool tool) const;
     QAction *radiusSmallerAction() const { return m_smaller; }
     QAction *radiusLargerAction() const { return m_larger; }
+    QAction *cancelStrokeAction() const { return m_cancel; } // Escape: the field as before the press
     // The tool bar: the three modes and the radius spin box (objectName probeToolBar / probeRadiusSpin).
     QToolBar *createToolBar(QWidget *parent);
 
@@ -70,6 +71,7 @@ private:
     QAction *m_actions[3] = {};
     QAction *m_smaller;
     QAction *m_larger;
+    QAction *m_cancel;
     QDoubleSpinBox *m_spin = nullptr;
 };
 
