@@ -38,10 +38,10 @@ DeformationActions::DeformationActions(QMainWindow *window, Workspace *workspace
     QUndoStack *stack = m_workspace->undoStack();
     m_undo = stack->createUndoAction(this, tr("&Undo"));
     m_undo->setObjectName(QStringLiteral("actionUndo"));
-    m_undo->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_Z)});
+    m_undo->setShortcuts({ QKeySequence(Qt::CTRL | Qt::Key_Z) });
     m_redo = stack->createRedoAction(this, tr("&Redo"));
     m_redo->setObjectName(QStringLiteral("actionRedo"));
-    m_redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    m_redo->setShortcuts({ QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y) });
     // An undo in the middle of a stroke would write old values under the stroke's live deltas.
     connect(m_tools, &ToolController::strokeActiveChanged, this, &DeformationActions::updateUndoEnabled);
     connect(m_workspace, &Workspace::deformationReplaced, this, &DeformationActions::updateGridChecks);
@@ -65,7 +65,8 @@ void DeformationActions::addFileActions(QMenu *file)
     QAction *load = file->addAction(tr("&Load Deformation State…"), this, [this] { loadStateInteractively(); });
     load->setObjectName(QStringLiteral("actionLoadDeformation"));
     load->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
-    QAction *exp = file->addAction(tr("&Export Displacement Field (ITK / Slicer)…"), this, [this] { exportFieldInteractively(); });
+    QAction *exp = file->addAction(
+        tr("&Export Displacement Field (ITK / Slicer)…"), this, [this] { exportFieldInteractively(); });
     exp->setObjectName(QStringLiteral("actionExportDisplacement"));
     exp->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
 }
@@ -83,7 +84,8 @@ QMenu *DeformationActions::addDeformationMenu(QMenuBar *bar)
 {
     QMenu *menu = bar->addMenu(tr("&Deformation"));
     menu->setObjectName(QStringLiteral("deformationMenu"));
-    for (ToolController::Tool t : {ToolController::Tool::Rotate, ToolController::Tool::Grab, ToolController::Tool::Push})
+    for (ToolController::Tool t :
+        { ToolController::Tool::Rotate, ToolController::Tool::Grab, ToolController::Tool::Push })
         menu->addAction(m_tools->toolAction(t));
     menu->addAction(m_tools->radiusSmallerAction());
     menu->addAction(m_tools->radiusLargerAction());
@@ -119,7 +121,8 @@ void DeformationActions::updateGridChecks()
         return;
     const ConstVolumePtr v = m_workspace->volume();
     for (QAction *a : m_gridGroup->actions())
-        a->setChecked(v && DeformationGrid::nodeCountsFor(v->geometry(), a->data().toInt()) == m_workspace->deformation().nodes());
+        a->setChecked(v
+            && DeformationGrid::nodeCountsFor(v->geometry(), a->data().toInt()) == m_workspace->deformation().nodes());
 }
 
 bool DeformationActions::setGridTarget(int target)
@@ -156,12 +159,14 @@ QString DeformationActions::askPath(PathKind kind, const QString &suggestion)
         return m_paths(kind, suggestion);
     switch (kind) {
     case PathKind::SaveState:
-        return QFileDialog::getSaveFileName(m_window, tr("Save Deformation State"), suggestion, tr("Deformation state (*.nrrd)"));
+        return QFileDialog::getSaveFileName(
+            m_window, tr("Save Deformation State"), suggestion, tr("Deformation state (*.nrrd)"));
     case PathKind::LoadState:
-        return QFileDialog::getOpenFileName(m_window, tr("Load Deformation State"), suggestion, tr("Deformation state (*.nrrd);;All files (*)"));
+        return QFileDialog::getOpenFileName(
+            m_window, tr("Load Deformation State"), suggestion, tr("Deformation state (*.nrrd);;All files (*)"));
     case PathKind::Export:
         return QFileDialog::getSaveFileName(m_window, tr("Export Displacement Field"), suggestion,
-                                            tr("NRRD (*.nrrd);;MetaImage (*.mha);;NIfTI (*.nii.gz)"));
+            tr("NRRD (*.nrrd);;MetaImage (*.mha);;NIfTI (*.nii.gz)"));
     }
     return {};
 }
@@ -234,8 +239,8 @@ bool DeformationActions::exportField(const QString &path)
         return false;
     }
     QApplication::setOverrideCursor(Qt::WaitCursor);
-    const InverseDisplacement inv = InverseDisplacement::compute(m_workspace->deformation().field(), v->geometry(),
-                                                                 InverseDisplacement::defaultDims(v->geometry()));
+    const InverseDisplacement inv = InverseDisplacement::compute(
+        m_workspace->deformation().field(), v->geometry(), InverseDisplacement::defaultDims(v->geometry()));
     QString error;
     const bool ok = DeformationExport::write(path, inv, &error);
     QApplication::restoreOverrideCursor();
@@ -245,7 +250,8 @@ bool DeformationActions::exportField(const QString &path)
 
 bool DeformationActions::saveStateInteractively()
 {
-    const QString path = askPath(PathKind::SaveState, m_lastStatePath.isEmpty() ? suggestedPath(QStringLiteral(".nrrd")) : m_lastStatePath);
+    const QString path = askPath(
+        PathKind::SaveState, m_lastStatePath.isEmpty() ? suggestedPath(QStringLiteral(".nrrd")) : m_lastStatePath);
     if (path.isEmpty())
         return false;
     if (!saveState(path)) {
@@ -260,7 +266,8 @@ bool DeformationActions::loadStateInteractively()
 {
     if (!m_guard->confirm(tr("load another deformation state")))
         return false;
-    const QString path = askPath(PathKind::LoadState, m_lastStatePath.isEmpty() ? suggestedPath(QStringLiteral(".nrrd")) : m_lastStatePath);
+    const QString path = askPath(
+        PathKind::LoadState, m_lastStatePath.isEmpty() ? suggestedPath(QStringLiteral(".nrrd")) : m_lastStatePath);
     if (path.isEmpty())
         return false;
     if (!loadState(path)) {

@@ -32,7 +32,7 @@ public:
     // Returns the chosen path, or an empty string when the user cancelled.
     using PathProvider = std::function<QString(PathKind kind, const QString &suggestion)>;
 
-    static constexpr int gridTargets[] = {16, 24, 32, 48, 64, 96, 128};
+    static constexpr int gridTargets[] = { 16, 24, 32, 48, 64, 96, 128 };
 
     DeformationActions(QMainWindow *window, Workspace *workspace, ToolController *tools);
 
@@ -48,7 +48,7 @@ public:
     bool loadState(const QString &path);
     bool exportField(const QString &path);
     bool setGridTarget(int target); // undoable; false when the grid already has that size or there is no volume
-    void resetDeformation();        // undoable
+    void resetDeformation(); // undoable
 
     // The interactive forms: ask for a path (and, before a load, about unsaved work); show errors in words.
     bool saveStateInteractively();

@@ -5,7 +5,8 @@
 
 namespace palpate {
 
-HistoryDock::HistoryDock(QUndoStack *stack, QWidget *parent) : QDockWidget(tr("History"), parent), m_view(new QUndoView(stack, this))
+HistoryDock::HistoryDock(QUndoStack *stack, QWidget *parent)
+    : QDockWidget(tr("History"), parent), m_view(new QUndoView(stack, this))
 {
     setObjectName(QStringLiteral("historyDock"));
     m_view->setObjectName(QStringLiteral("historyView"));

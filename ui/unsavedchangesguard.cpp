@@ -20,7 +20,7 @@ bool UnsavedChangesGuard::confirm(const QString &what)
         return true;
     ++m_prompts;
     QMessageBox box(QMessageBox::Warning, tr("Unsaved deformation"),
-                    tr("The deformation has changes that are not saved."), QMessageBox::NoButton, m_window);
+        tr("The deformation has changes that are not saved."), QMessageBox::NoButton, m_window);
     box.setObjectName(QStringLiteral("unsavedChangesBox"));
     box.setInformativeText(tr("Save the deformation state before you %1?").arg(what));
     box.setStandardButtons(QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);

@@ -65,7 +65,7 @@ bool waitForSwap(VolumeView *view, int timeoutMs = 10000)
 void send(VolumeView *view, QEvent::Type type, const QPointF &pos, Qt::MouseButtons buttons)
 {
     QMouseEvent e(type, pos, view->mapToGlobal(pos), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons,
-                  Qt::NoModifier);
+        Qt::NoModifier);
     QApplication::sendEvent(view, &e);
 }
 
@@ -106,7 +106,9 @@ int runInteract(const QStringList &args)
     ToolController *tools = window.toolController();
     // rotate: the same drag orbiting the camera, for the render cost of the interactive level of detail alone.
     const bool rotate = tool == u"rotate";
-    tools->setTool(rotate ? ToolController::Tool::Rotate : tool == u"push" ? ToolController::Tool::Push : ToolController::Tool::Grab);
+    tools->setTool(rotate     ? ToolController::Tool::Rotate
+            : tool == u"push" ? ToolController::Tool::Push
+                              : ToolController::Tool::Grab);
     if (radius > 0.0)
         tools->setRadiusMm(radius);
     for (int i = 0; i < 3; ++i) { // the first frames upload the volume and compile shaders
@@ -161,19 +163,20 @@ int runInteract(const QStringList &args)
     const glm::ivec3 d = window.workspace()->volume()->dims();
     const glm::ivec3 n = window.workspace()->deformation().nodes();
     std::printf("interact: %s %dx%dx%d, grid %dx%dx%d, %s radius %.1f mm, window %dx%d (view %dx%d), %d moves\n",
-                qPrintable(source), d.x, d.y, d.z, n.x, n.y, n.z, qPrintable(tool), tools->radiusMm(), width, height,
-                view->width(), view->height(), moves);
-    std::printf("  move -> frame swapped  median %7.1f ms  p95 %7.1f ms  mean %7.1f  max %7.1f\n", l.median, l.p95, l.mean, l.max);
+        qPrintable(source), d.x, d.y, d.z, n.x, n.y, n.z, qPrintable(tool), tools->radiusMm(), width, height,
+        view->width(), view->height(), moves);
+    std::printf("  move -> frame swapped  median %7.1f ms  p95 %7.1f ms  mean %7.1f  max %7.1f\n", l.median, l.p95,
+        l.mean, l.max);
     std::printf("  event handler          median %7.1f ms  p95 %7.1f ms  (revert + ChainMail)\n", hs.median, hs.p95);
- std::printf("  move -> paintGL done   median %7.1f ms  p95 %7.1f ms\n", p.median, p.p95);
-    std::printf("  renderer GPU time      median %7.1f ms  p95 %7.1f ms  (%zu frames timed)\n", g.median, g.p95, gpu.size());
+    std::printf("  move -> paintGL done   median %7.1f ms  p95 %7.1f ms\n", p.median, p.p95);
+    std::printf(
+        "  renderer GPU time      median %7.1f ms  p95 %7.1f ms  (%zu frames timed)\n", g.median, g.p95, gpu.size());
     std::printf("  press (pick)           %7.1f ms;  release -> refined frame %7.1f ms\n", pressMs, refineMs);
     return 0;
 }
 
 const bool registered = registerCommand(QStringLiteral("interact"),
-                                        QStringLiteral("mouse-move to frame latency of a grab drag in the main window"),
-                                        runInteract);
+    QStringLiteral("mouse-move to frame latency of a grab drag in the main window"), runInteract);
 
 } // namespace
 } // namespace palpate::bench

@@ -104,7 +104,8 @@ private Q_SLOTS:
         action(w, "actionResetDeformation")->trigger();
         QVERIFY(w.workspace()->deformation().field().isZero());
         QVERIFY(w.isWindowModified());
-        QCOMPARE(w.workspace()->undoStack()->text(w.workspace()->undoStack()->index() - 1), QStringLiteral("Reset deformation"));
+        QCOMPARE(w.workspace()->undoStack()->text(w.workspace()->undoStack()->index() - 1),
+            QStringLiteral("Reset deformation"));
 
         int prompts = 0;
         answerNextBox(QStringLiteral("unsavedChangesBox"), QStringLiteral("unsavedDiscardButton"), &prompts);
@@ -164,7 +165,7 @@ private Q_SLOTS:
         MainWindow w;
         open(w);
         grabSomething(w);
-        for (const char *name : {"field.nrrd", "field.mha", "field.nii.gz"}) {
+        for (const char *name : { "field.nrrd", "field.mha", "field.nii.gz" }) {
             const QString path = m_dir.filePath(QString::fromLatin1(name));
             provide(w, path);
             action(w, "actionExportDisplacement")->trigger();

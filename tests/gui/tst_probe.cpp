@@ -87,7 +87,8 @@ private Q_SLOTS:
         f.drag(centre, QPoint(40, -25));
         QVERIFY(!f.view->interacting()); // released: refined
         QCOMPARE(f.ws->undoStack()->count(), 1);
-        QVERIFY2(f.ws->undoStack()->text(0).startsWith(QStringLiteral("Grab ")), qPrintable(f.ws->undoStack()->text(0)));
+        QVERIFY2(
+            f.ws->undoStack()->text(0).startsWith(QStringLiteral("Grab ")), qPrintable(f.ws->undoStack()->text(0)));
         QVERIFY(f.ws->undoStack()->text(0).contains(QStringLiteral(" mm at (")));
         const std::vector<glm::vec3> after = f.ws->deformation().field().values();
         QVERIFY(!sameBits(before, after));
@@ -100,13 +101,14 @@ private Q_SLOTS:
         const glm::dvec3 moved = f.ws->deformation().field().forward(g.materialPointBoxMm());
         const glm::dvec3 expected = DeformationGrid::boxMmFromLps(geo, *g.probeCentre());
         QVERIFY2(glm::length(moved - expected) < 0.05 * glm::length(g.dragLps()) + 0.05,
-                 qPrintable(QStringLiteral("material point off by %1 mm").arg(glm::length(moved - expected))));
+            qPrintable(QStringLiteral("material point off by %1 mm").arg(glm::length(moved - expected))));
 
         // Perspective-correct: the dragged point projects back to where the mouse was released.
-        const std::optional<QPointF> onScreen = ViewPlane::project(f.view->camera(), QSizeF(f.view->size()), *g.probeCentre());
+        const std::optional<QPointF> onScreen
+            = ViewPlane::project(f.view->camera(), QSizeF(f.view->size()), *g.probeCentre());
         QVERIFY(onScreen);
         QVERIFY2(QLineF(*onScreen, QPointF(centre + QPoint(40, -25))).length() < 0.5,
-                 qPrintable(QStringLiteral("released at %1,%2").arg(onScreen->x()).arg(onScreen->y())));
+            qPrintable(QStringLiteral("released at %1,%2").arg(onScreen->x()).arg(onScreen->y())));
 
         const QImage frameAfter = f.frame();
         QVERIFY(frameAfter != frameBefore);
@@ -158,8 +160,8 @@ private Q_SLOTS:
         QVERIFY(f.tools->pushTool().strokeActive());
         QVERIFY(f.view->interacting());
         // Into the tissue with the wheel, then sideways.
-        QWheelEvent wheel(QPointF(centre), f.view->mapToGlobal(QPointF(centre)), QPoint(), QPoint(0, 240), Qt::LeftButton,
-                          Qt::NoModifier, Qt::NoScrollPhase, false);
+        QWheelEvent wheel(QPointF(centre), f.view->mapToGlobal(QPointF(centre)), QPoint(), QPoint(0, 240),
+            Qt::LeftButton, Qt::NoModifier, Qt::NoScrollPhase, false);
         QApplication::sendEvent(f.view, &wheel);
         for (int i = 1; i <= 5; ++i)
             QTest::mouseMove(f.view, centre + QPoint(6 * i, 3 * i));
@@ -169,7 +171,8 @@ private Q_SLOTS:
         QVERIFY(!f.ws->deformation().field().isZero());
 
         const DisplacementField &field = f.ws->deformation().field();
-        const glm::dvec3 c = DeformationGrid::boxMmFromLps(f.ws->deformation().volumeGeometry(), f.tools->pushTool().centreLps());
+        const glm::dvec3 c
+            = DeformationGrid::boxMmFromLps(f.ws->deformation().volumeGeometry(), f.tools->pushTool().centreLps());
         const double r = f.tools->pushTool().radiusMm();
         const double tolerance = 0.02 * r; // ChainMail's pull-back after the follow-up pushes
         double deepest = r;
@@ -177,10 +180,12 @@ private Q_SLOTS:
         for (int z = 0; z < n.z; ++z)
             for (int y = 0; y < n.y; ++y)
                 for (int x = 0; x < n.x; ++x) {
-                    const glm::dvec3 p = field.nodeRestPosition(x, y, z) + glm::dvec3(field.at(field.nodeIndex(x, y, z)));
+                    const glm::dvec3 p
+                        = field.nodeRestPosition(x, y, z) + glm::dvec3(field.at(field.nodeIndex(x, y, z)));
                     deepest = std::min(deepest, glm::length(p - c));
                 }
-        QVERIFY2(deepest >= r - tolerance, qPrintable(QStringLiteral("a node %1 mm from the centre of a %2 mm sphere").arg(deepest).arg(r)));
+        QVERIFY2(deepest >= r - tolerance,
+            qPrintable(QStringLiteral("a node %1 mm from the centre of a %2 mm sphere").arg(deepest).arg(r)));
     }
 
     void shortcutsSwitchModesAndRadius()

@@ -47,9 +47,9 @@ private Q_SLOTS:
         DeformDeltaComposer c;
         c.begin(glm::ivec3(4));
         DeformationDelta a;
-        a.nodes = {{5, glm::vec3(0.0f), glm::vec3(1.0f)}, {9, glm::vec3(2.0f), glm::vec3(3.0f)}};
+        a.nodes = { { 5, glm::vec3(0.0f), glm::vec3(1.0f) }, { 9, glm::vec3(2.0f), glm::vec3(3.0f) } };
         DeformationDelta b;
-        b.nodes = {{5, glm::vec3(1.0f), glm::vec3(4.0f)}, {9, glm::vec3(3.0f), glm::vec3(2.0f)}};
+        b.nodes = { { 5, glm::vec3(1.0f), glm::vec3(4.0f) }, { 9, glm::vec3(3.0f), glm::vec3(2.0f) } };
         c.add(a);
         c.add(b);
         const DeformationDelta r = c.result();
@@ -118,8 +118,10 @@ private Q_SLOTS:
                 // Where tissue is now: at a node's deformed position, as a pick on screen would find it.
                 const DisplacementField &field = ws.deformation().field();
                 const glm::ivec3 n = field.nodes();
-                const glm::ivec3 node(int(unit(rng) * n.x) % n.x, int(unit(rng) * n.y) % n.y, int(unit(rng) * n.z) % n.z);
-                const glm::dvec3 box = field.nodeRestPosition(node.x, node.y, node.z) + glm::dvec3(field.at(field.nodeIndex(node.x, node.y, node.z)));
+                const glm::ivec3 node(
+                    int(unit(rng) * n.x) % n.x, int(unit(rng) * n.y) % n.y, int(unit(rng) * n.z) % n.z);
+                const glm::dvec3 box = field.nodeRestPosition(node.x, node.y, node.z)
+                    + glm::dvec3(field.at(field.nodeIndex(node.x, node.y, node.z)));
                 push.setRadiusMm(0.5 * radius);
                 QVERIFY(push.beginPush(DeformationGrid::lpsFromBoxMm(g, box), normal));
                 for (int m = 0; m < moves; ++m)

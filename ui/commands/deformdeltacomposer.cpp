@@ -16,7 +16,8 @@ bool sameBits(const glm::vec3 &a, const glm::vec3 &b)
 
 void DeformDeltaComposer::begin(const glm::ivec3 &nodes)
 {
-    const std::size_t count = std::size_t(std::max(0, nodes.x)) * std::size_t(std::max(0, nodes.y)) * std::size_t(std::max(0, nodes.z));
+    const std::size_t count
+        = std::size_t(std::max(0, nodes.x)) * std::size_t(std::max(0, nodes.y)) * std::size_t(std::max(0, nodes.z));
     if (m_slot.size() != count) {
         m_slot.assign(count, 0);
     } else {
@@ -34,7 +35,7 @@ void DeformDeltaComposer::record(std::int64_t node, const glm::vec3 &before, con
         return;
     std::int32_t &slot = m_slot[std::size_t(node)];
     if (slot == 0) {
-        m_changes.push_back({node, before, after});
+        m_changes.push_back({ node, before, after });
         slot = std::int32_t(m_changes.size());
     } else {
         m_changes[std::size_t(slot - 1)].after = after;
@@ -60,7 +61,8 @@ void DeformDeltaComposer::addReverted(const DeformationDelta &delta)
 
 bool DeformDeltaComposer::changed() const
 {
-    return std::any_of(m_changes.begin(), m_changes.end(), [](const NodeDelta &d) { return !sameBits(d.before, d.after); });
+    return std::any_of(
+        m_changes.begin(), m_changes.end(), [](const NodeDelta &d) { return !sameBits(d.before, d.after); });
 }
 
 DeformationDelta DeformDeltaComposer::result() const
@@ -76,7 +78,8 @@ DeformationDelta DeformDeltaComposer::result() const
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);
     }
-    std::sort(out.nodes.begin(), out.nodes.end(), [](const NodeDelta &a, const NodeDelta &b) { return a.node < b.node; });
+    std::sort(
+        out.nodes.begin(), out.nodes.end(), [](const NodeDelta &a, const NodeDelta &b) { return a.node < b.node; });
     if (!out.nodes.empty()) {
         out.dirtyMin = lo;
         out.dirtyMax = hi;

@@ -17,7 +17,7 @@ class DeformDeltaComposer
 public:
     // Starts a stroke on a field of `nodes` (reuses the index buffer when the node count is the same).
     void begin(const glm::ivec3 &nodes);
-    void add(const DeformationDelta &delta);         // a change the engine made
+    void add(const DeformationDelta &delta); // a change the engine made
     void addReverted(const DeformationDelta &delta); // a change the engine undid (revertDeformationDelta)
 
     // The composed change since begin(): nodes in index order, their dirty box, no stroke.
@@ -28,7 +28,7 @@ public:
 private:
     void record(std::int64_t node, const glm::vec3 &before, const glm::vec3 &after);
 
-    glm::ivec3 m_nodes{0};
+    glm::ivec3 m_nodes { 0 };
     std::vector<std::int32_t> m_slot; // node -> index into m_changes + 1; 0: untouched
     std::vector<NodeDelta> m_changes;
     std::vector<Stroke> m_strokes;

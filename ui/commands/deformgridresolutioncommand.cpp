@@ -12,14 +12,16 @@ namespace palpate {
 
 GridResolutionCommand::GridResolutionCommand(Workspace *workspace, const glm::ivec3 &nodes, QUndoCommand *parent)
     : QUndoCommand(QCoreApplication::translate("palpate::GridResolutionCommand", "Deformation grid %1×%2×%3")
-                       .arg(nodes.x).arg(nodes.y).arg(nodes.z),
-                   parent),
+                       .arg(nodes.x)
+                       .arg(nodes.y)
+                       .arg(nodes.z),
+        parent),
       m_workspace(workspace), m_before(workspace->deformation().state()), m_nodes(nodes)
 {
 }
 
-GridResolutionCommand::GridResolutionCommand(Workspace *workspace, DeformationState state, const QString &text,
-                                             QUndoCommand *parent)
+GridResolutionCommand::GridResolutionCommand(
+    Workspace *workspace, DeformationState state, const QString &text, QUndoCommand *parent)
     : QUndoCommand(text, parent), m_workspace(workspace), m_before(workspace->deformation().state()),
       m_nodes(state.field.nodes()), m_after(std::move(state))
 {

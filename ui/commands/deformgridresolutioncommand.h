@@ -24,7 +24,8 @@ public:
     // Resample to `nodes` (redo).
     GridResolutionCommand(Workspace *workspace, const glm::ivec3 &nodes, QUndoCommand *parent = nullptr);
     // Replace by `state` (redo), e.g. one loaded from a file.
-    GridResolutionCommand(Workspace *workspace, DeformationState state, const QString &text, QUndoCommand *parent = nullptr);
+    GridResolutionCommand(
+        Workspace *workspace, DeformationState state, const QString &text, QUndoCommand *parent = nullptr);
 
     void undo() override;
     void redo() override;
@@ -36,7 +37,7 @@ public:
 private:
     QPointer<Workspace> m_workspace;
     DeformationState m_before;
-    glm::ivec3 m_nodes{0};
+    glm::ivec3 m_nodes { 0 };
     std::optional<DeformationState> m_after; // set: replace by it; unset: resample to m_nodes
     bool m_skipRedo = false;
 };

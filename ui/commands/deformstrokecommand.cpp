@@ -16,7 +16,7 @@ DeformationDelta strokeOnly(const Stroke &s)
 } // namespace
 
 StrokeCommand::StrokeCommand(Workspace *workspace, DeformationDelta delta, std::vector<Stroke> strokes,
-                             const QString &text, QUndoCommand *parent)
+    const QString &text, QUndoCommand *parent)
     : QUndoCommand(text, parent), m_workspace(workspace), m_delta(std::move(delta)), m_strokes(std::move(strokes))
 {
     m_delta.hasStroke = false;

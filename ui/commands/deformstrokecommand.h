@@ -18,21 +18,20 @@ class Workspace;
 class StrokeCommand : public QUndoCommand
 {
 public:
-    static constexpr int commandId = 0x5057; // no merging (one stroke, one step); id() only tells the kind
 
     StrokeCommand(Workspace *workspace, DeformationDelta delta, std::vector<Stroke> strokes, const QString &text,
-                  QUndoCommand *parent = nullptr);
+        QUndoCommand *parent = nullptr);
 
     void undo() override;
     void redo() override;
-    int id() const override { return -1; }
+    int id() const override { return -1; } // never merged: one stroke, one step
 
     const DeformationDelta &delta() const { return m_delta; }
     const std::vector<Stroke> &strokes() const { return m_strokes; }
 
 private:
     QPointer<Workspace> m_workspace; // the stack is the workspace's; guard anyway for teardown order
-    DeformationDelta m_delta;        // hasStroke false: the strokes go separately
+    DeformationDelta m_delta; // hasStroke false: the strokes go separately
     std::vector<Stroke> m_strokes;
     bool m_applied = true;
 };

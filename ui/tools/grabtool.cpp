@@ -17,7 +17,8 @@ bool GrabTool::beginGrab(const glm::dvec3 &pickedLps, const glm::dvec3 &viewDire
     const VolumeGeometry &g = m_workspace->deformation().volumeGeometry();
     m_picked = pickedLps;
     m_normal = glm::normalize(viewDirection);
-    m_material = m_workspace->deformation().field().inverse(DeformationGrid::boxMmFromLps(g, pickedLps), inverseIterations);
+    m_material
+        = m_workspace->deformation().field().inverse(DeformationGrid::boxMmFromLps(g, pickedLps), inverseIterations);
     m_dragLps = glm::dvec3(0.0);
     m_last = {};
     beginStroke();

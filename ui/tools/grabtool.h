@@ -37,11 +37,11 @@ protected:
     QString strokeText() const override;
 
 private:
-    glm::dvec3 m_picked{0.0};   // LPS
-    glm::dvec3 m_normal{0.0, 0.0, 1.0};
-    glm::dvec3 m_material{0.0}; // box mm, rest position of the picked tissue
-    glm::dvec3 m_dragLps{0.0};
-    DeformationDelta m_last;    // the stroke's current grab, taken back before the next
+    glm::dvec3 m_picked { 0.0 }; // LPS
+    glm::dvec3 m_normal { 0.0, 0.0, 1.0 };
+    glm::dvec3 m_material { 0.0 }; // box mm, rest position of the picked tissue
+    glm::dvec3 m_dragLps { 0.0 };
+    DeformationDelta m_last; // the stroke's current grab, taken back before the next
 };
 
 } // namespace palpate

@@ -12,7 +12,7 @@
 
 namespace palpate {
 
-ProbeTool::ProbeTool(Workspace *workspace) : m_workspace(workspace) {}
+ProbeTool::ProbeTool(Workspace *workspace) : m_workspace(workspace) { }
 
 void ProbeTool::setRadiusMm(double radiusMm)
 {
@@ -54,7 +54,8 @@ void ProbeTool::endStroke()
         return;
     setActive(false);
     if (m_composer.changed()) {
-        m_workspace->undoStack()->push(new StrokeCommand(m_workspace, m_composer.result(), m_composer.strokes(), strokeText()));
+        m_workspace->undoStack()->push(
+            new StrokeCommand(m_workspace, m_composer.result(), m_composer.strokes(), strokeText()));
         return;
     }
     // Nothing moved (a click, or a drag back to where it began): no undo step, and no log entries either.
@@ -84,7 +85,7 @@ void ProbeTool::abandonStroke()
 
 std::optional<glm::dvec3> ProbeTool::pick(const VolumeView &view, const QPointF &pos)
 {
-    for (const float threshold : {0.5f, 0.15f, 0.03f})
+    for (const float threshold : { 0.5f, 0.15f, 0.03f })
         if (std::optional<glm::dvec3> p = view.pickFirstVisible(pos, threshold))
             return p;
     return std::nullopt;

@@ -33,9 +33,9 @@ protected:
 private:
     void pushAt(const glm::dvec3 &centreLps);
 
-    glm::dvec3 m_start{0.0};
-    glm::dvec3 m_centre{0.0};
-    glm::dvec3 m_normal{0.0, 0.0, 1.0};
+    glm::dvec3 m_start { 0.0 };
+    glm::dvec3 m_centre { 0.0 };
+    glm::dvec3 m_normal { 0.0, 0.0, 1.0 };
     QPointF m_lastPos;
 };
 

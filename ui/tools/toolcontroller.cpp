@@ -30,9 +30,11 @@ ToolController::ToolController(Workspace *workspace, VolumeView *view, QWidget *
         QString tip;
     };
     const Spec specs[] = {
-        {Tool::Rotate, "actionToolRotate", tr("&Rotate"), Qt::Key_R, tr("Rotate: drag to orbit, middle-drag to pan, wheel to zoom (R)")},
-        {Tool::Grab, "actionToolGrab", tr("&Grab"), Qt::Key_G, tr("Grab: drag tissue in the view plane (G)")},
-        {Tool::Push, "actionToolPush", tr("&Push"), Qt::Key_P, tr("Push: a sphere that pushes tissue aside; the wheel moves it along the view ray while pressed (P)")},
+        { Tool::Rotate, "actionToolRotate", tr("&Rotate"), Qt::Key_R,
+            tr("Rotate: drag to orbit, middle-drag to pan, wheel to zoom (R)") },
+        { Tool::Grab, "actionToolGrab", tr("&Grab"), Qt::Key_G, tr("Grab: drag tissue in the view plane (G)") },
+        { Tool::Push, "actionToolPush", tr("&Push"), Qt::Key_P,
+            tr("Push: a sphere that pushes tissue aside; the wheel moves it along the view ray while pressed (P)") },
     };
     for (const Spec &s : specs) {
         QAction *a = new QAction(s.text, this);
@@ -70,7 +72,7 @@ ToolController::ToolController(Workspace *workspace, VolumeView *view, QWidget *
     });
     window->addAction(m_cancel);
 
-    for (ProbeTool *t : {static_cast<ProbeTool *>(&m_grab), static_cast<ProbeTool *>(&m_push)}) {
+    for (ProbeTool *t : { static_cast<ProbeTool *>(&m_grab), static_cast<ProbeTool *>(&m_push) }) {
         t->onProbeMoved = [this] {
             if (m_overlay)
                 m_overlay->update();
@@ -159,7 +161,7 @@ void ToolController::volumeChanged()
     if (const ConstVolumePtr v = m_workspace->volume()) {
         // A probe a tenth of the volume's size, in whole half millimetres: it means the same on every volume.
         const glm::dvec3 box = v->geometry().boxSizeMm();
-        setRadiusMm(std::max(ProbeTool::minRadiusMm, std::round(0.2 * std::max({box.x, box.y, box.z})) * 0.5));
+        setRadiusMm(std::max(ProbeTool::minRadiusMm, std::round(0.2 * std::max({ box.x, box.y, box.z })) * 0.5));
     }
 }
 

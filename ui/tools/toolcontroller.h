@@ -21,7 +21,8 @@ class Workspace;
 
 // The interaction modes of the 3D view and their controls: Rotate (the view's own orbit), Grab and Push, as
 // checkable actions with the single-key shortcuts R, G and P; the probe radius in mm (a spin box, and [ and ]
-// to shrink or grow it); Escape to take back the stroke in progress; the cursor of each mode; and the probe drawn over the view.
+// to shrink or grow it); Escape to take back the stroke in progress; the cursor of each mode; and the probe drawn over
+// the view.
 class ToolController : public QObject
 {
     Q_OBJECT
