@@ -13,8 +13,11 @@
 
 #include <QAbstractButton>
 #include <QAction>
+#include <QDialog>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QMessageBox>
+#include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QUndoStack>
@@ -136,6 +139,24 @@ private Q_SLOTS:
         QCOMPARE(w.workspace()->deformation().nodes(), before.field.nodes());
         QVERIFY(sameBits(w.workspace()->deformation().field().values(), before.field.values()));
         QVERIFY(w.workspace()->deformation().strokes() == before.strokes);
+    }
+
+    void chainMailLimitsDialogSetsParams()
+    {
+        MainWindow w;
+        open(w);
+        QTimer::singleShot(50, [] {
+            for (QWidget *top : QApplication::topLevelWidgets())
+                if (auto *d = qobject_cast<QDialog *>(top); d && d->objectName() == QStringLiteral("chainMailDialog")) {
+                    d->findChild<QDoubleSpinBox *>(QStringLiteral("compressionSpin"))->setValue(20.0);
+                    d->findChild<QSpinBox *>(QStringLiteral("relaxSpin"))->setValue(3);
+                    d->accept();
+                }
+        });
+        action(w, "actionChainMailLimits")->trigger();
+        QCOMPARE(w.workspace()->deformation().params().compression, 0.2);
+        QCOMPARE(w.workspace()->deformation().params().relaxIterations, 3);
+        QVERIFY(w.workspace()->deformation().field().isZero()); // the limits shape strokes to come only
     }
 
     void failedLoadKeepsDeformation()

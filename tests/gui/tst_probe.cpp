@@ -17,6 +17,7 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QUndoStack>
+#include <QUndoView>
 
 #include <cstring>
 
@@ -90,6 +91,10 @@ private Q_SLOTS:
         QVERIFY2(
             f.ws->undoStack()->text(0).startsWith(QStringLiteral("Grab ")), qPrintable(f.ws->undoStack()->text(0)));
         QVERIFY(f.ws->undoStack()->text(0).contains(QStringLiteral(" mm at (")));
+        auto *history = f.window.findChild<QUndoView *>(QStringLiteral("historyView"));
+        QVERIFY(history);
+        QCOMPARE(history->model()->rowCount(), 2); // the empty state and the stroke
+        QCOMPARE(history->model()->index(1, 0).data().toString(), f.ws->undoStack()->text(0));
         const std::vector<glm::vec3> after = f.ws->deformation().field().values();
         QVERIFY(!sameBits(before, after));
         QVERIFY(f.window.isWindowModified());
