@@ -13,8 +13,11 @@
 
 #include <QAbstractButton>
 #include <QAction>
+#include <QDialog>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QMessageBox>
+#include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QUndoStack>
@@ -104,7 +107,8 @@ private Q_SLOTS:
         action(w, "actionResetDeformation")->trigger();
         QVERIFY(w.workspace()->deformation().field().isZero());
         QVERIFY(w.isWindowModified());
-        QCOMPARE(w.workspace()->undoStack()->text(w.workspace()->undoStack()->index() - 1), QStringLiteral("Reset deformation"));
+        QCOMPARE(w.workspace()->undoStack()->text(w.workspace()->undoStack()->index() - 1),
+            QStringLiteral("Reset deformation"));
 
         int prompts = 0;
         answerNextBox(QStringLiteral("unsavedChangesBox"), QStringLiteral("unsavedDiscardButton"), &prompts);
@@ -137,6 +141,24 @@ private Q_SLOTS:
         QVERIFY(w.workspace()->deformation().strokes() == before.strokes);
     }
 
+    void chainMailLimitsDialogSetsParams()
+    {
+        MainWindow w;
+        open(w);
+        QTimer::singleShot(50, [] {
+            for (QWidget *top : QApplication::topLevelWidgets())
+                if (auto *d = qobject_cast<QDialog *>(top); d && d->objectName() == QStringLiteral("chainMailDialog")) {
+                    d->findChild<QDoubleSpinBox *>(QStringLiteral("compressionSpin"))->setValue(20.0);
+                    d->findChild<QSpinBox *>(QStringLiteral("relaxSpin"))->setValue(3);
+                    d->accept();
+                }
+        });
+        action(w, "actionChainMailLimits")->trigger();
+        QCOMPARE(w.workspace()->deformation().params().compression, 0.2);
+        QCOMPARE(w.workspace()->deformation().params().relaxIterations, 3);
+        QVERIFY(w.workspace()->deformation().field().isZero()); // the limits shape strokes to come only
+    }
+
     void failedLoadKeepsDeformation()
     {
         MainWindow w;
@@ -164,7 +186,7 @@ private Q_SLOTS:
         MainWindow w;
         open(w);
         grabSomething(w);
-        for (const char *name : {"field.nrrd", "field.mha", "field.nii.gz"}) {
+        for (const char *name : { "field.nrrd", "field.mha", "field.nii.gz" }) {
             const QString path = m_dir.filePath(QString::fromLatin1(name));
             provide(w, path);
             action(w, "actionExportDisplacement")->trigger();

@@ -5,6 +5,7 @@
 #include "core/deform/deformationgrid.h"
 #include "ui/deformationactions.h"
 #include "ui/mainwindow.h"
+#include "ui/tools/probeoverlay.h"
 #include "ui/tools/toolcontroller.h"
 #include "ui/tools/viewplane.h"
 #include "ui/volumeview.h"
@@ -16,6 +17,7 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QUndoStack>
+#include <QUndoView>
 
 #include <cstring>
 
@@ -86,8 +88,13 @@ private Q_SLOTS:
         f.drag(centre, QPoint(40, -25));
         QVERIFY(!f.view->interacting()); // released: refined
         QCOMPARE(f.ws->undoStack()->count(), 1);
-        QVERIFY2(f.ws->undoStack()->text(0).startsWith(QStringLiteral("Grab ")), qPrintable(f.ws->undoStack()->text(0)));
+        QVERIFY2(
+            f.ws->undoStack()->text(0).startsWith(QStringLiteral("Grab ")), qPrintable(f.ws->undoStack()->text(0)));
         QVERIFY(f.ws->undoStack()->text(0).contains(QStringLiteral(" mm at (")));
+        auto *history = f.window.findChild<QUndoView *>(QStringLiteral("historyView"));
+        QVERIFY(history);
+        QCOMPARE(history->model()->rowCount(), 2); // the empty state and the stroke
+        QCOMPARE(history->model()->index(1, 0).data().toString(), f.ws->undoStack()->text(0));
         const std::vector<glm::vec3> after = f.ws->deformation().field().values();
         QVERIFY(!sameBits(before, after));
         QVERIFY(f.window.isWindowModified());
@@ -99,13 +106,14 @@ private Q_SLOTS:
         const glm::dvec3 moved = f.ws->deformation().field().forward(g.materialPointBoxMm());
         const glm::dvec3 expected = DeformationGrid::boxMmFromLps(geo, *g.probeCentre());
         QVERIFY2(glm::length(moved - expected) < 0.05 * glm::length(g.dragLps()) + 0.05,
-                 qPrintable(QStringLiteral("material point off by %1 mm").arg(glm::length(moved - expected))));
+            qPrintable(QStringLiteral("material point off by %1 mm").arg(glm::length(moved - expected))));
 
         // Perspective-correct: the dragged point projects back to where the mouse was released.
-        const std::optional<QPointF> onScreen = ViewPlane::project(f.view->camera(), QSizeF(f.view->size()), *g.probeCentre());
+        const std::optional<QPointF> onScreen
+            = ViewPlane::project(f.view->camera(), QSizeF(f.view->size()), *g.probeCentre());
         QVERIFY(onScreen);
         QVERIFY2(QLineF(*onScreen, QPointF(centre + QPoint(40, -25))).length() < 0.5,
-                 qPrintable(QStringLiteral("released at %1,%2").arg(onScreen->x()).arg(onScreen->y())));
+            qPrintable(QStringLiteral("released at %1,%2").arg(onScreen->x()).arg(onScreen->y())));
 
         const QImage frameAfter = f.frame();
         QVERIFY(frameAfter != frameBefore);
@@ -157,8 +165,8 @@ private Q_SLOTS:
         QVERIFY(f.tools->pushTool().strokeActive());
         QVERIFY(f.view->interacting());
         // Into the tissue with the wheel, then sideways.
-        QWheelEvent wheel(QPointF(centre), f.view->mapToGlobal(QPointF(centre)), QPoint(), QPoint(0, 240), Qt::LeftButton,
-                          Qt::NoModifier, Qt::NoScrollPhase, false);
+        QWheelEvent wheel(QPointF(centre), f.view->mapToGlobal(QPointF(centre)), QPoint(), QPoint(0, 240),
+            Qt::LeftButton, Qt::NoModifier, Qt::NoScrollPhase, false);
         QApplication::sendEvent(f.view, &wheel);
         for (int i = 1; i <= 5; ++i)
             QTest::mouseMove(f.view, centre + QPoint(6 * i, 3 * i));
@@ -168,7 +176,8 @@ private Q_SLOTS:
         QVERIFY(!f.ws->deformation().field().isZero());
 
         const DisplacementField &field = f.ws->deformation().field();
-        const glm::dvec3 c = DeformationGrid::boxMmFromLps(f.ws->deformation().volumeGeometry(), f.tools->pushTool().centreLps());
+        const glm::dvec3 c
+            = DeformationGrid::boxMmFromLps(f.ws->deformation().volumeGeometry(), f.tools->pushTool().centreLps());
         const double r = f.tools->pushTool().radiusMm();
         const double tolerance = 0.02 * r; // ChainMail's pull-back after the follow-up pushes
         double deepest = r;
@@ -176,10 +185,12 @@ private Q_SLOTS:
         for (int z = 0; z < n.z; ++z)
             for (int y = 0; y < n.y; ++y)
                 for (int x = 0; x < n.x; ++x) {
-                    const glm::dvec3 p = field.nodeRestPosition(x, y, z) + glm::dvec3(field.at(field.nodeIndex(x, y, z)));
+                    const glm::dvec3 p
+                        = field.nodeRestPosition(x, y, z) + glm::dvec3(field.at(field.nodeIndex(x, y, z)));
                     deepest = std::min(deepest, glm::length(p - c));
                 }
-        QVERIFY2(deepest >= r - tolerance, qPrintable(QStringLiteral("a node %1 mm from the centre of a %2 mm sphere").arg(deepest).arg(r)));
+        QVERIFY2(deepest >= r - tolerance,
+            qPrintable(QStringLiteral("a node %1 mm from the centre of a %2 mm sphere").arg(deepest).arg(r)));
     }
 
     void shortcutsSwitchModesAndRadius()
@@ -211,6 +222,35 @@ private Q_SLOTS:
         QVERIFY(f.window.findChild<QAction *>(QStringLiteral("actionToolRotate"))->isChecked());
     }
 
+    void probeIsDrawnOverTheView()
+    {
+        Fixture f;
+        QVERIFY(f.open());
+        auto *overlay = f.view->findChild<ProbeOverlay *>(QStringLiteral("probeOverlay"));
+        QVERIFY(overlay);
+        QVERIFY(!overlay->isVisible()); // rotate: no probe
+        f.tools->setTool(ToolController::Tool::Grab);
+        QVERIFY(overlay->isVisible());
+        QCOMPARE(overlay->size(), f.view->size());
+        f.tools->setRadiusMm(6.0);
+        const QPoint centre = f.view->rect().center();
+        const std::optional<glm::dvec3> hit = f.view->pickFirstVisible(centre);
+        QVERIFY(hit);
+        QVERIFY(f.tools->grabTool().beginGrab(*hit, f.view->camera().direction()));
+        // The ring sits at the projected radius around the probe centre.
+        const QImage img = overlay->grab().toImage();
+        const double r = ViewPlane::projectedRadius(f.view->camera(), QSizeF(f.view->size()), *hit, 6.0);
+        const QPointF c = *ViewPlane::project(f.view->camera(), QSizeF(f.view->size()), *hit);
+        const QPoint onRing = (c + QPointF(r, 0.0)).toPoint();
+        const QPoint outside = (c + QPointF(r + 6.0, 0.0)).toPoint();
+        QVERIFY(r > 4.0);
+        QVERIFY2(qAlpha(img.pixel(onRing)) > 100, "no ring at the probe radius");
+        QCOMPARE(qAlpha(img.pixel(outside)), 0);
+        f.tools->grabTool().endStroke();
+        f.tools->setTool(ToolController::Tool::Rotate);
+        QVERIFY(!overlay->isVisible());
+    }
+
     void undoIsDisabledDuringAStroke()
     {
         Fixture f;
@@ -227,6 +267,19 @@ private Q_SLOTS:
         QTest::mouseRelease(f.view, Qt::LeftButton, {}, centre + QPoint(0, 12));
         QVERIFY(undo->isEnabled());
         QCOMPARE(f.ws->undoStack()->count(), 2);
+
+        // Escape mid-stroke takes the stroke back: the field as before the press, no undo step.
+        const std::vector<glm::vec3> before = f.ws->deformation().field().values();
+        QTest::mousePress(f.view, Qt::LeftButton, {}, centre);
+        QTest::mouseMove(f.view, centre + QPoint(15, 5));
+        QVERIFY(!sameBits(before, f.ws->deformation().field().values()));
+        f.tools->cancelStrokeAction()->trigger();
+        QVERIFY(sameBits(before, f.ws->deformation().field().values()));
+        QTest::mouseMove(f.view, centre + QPoint(25, 5));
+        QTest::mouseRelease(f.view, Qt::LeftButton, {}, centre + QPoint(25, 5));
+        QVERIFY(sameBits(before, f.ws->deformation().field().values()));
+        QCOMPARE(f.ws->undoStack()->count(), 2);
+        QVERIFY(undo->isEnabled());
     }
 };
 

@@ -30,9 +30,11 @@ ToolController::ToolController(Workspace *workspace, VolumeView *view, QWidget *
         QString tip;
     };
     const Spec specs[] = {
-        {Tool::Rotate, "actionToolRotate", tr("&Rotate"), Qt::Key_R, tr("Rotate: drag to orbit, middle-drag to pan, wheel to zoom (R)")},
-        {Tool::Grab, "actionToolGrab", tr("&Grab"), Qt::Key_G, tr("Grab: drag tissue in the view plane (G)")},
-        {Tool::Push, "actionToolPush", tr("&Push"), Qt::Key_P, tr("Push: a sphere that pushes tissue aside; the wheel moves it along the view ray while pressed (P)")},
+        { Tool::Rotate, "actionToolRotate", tr("&Rotate"), Qt::Key_R,
+            tr("Rotate: drag to orbit, middle-drag to pan, wheel to zoom (R)") },
+        { Tool::Grab, "actionToolGrab", tr("&Grab"), Qt::Key_G, tr("Grab: drag tissue in the view plane (G)") },
+        { Tool::Push, "actionToolPush", tr("&Push"), Qt::Key_P,
+            tr("Push: a sphere that pushes tissue aside; the wheel moves it along the view ray while pressed (P)") },
     };
     for (const Spec &s : specs) {
         QAction *a = new QAction(s.text, this);
@@ -58,18 +60,33 @@ ToolController::ToolController(Workspace *workspace, VolumeView *view, QWidget *
     connect(m_larger, &QAction::triggered, this, [this] { setRadiusMm(radiusMm() * radiusStepFactor); });
     window->addAction(m_smaller);
     window->addAction(m_larger);
+    m_cancel = new QAction(tr("Cancel Stroke"), this);
+    m_cancel->setObjectName(QStringLiteral("actionCancelStroke"));
+    m_cancel->setShortcut(QKeySequence(Qt::Key_Escape));
+    connect(m_cancel, &QAction::triggered, this, [this] {
+        if (ProbeTool *p = activeProbe(); p && p->strokeActive()) {
+            p->cancelStroke(); // the rest of the drag does nothing; the release makes no undo step
+            if (m_view)
+                m_view->setInteracting(false);
+        }
+    });
+    window->addAction(m_cancel);
 
-    for (ProbeTool *t : {static_cast<ProbeTool *>(&m_grab), static_cast<ProbeTool *>(&m_push)}) {
-        t->onProbeMoved = [this] { m_overlay->update(); };
+    for (ProbeTool *t : { static_cast<ProbeTool *>(&m_grab), static_cast<ProbeTool *>(&m_push) }) {
+        t->onProbeMoved = [this] {
+            if (m_overlay)
+                m_overlay->update();
+        };
         t->onStrokeActiveChanged = [this](bool active) {
             updateCursor();
-            m_overlay->update();
+            if (m_overlay)
+                m_overlay->update();
             Q_EMIT strokeActiveChanged(active);
         };
     }
     // The probe sits in LPS: redraw it when the camera moves.
     connect(m_view, &VolumeView::frameRendered, m_overlay, [this] {
-        if (m_overlay->isVisible())
+        if (m_overlay && m_overlay->isVisible())
             m_overlay->update();
     });
     connect(m_workspace, &Workspace::volumeChanged, this, &ToolController::volumeChanged);
@@ -82,7 +99,7 @@ ToolController::ToolController(Workspace *workspace, VolumeView *view, QWidget *
 
 ToolController::~ToolController()
 {
-    if (m_view->interaction() == &m_grab || m_view->interaction() == &m_push)
+    if (m_view && (m_view->interaction() == &m_grab || m_view->interaction() == &m_push))
         m_view->setInteraction(nullptr);
 }
 
@@ -113,9 +130,12 @@ void ToolController::setTool(Tool tool)
     m_tool = tool;
     m_actions[int(tool)]->setChecked(true);
     ProbeTool *probe = activeProbe();
-    m_view->setInteraction(probe);
-    m_view->setMouseTracking(probe != nullptr); // the probe follows the cursor before the press
-    m_overlay->setProbe(probe);
+    if (m_view) {
+        m_view->setInteraction(probe);
+        m_view->setMouseTracking(probe != nullptr); // the probe follows the cursor before the press
+    }
+    if (m_overlay)
+        m_overlay->setProbe(probe);
     updateCursor();
     Q_EMIT toolChanged(tool);
 }
@@ -141,12 +161,14 @@ void ToolController::volumeChanged()
     if (const ConstVolumePtr v = m_workspace->volume()) {
         // A probe a tenth of the volume's size, in whole half millimetres: it means the same on every volume.
         const glm::dvec3 box = v->geometry().boxSizeMm();
-        setRadiusMm(std::max(ProbeTool::minRadiusMm, std::round(0.2 * std::max({box.x, box.y, box.z})) * 0.5));
+        setRadiusMm(std::max(ProbeTool::minRadiusMm, std::round(0.2 * std::max({ box.x, box.y, box.z })) * 0.5));
     }
 }
 
 void ToolController::updateCursor()
 {
+    if (!m_view)
+        return;
     switch (m_tool) {
     case Tool::Rotate:
         m_view->setCursor(Qt::SizeAllCursor);

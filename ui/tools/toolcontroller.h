@@ -5,6 +5,7 @@
 #include "ui/tools/pushtool.h"
 
 #include <QObject>
+#include <QPointer>
 
 class QAction;
 class QActionGroup;
@@ -20,7 +21,8 @@ class Workspace;
 
 // The interaction modes of the 3D view and their controls: Rotate (the view's own orbit), Grab and Push, as
 // checkable actions with the single-key shortcuts R, G and P; the probe radius in mm (a spin box, and [ and ]
-// to shrink or grow it); the cursor of each mode; and the probe drawn over the view.
+// to shrink or grow it); Escape to take back the stroke in progress; the cursor of each mode; and the probe drawn over
+// the view.
 class ToolController : public QObject
 {
     Q_OBJECT
@@ -42,6 +44,7 @@ public:
     QAction *toolAction(Tool tool) const;
     QAction *radiusSmallerAction() const { return m_smaller; }
     QAction *radiusLargerAction() const { return m_larger; }
+    QAction *cancelStrokeAction() const { return m_cancel; } // Escape: the field as before the press
     // The tool bar: the three modes and the radius spin box (objectName probeToolBar / probeRadiusSpin).
     QToolBar *createToolBar(QWidget *parent);
 
@@ -60,15 +63,16 @@ private:
     void volumeChanged();
 
     Workspace *m_workspace;
-    VolumeView *m_view;
+    QPointer<VolumeView> m_view; // a sibling in the window: it may go first when the window is destroyed
     GrabTool m_grab;
     PushTool m_push;
-    ProbeOverlay *m_overlay;
+    QPointer<ProbeOverlay> m_overlay; // the view's child
     Tool m_tool = Tool::Rotate;
     QActionGroup *m_group;
     QAction *m_actions[3] = {};
     QAction *m_smaller;
     QAction *m_larger;
+    QAction *m_cancel;
     QDoubleSpinBox *m_spin = nullptr;
 };
 
