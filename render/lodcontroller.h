@@ -21,7 +21,7 @@ public:
     double resolutionScale() const { return m_interacting ? m_resolution : 1.0; }
     double sampleScale() const { return m_interacting ? m_sample : 1.0; }
 
-    static constexpr double minResolution = 0.25;
+    static constexpr double minResolution = 0.125;
     static constexpr double maxSampleScale = 2.0;
 
 private:

@@ -5,6 +5,8 @@
 #include "core/raycast/rayframe.h"
 
 #include <QMouseEvent>
+
+#include <algorithm>
 #include <QOpenGLContext>
 #include <QWheelEvent>
 
@@ -23,6 +25,21 @@ VolumeView::VolumeView(QWidget *parent) : QOpenGLWidget(parent)
     m_briefTimer.setInterval(250);
     connect(&m_briefTimer, &QTimer::timeout, this, [this] { setInteracting(false); });
     connect(&m_renderer, &VolumeRenderer::noticeChanged, this, &VolumeView::setNotice);
+    connect(this, &QOpenGLWidget::frameSwapped, this, &VolumeView::onFrameSwapped);
+}
+
+void VolumeView::onFrameSwapped()
+{
+    if (!m_frameClock.isValid())
+        return;
+    // On a software rasteriser (llvmpipe) the GL timer sees little of the work, which runs when the widget's
+    // framebuffer is flushed for composition; the wall clock from paintGL to the swap sees all of it. The
+    // level of detail follows whichever is larger, so it engages on every GL implementation.
+    const double frameMs = std::max(double(m_frameClock.nsecsElapsed()) * 1e-6, m_frameGpuMs);
+    m_frameClock.invalidate();
+    Q_EMIT frameCompleted(frameMs);
+    if (m_lod.interacting() && m_lod.frameFinished(frameMs))
+        update(); // the next frame uses the new level
 }
 
 VolumeView::~VolumeView()
@@ -139,18 +156,16 @@ void VolumeView::paintGL()
 {
     if (!m_renderer.isInitialized())
         return;
+    m_frameClock.start();
     RenderSettings s = m_settings;
     s.lodResolutionScale = m_lod.resolutionScale();
     s.lodSampleScale = m_lod.sampleScale();
     const QSize px = size() * devicePixelRatioF();
     if (!m_renderer.render(m_camera, s, px, defaultFramebufferObject()) && !m_renderer.lastError().isEmpty())
         Q_EMIT glError(m_renderer.lastError());
-    const double ms = m_renderer.lastGpuMs();
-    if (ms >= 0.0) {
-        Q_EMIT frameRendered(ms);
-        if (m_lod.interacting() && m_lod.frameFinished(ms))
-            update(); // the next frame uses the new level
-    }
+    m_frameGpuMs = m_renderer.lastGpuMs();
+    if (m_frameGpuMs >= 0.0)
+        Q_EMIT frameRendered(m_frameGpuMs);
 }
 
 void VolumeView::mousePressEvent(QMouseEvent *event)

@@ -10,6 +10,7 @@
 #include "render/volumerenderer.h"
 #include "ui/orbitinteraction.h"
 
+#include <QElapsedTimer>
 #include <QOpenGLWidget>
 #include <QTimer>
 
@@ -71,6 +72,8 @@ public Q_SLOTS:
 Q_SIGNALS:
     void settingsChanged();
     void frameRendered(double gpuMs);
+    // Wall-clock cost of a frame from paintGL to its swap (at least the GPU time): what the level of detail holds.
+    void frameCompleted(double frameMs);
     void noticeChanged(const QString &notice);
     void glError(const QString &message);
 
@@ -85,6 +88,7 @@ protected:
 
 private:
     void cleanupGL();
+    void onFrameSwapped();
     void setNotice(const QString &notice);
 
     VolumeRenderer m_renderer;
@@ -97,6 +101,8 @@ private:
     OrbitInteraction m_orbit;
     ViewInteraction *m_interaction = nullptr;
     QTimer m_briefTimer;
+    QElapsedTimer m_frameClock; // paintGL start to frameSwapped: what the frame really cost
+    double m_frameGpuMs = -1.0;
     QString m_notice;
     QString m_glFailure;
 };
