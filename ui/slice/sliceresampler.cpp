@@ -7,6 +7,8 @@
 #include <QtConcurrent/QtConcurrentMap>
 
 #include <algorithm>
+#include <limits>
+#include <mutex>
 #include <cmath>
 #include <vector>
 
@@ -95,24 +97,43 @@ SliceResampler::SliceResampler(const Volume &volume, const DisplacementField *fi
     m_lpsOrigin = g.origin;
     m_halfSpacing = 0.5 * g.spacing;
     if (field && !field->isEmpty()) {
-        glm::ivec3 lo(std::numeric_limits<int>::max()), hi(-1);
-        const glm::ivec3 n = field->nodes();
-        for (int c = 0; c < n.z; ++c)
-            for (int b = 0; b < n.y; ++b)
-                for (int a = 0; a < n.x; ++a) {
-                    const glm::vec3 &u = field->at(field->nodeIndex(a, b, c));
-                    if (u != glm::vec3(0.0f)) {
-                        lo = glm::min(lo, glm::ivec3(a, b, c));
-                        hi = glm::max(hi, glm::ivec3(a, b, c));
-                        m_heatMax = std::max(m_heatMax, double(glm::length(u)));
-                    }
-                }
-        if (hi.x >= 0) {
+        const Support sup = supportOf(*field);
+        m_heatMax = sup.maxLength;
+        if (sup.hi.x >= 0) {
             m_field = field;
-            m_supportMin = glm::dvec3(lo - 1);
-            m_supportMax = glm::dvec3(hi + 1);
+            m_supportMin = glm::dvec3(sup.lo - 1);
+            m_supportMax = glm::dvec3(sup.hi + 1);
         }
     }
+}
+
+SliceResampler::Support SliceResampler::supportOf(const DisplacementField &field)
+{
+    // The three slice views and the cursor read-out ask for the same field many times between changes: scan
+    // its nodes once per revision (a 128³ grid has two million).
+    static std::mutex mutex;
+    static std::uint64_t cachedRevision = 0;
+    static Support cached;
+    const std::lock_guard lock(mutex);
+    if (cachedRevision == field.revision())
+        return cached;
+    Support s;
+    s.lo = glm::ivec3(std::numeric_limits<int>::max());
+    s.hi = glm::ivec3(-1);
+    const glm::ivec3 n = field.nodes();
+    for (int c = 0; c < n.z; ++c)
+        for (int b = 0; b < n.y; ++b)
+            for (int a = 0; a < n.x; ++a) {
+                const glm::vec3 &u = field.at(field.nodeIndex(a, b, c));
+                if (u != glm::vec3(0.0f)) {
+                    s.lo = glm::min(s.lo, glm::ivec3(a, b, c));
+                    s.hi = glm::max(s.hi, glm::ivec3(a, b, c));
+                    s.maxLength = std::max(s.maxLength, double(glm::length(u)));
+                }
+            }
+    cachedRevision = field.revision();
+    cached = s;
+    return s;
 }
 
 bool SliceResampler::identityAt(const glm::dvec3 &yBox) const

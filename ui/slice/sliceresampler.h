@@ -50,6 +50,15 @@ public:
     // V'(y) interpolated as drawn; nullopt outside the volume box.
     std::optional<double> deformedValue(const glm::dvec3 &deformedLps) const;
 
+    // The node box holding every non-zero node (hi.x < 0: none) and the largest |u|, cached per field revision
+    // (revisions are unique across fields).
+    struct Support
+    {
+        glm::ivec3 lo{0}, hi{-1};
+        double maxLength = 0.0;
+    };
+    static Support supportOf(const DisplacementField &field);
+
 private:
     glm::dvec3 inverseBox(const glm::dvec3 &yBox) const;
     bool identityAt(const glm::dvec3 &yBox) const;

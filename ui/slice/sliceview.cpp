@@ -88,7 +88,7 @@ void SliceView::volumeChanged()
 void SliceView::deformationReplaced()
 {
     const DisplacementField *f = field();
-    m_lastMaxDisplacement = f ? f->maxMagnitude() : 0.0f;
+    m_lastMaxDisplacement = f ? float(SliceResampler::supportOf(*f).maxLength) : 0.0f;
     markAllDirty();
 }
 
@@ -96,7 +96,7 @@ void SliceView::deformationChanged(const glm::ivec3 &nodeMin, const glm::ivec3 &
 {
     const DisplacementField *f = field();
     const ConstVolumePtr v = m_workspace->volume();
-    const float newMax = f ? f->maxMagnitude() : 0.0f;
+    const float newMax = f ? float(SliceResampler::supportOf(*f).maxLength) : 0.0f;
     const double grow = double(std::max(newMax, m_lastMaxDisplacement));
     m_lastMaxDisplacement = newMax;
     m_interactive = true;
