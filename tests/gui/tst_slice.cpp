@@ -196,6 +196,30 @@ private Q_SLOTS:
         f.window.workspace()->grab(f.centreBox(), 12.0, glm::dvec3(6.0, 0.0, 0.0));
         axial->refine();
         const QImage k1 = axial->sliceImage();
+        // Each pixel is V(φ⁻¹(y)) with the field's own fixed-point inverse at the view's k.
+        {
+            const VolumeGeometry &g = f.volume->geometry();
+            const DisplacementField &field = f.window.workspace()->deformation().field();
+            const SliceStyle &st = axial->style();
+            int moved = 0;
+            for (int y = 5; y < k1.height(); y += 11)
+                for (int x = 5; x < k1.width(); x += 13) {
+                    const glm::dvec3 lps = axial->widgetToLps(QPointF(x + 0.5, y + 0.5));
+                    const glm::dvec3 yBox = DeformationGrid::boxMmFromLps(g, lps);
+                    const glm::dvec3 xBox = field.inverse(yBox, 1);
+                    const glm::dvec3 index = DeformationGrid::indexFromBoxMm(g, xBox);
+                    if (glm::any(glm::lessThan(index, glm::dvec3(-0.5))) || glm::any(glm::greaterThan(index, glm::dvec3(g.dims) - 0.5))) {
+                        QCOMPARE(k1.pixel(x, y), qRgb(0, 0, 0)); // nothing outside the box
+                        continue;
+                    }
+                    moved += glm::length(xBox - yBox) > 0.5;
+                    const double v = f.volume->sampleLinear(index);
+                    const int expected = int(std::clamp((v - (st.level - 0.5 * st.window)) * 255.0 / st.window, 0.0, 255.0));
+                    QVERIFY2(std::abs(qGray(k1.pixel(x, y)) - expected) <= 1,
+                             qPrintable(QStringLiteral("(%1,%2): %3 vs %4").arg(x).arg(y).arg(qGray(k1.pixel(x, y))).arg(expected)));
+                }
+            QVERIFY(moved > 5);
+        }
         s.inverseIterations = 6;
         f.window.volumeView()->setRenderSettings(s);
         const QImage k6 = axial->sliceImage();
