@@ -12,7 +12,7 @@ namespace {
 glm::ivec3 nearestIndex(const VolumeGeometry &g, const glm::dvec3 &lps)
 {
     const glm::dvec3 i = g.physicalToIndex(lps);
-    return {int(std::lround(i.x)), int(std::lround(i.y)), int(std::lround(i.z))};
+    return { int(std::lround(i.x)), int(std::lround(i.y)), int(std::lround(i.z)) };
 }
 
 bool inside(const glm::ivec3 &i, const glm::ivec3 &n)
@@ -41,8 +41,8 @@ CursorInfo::CursorInfo(QWidget *parent) : QLabel(parent)
     setTextInteractionFlags(Qt::TextSelectableByMouse);
 }
 
-CursorSample CursorInfo::sample(const Volume &volume, const DisplacementField *field, int inverseIterations,
-                                const glm::dvec3 &deformedLps)
+CursorSample CursorInfo::sample(
+    const Volume &volume, const DisplacementField *field, int inverseIterations, const glm::dvec3 &deformedLps)
 {
     const VolumeGeometry &g = volume.geometry();
     const SliceResampler resampler(volume, field, inverseIterations);

@@ -16,11 +16,11 @@ namespace palpate {
 // with its LPS position, nearest voxel index and value in data units.
 struct CursorSample
 {
-    glm::dvec3 deformedLps{0.0};
-    glm::ivec3 deformedIndex{0};
+    glm::dvec3 deformedLps { 0.0 };
+    glm::ivec3 deformedIndex { 0 };
     std::optional<double> deformedValue; // V'(y), interpolated as the slice draws it; none outside the box
-    glm::dvec3 restLps{0.0};
-    glm::ivec3 restIndex{0};
+    glm::dvec3 restLps { 0.0 };
+    glm::ivec3 restIndex { 0 };
     std::optional<double> restValue; // the value of voxel restIndex; none outside the volume
 };
 
@@ -31,8 +31,8 @@ class CursorInfo : public QLabel
 public:
     explicit CursorInfo(QWidget *parent = nullptr);
 
-    static CursorSample sample(const Volume &volume, const DisplacementField *field, int inverseIterations,
-                               const glm::dvec3 &deformedLps);
+    static CursorSample sample(
+        const Volume &volume, const DisplacementField *field, int inverseIterations, const glm::dvec3 &deformedLps);
     static QString format(const CursorSample &s);
 
     void showSample(const CursorSample &s)
@@ -41,7 +41,11 @@ public:
         m_last = s;
     }
     const std::optional<CursorSample> &last() const { return m_last; }
-    void clearSample() { clear(); m_last.reset(); }
+    void clearSample()
+    {
+        clear();
+        m_last.reset();
+    }
 
 private:
     std::optional<CursorSample> m_last;

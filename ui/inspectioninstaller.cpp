@@ -43,11 +43,11 @@ void addLayoutMenu(QMenu *viewMenu, ViewLayout *layout)
         int index;
         Qt::Key key;
     } items[] = {
-        {"Show &All Views", "actionShowAllViews", -1, Qt::Key_0},
-        {"Maximise &3D View", "actionMaximise3D", ViewLayout::View3D, Qt::Key_1},
-        {"Maximise A&xial View", "actionMaximiseAxial", ViewLayout::ViewAxial, Qt::Key_2},
-        {"Maximise &Coronal View", "actionMaximiseCoronal", ViewLayout::ViewCoronal, Qt::Key_3},
-        {"Maximise &Sagittal View", "actionMaximiseSagittal", ViewLayout::ViewSagittal, Qt::Key_4},
+        { "Show &All Views", "actionShowAllViews", -1, Qt::Key_0 },
+        { "Maximise &3D View", "actionMaximise3D", ViewLayout::View3D, Qt::Key_1 },
+        { "Maximise A&xial View", "actionMaximiseAxial", ViewLayout::ViewAxial, Qt::Key_2 },
+        { "Maximise &Coronal View", "actionMaximiseCoronal", ViewLayout::ViewCoronal, Qt::Key_3 },
+        { "Maximise &Sagittal View", "actionMaximiseSagittal", ViewLayout::ViewSagittal, Qt::Key_4 },
     };
     for (const auto &it : items) {
         QAction *a = m->addAction(QObject::tr(it.text), layout, [layout, i = it.index] {
@@ -84,7 +84,7 @@ ViewLayout *installInspection(MainWindow *window)
 
     auto *info = new CursorInfo(window);
     window->statusBar()->addWidget(info, 2);
-    for (SliceOrientation o : {SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal}) {
+    for (SliceOrientation o : { SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal }) {
         SliceView *s = layout->sliceView(o);
         QObject::connect(s, &SliceView::cursorMoved, info, [ws, s, info](const glm::dvec3 &lps) {
             if (const ConstVolumePtr v = ws->volume())
@@ -134,8 +134,9 @@ ViewLayout *installInspection(MainWindow *window)
     QObject::connect(ws, &Workspace::volumeChanged, recent, [ws, recent] { recent->add(ws->source()); });
     QObject::connect(sessions, &SessionActions::sessionOpened, recent, &RecentFiles::add);
     QObject::connect(sessions, &SessionActions::sessionSaved, recent, &RecentFiles::add);
-    new FileDropHandler(window, [window](const QString &p) { window->openVolume(p); },
-                        [sessions](const QString &p) { sessions->openSessionInteractively(p); });
+    new FileDropHandler(
+        window, [window](const QString &p) { window->openVolume(p); },
+        [sessions](const QString &p) { sessions->openSessionInteractively(p); });
 
     applyPreferences(Preferences::load(), ws, view);
     return layout;

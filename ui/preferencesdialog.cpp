@@ -55,8 +55,9 @@ void PreferencesDialog::setBackground(const QColor &c)
 {
     m_background = c;
     m_backgroundButton->setText(c.name());
-    m_backgroundButton->setStyleSheet(QStringLiteral("background-color: %1; color: %2;")
-                                          .arg(c.name(), c.lightness() > 128 ? QStringLiteral("black") : QStringLiteral("white")));
+    m_backgroundButton->setStyleSheet(
+        QStringLiteral("background-color: %1; color: %2;")
+            .arg(c.name(), c.lightness() > 128 ? QStringLiteral("black") : QStringLiteral("white")));
 }
 
 Preferences PreferencesDialog::preferences() const

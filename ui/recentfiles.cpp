@@ -51,8 +51,8 @@ QMenu *RecentFiles::createMenu(QWidget *parent)
         int n = 0;
         for (const QString &path : list) {
             const QString label = path.startsWith(u"phantom:") ? path : QFileInfo(path).fileName();
-            QAction *a = menu->addAction(QStringLiteral("&%1 %2").arg(++n % 10).arg(label), this,
-                                         [this, path] { Q_EMIT openRequested(path); });
+            QAction *a = menu->addAction(
+                QStringLiteral("&%1 %2").arg(++n % 10).arg(label), this, [this, path] { Q_EMIT openRequested(path); });
             a->setObjectName(QStringLiteral("actionRecent%1").arg(n));
             a->setToolTip(path);
         }

@@ -26,15 +26,20 @@ ScreenshotAction::ScreenshotAction(ViewLayout *layout, Workspace *workspace, QWi
     connect(this, &QAction::triggered, this, &ScreenshotAction::run);
 }
 
-QImage ScreenshotAction::renderView(ViewLayout *layout, Workspace *workspace, int viewIndex, const QSize &size, QString *error)
+QImage ScreenshotAction::renderView(
+    ViewLayout *layout, Workspace *workspace, int viewIndex, const QSize &size, QString *error)
 {
     if (size.isEmpty() || size.width() > 16384 || size.height() > 16384) {
         if (error)
-            *error = tr("%1×%2 is not a size Palpate can export (1 to 16384 pixels a side)").arg(size.width()).arg(size.height());
+            *error = tr("%1×%2 is not a size Palpate can export (1 to 16384 pixels a side)")
+                         .arg(size.width())
+                         .arg(size.height());
         return {};
     }
     if (viewIndex > ViewLayout::View3D && viewIndex < ViewLayout::ViewCount)
-        return static_cast<SliceView *>(layout->view(viewIndex))->renderImage(size).convertToFormat(QImage::Format_RGB32);
+        return static_cast<SliceView *>(layout->view(viewIndex))
+            ->renderImage(size)
+            .convertToFormat(QImage::Format_RGB32);
     if (!workspace->volume()) {
         if (error)
             *error = tr("no volume to render");
@@ -70,12 +75,12 @@ void ScreenshotAction::run()
     dialog.setWindowTitle(tr("Export View as PNG"));
     auto *viewBox = new QComboBox(&dialog);
     viewBox->setObjectName(QStringLiteral("screenshotViewCombo"));
-    viewBox->addItems({tr("3D view"), tr("Axial"), tr("Coronal"), tr("Sagittal")});
+    viewBox->addItems({ tr("3D view"), tr("Axial"), tr("Coronal"), tr("Sagittal") });
     auto *w = new QSpinBox(&dialog);
     auto *h = new QSpinBox(&dialog);
     w->setObjectName(QStringLiteral("screenshotWidthSpin"));
     h->setObjectName(QStringLiteral("screenshotHeightSpin"));
-    for (QSpinBox *s : {w, h}) {
+    for (QSpinBox *s : { w, h }) {
         s->setRange(16, 16384);
         s->setSuffix(tr(" px"));
     }
@@ -96,11 +101,13 @@ void ScreenshotAction::run()
     form->addRow(buttons);
     if (dialog.exec() != QDialog::Accepted)
         return;
-    const QString path = QFileDialog::getSaveFileName(m_parent, tr("Export View as PNG"), QString(), tr("PNG images (*.png)"));
+    const QString path
+        = QFileDialog::getSaveFileName(m_parent, tr("Export View as PNG"), QString(), tr("PNG images (*.png)"));
     if (path.isEmpty())
         return;
     QString error;
-    const QImage img = renderView(m_layout, m_workspace, viewBox->currentIndex(), QSize(w->value(), h->value()), &error);
+    const QImage img
+        = renderView(m_layout, m_workspace, viewBox->currentIndex(), QSize(w->value(), h->value()), &error);
     if (img.isNull() || !savePng(img, path, &error))
         QMessageBox::warning(m_parent, tr("Export failed"), error);
 }

@@ -19,7 +19,8 @@ public:
     ScreenshotAction(ViewLayout *layout, Workspace *workspace, QWidget *parent);
 
     // viewIndex as ViewLayout::ViewIndex. A null image with *error when it cannot be made.
-    static QImage renderView(ViewLayout *layout, Workspace *workspace, int viewIndex, const QSize &size, QString *error);
+    static QImage renderView(
+        ViewLayout *layout, Workspace *workspace, int viewIndex, const QSize &size, QString *error);
     // Through QSaveFile; false with the path and reason in *error.
     static bool savePng(const QImage &image, const QString &path, QString *error);
 

@@ -35,7 +35,8 @@ void SessionActions::addTo(QMenu *menu, QAction *before)
         menu->insertAction(before, a);
         return a;
     };
-    add(tr("Open &Session…"), "actionOpenSession", QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_O), &SessionActions::showOpenDialog);
+    add(tr("Open &Session…"), "actionOpenSession", QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_O),
+        &SessionActions::showOpenDialog);
     add(tr("&Save Session"), "actionSaveSession", QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_S), &SessionActions::save);
     add(tr("Save Session &As…"), "actionSaveSessionAs", QKeySequence(Qt::CTRL | Qt::ALT | Qt::SHIFT | Qt::Key_S),
         &SessionActions::saveAs);
@@ -128,10 +129,10 @@ bool SessionActions::openSession(const QString &path, QString *error)
 QString SessionActions::defaultLocate(const QString &missingPath)
 {
     QMessageBox::information(m_window, tr("Volume moved"),
-                             tr("The session's volume is no longer at\n%1\nPlease show where it is now.").arg(missingPath));
+        tr("The session's volume is no longer at\n%1\nPlease show where it is now.").arg(missingPath));
     const QFileInfo info(missingPath);
-    const QString found = QFileDialog::getOpenFileName(m_window, tr("Locate %1").arg(info.fileName()), info.absolutePath(),
-                                                       tr("%1;;All files (*)").arg(info.fileName()));
+    const QString found = QFileDialog::getOpenFileName(m_window, tr("Locate %1").arg(info.fileName()),
+        info.absolutePath(), tr("%1;;All files (*)").arg(info.fileName()));
     return found;
 }
 
@@ -140,7 +141,7 @@ void SessionActions::openSessionInteractively(const QString &path)
     QString error;
     if (!openSession(path, &error)) {
         QMessageBox box(QMessageBox::Warning, tr("Cannot open session"), tr("Palpate could not open the session."),
-                        QMessageBox::Ok, m_window);
+            QMessageBox::Ok, m_window);
         box.setObjectName(QStringLiteral("sessionErrorBox"));
         box.setInformativeText(error);
         box.exec();
@@ -150,7 +151,7 @@ void SessionActions::openSessionInteractively(const QString &path)
 void SessionActions::showOpenDialog()
 {
     const QString path = QFileDialog::getOpenFileName(m_window, tr("Open Session"), QFileInfo(m_path).absolutePath(),
-                                                      tr("Palpate sessions (*.palpate);;All files (*)"));
+        tr("Palpate sessions (*.palpate);;All files (*)"));
     if (!path.isEmpty())
         openSessionInteractively(path);
 }
@@ -168,7 +169,8 @@ void SessionActions::save()
 
 void SessionActions::saveAs()
 {
-    QString path = QFileDialog::getSaveFileName(m_window, tr("Save Session"), m_path, tr("Palpate sessions (*.palpate)"));
+    QString path
+        = QFileDialog::getSaveFileName(m_window, tr("Save Session"), m_path, tr("Palpate sessions (*.palpate)"));
     if (path.isEmpty())
         return;
     if (!path.endsWith(QStringLiteral(".palpate")))

@@ -19,7 +19,8 @@ ViewLayout::ViewLayout(VolumeView *volumeView, Workspace *workspace, QWidget *pa
     m_grid->setContentsMargins(0, 0, 0, 0);
     m_grid->setSpacing(2);
     m_grid->addWidget(volumeView, 0, 0);
-    const SliceOrientation orientations[] = {SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal};
+    const SliceOrientation orientations[]
+        = { SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal };
     for (int i = 0; i < 3; ++i) {
         auto *s = new SliceView(orientations[i], workspace, m_crosshair, this);
         m_slices[std::size_t(i)] = s;

@@ -34,7 +34,7 @@ public:
     CrosshairMarker *marker() const { return m_marker; }
 
     int maximised() const { return m_maximised; } // -1: all views shown
-    void setMaximised(int index);                  // -1 or out of range restores
+    void setMaximised(int index); // -1 or out of range restores
     void toggleMaximised(int index);
 
     bool heatMap() const { return m_heatMap; }
@@ -50,7 +50,7 @@ private:
 
     Workspace *m_workspace;
     VolumeView *m_volumeView;
-    std::array<SliceView *, 3> m_slices{};
+    std::array<SliceView *, 3> m_slices {};
     Crosshair *m_crosshair;
     CrosshairMarker *m_marker;
     QGridLayout *m_grid;

@@ -14,7 +14,7 @@ glm::dmat3 cellJacobian(const DisplacementField &field, const glm::ivec3 &i0, co
     auto u = [&](int dx, int dy, int dz) {
         return glm::dvec3(field.at(field.nodeIndex(i0.x + dx, i0.y + dy, i0.z + dz)));
     };
-    glm::dvec3 du[3]{glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
+    glm::dvec3 du[3] { glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0) };
     for (int c = 0; c < 2; ++c) {
         for (int b = 0; b < 2; ++b) {
             // x derivative: weights over (b, c) in y, z

@@ -13,7 +13,10 @@ namespace {
 
 constexpr const char *kFormat = "palpate-session";
 
-QJsonArray vec(const glm::dvec3 &v) { return QJsonArray{v.x, v.y, v.z}; }
+QJsonArray vec(const glm::dvec3 &v)
+{
+    return QJsonArray { v.x, v.y, v.z };
+}
 
 // Reads one session; the first problem wins and names the field, so a malformed file says where it is wrong.
 class Reader
@@ -57,7 +60,7 @@ public:
         *out = v.toBool();
         return true;
     }
-    template <typename V> bool vector(const QJsonValue &v, V *out, const QString &where)
+    template<typename V> bool vector(const QJsonValue &v, V *out, const QString &where)
     {
         constexpr int n = V::length();
         const QJsonArray a = v.toArray();
@@ -70,7 +73,7 @@ public:
         }
         return true;
     }
-    template <typename V> bool vector(const QJsonObject &o, const char *key, V *out, const QString &where)
+    template<typename V> bool vector(const QJsonObject &o, const char *key, V *out, const QString &where)
     {
         const QJsonValue v = o.value(QLatin1String(key));
         return v.isUndefined() || vector(v, out, where + QLatin1Char('.') + QLatin1String(key));
@@ -112,7 +115,7 @@ QJsonObject rawToJson(const RawParameters &raw)
 {
     QJsonObject o;
     if (raw.dims)
-        o[QLatin1String("dims")] = QJsonArray{raw.dims->x, raw.dims->y, raw.dims->z};
+        o[QLatin1String("dims")] = QJsonArray { raw.dims->x, raw.dims->y, raw.dims->z };
     if (raw.type)
         o[QLatin1String("type")] = voxelTypeName(*raw.type);
     if (raw.bigEndian)
@@ -169,9 +172,9 @@ bool rawFromJson(Reader &r, const QJsonObject &o, RawParameters *raw)
 
 QJsonObject cameraToJson(const Camera &c)
 {
-    return {{QLatin1String("position"), vec(c.position)},       {QLatin1String("focalPoint"), vec(c.focalPoint)},
-            {QLatin1String("viewUp"), vec(c.viewUp)},           {QLatin1String("viewAngleDeg"), c.viewAngleDeg},
-            {QLatin1String("orthographic"), c.orthographic}, {QLatin1String("parallelScale"), c.parallelScale}};
+    return { { QLatin1String("position"), vec(c.position) }, { QLatin1String("focalPoint"), vec(c.focalPoint) },
+        { QLatin1String("viewUp"), vec(c.viewUp) }, { QLatin1String("viewAngleDeg"), c.viewAngleDeg },
+        { QLatin1String("orthographic"), c.orthographic }, { QLatin1String("parallelScale"), c.parallelScale } };
 }
 
 bool cameraFromJson(Reader &r, const QJsonObject &o, Camera *c)
@@ -182,31 +185,31 @@ bool cameraFromJson(Reader &r, const QJsonObject &o, Camera *c)
         && r.boolean(o, "orthographic", &c->orthographic, w) && r.number(o, "parallelScale", &c->parallelScale, w);
 }
 
-const char *const kBlendNames[] = {"composite", "maximum", "minimum", "average", "isosurface"};
+const char *const kBlendNames[] = { "composite", "maximum", "minimum", "average", "isosurface" };
 
 QJsonObject settingsToJson(const RenderSettings &s)
 {
     const ShadingMaterial &m = s.material;
     return {
-        {QLatin1String("blendMode"), QLatin1String(kBlendNames[int(s.blendMode)])},
-        {QLatin1String("isoValue"), s.isoValue},
-        {QLatin1String("shading"), s.shading},
-        {QLatin1String("material"),
-         QJsonObject{{QLatin1String("ambient"), m.ambient}, {QLatin1String("diffuse"), m.diffuse},
-                     {QLatin1String("specular"), m.specular}, {QLatin1String("specularPower"), m.specularPower}}},
-        {QLatin1String("jitter"), s.jitter},
-        {QLatin1String("emptySpaceSkipping"), s.emptySpaceSkipping},
-        {QLatin1String("sampleDistance"), s.sampleDistance},
-        {QLatin1String("opacityUnitDistance"), s.opacityUnitDistance},
-        {QLatin1String("crop"), QJsonObject{{QLatin1String("enabled"), s.crop.enabled},
-                                            {QLatin1String("min"), vec(s.crop.min)},
-                                            {QLatin1String("max"), vec(s.crop.max)}}},
-        {QLatin1String("clip"), QJsonObject{{QLatin1String("enabled"), s.clip.enabled},
-                                            {QLatin1String("point"), vec(s.clip.point)},
-                                            {QLatin1String("normal"), vec(s.clip.normal)}}},
-        {QLatin1String("targetFrameMs"), s.targetFrameMs},
-        {QLatin1String("inverseIterations"), s.inverseIterations},
-        {QLatin1String("background"), vec(glm::dvec3(s.background))},
+        { QLatin1String("blendMode"), QLatin1String(kBlendNames[int(s.blendMode)]) },
+        { QLatin1String("isoValue"), s.isoValue },
+        { QLatin1String("shading"), s.shading },
+        { QLatin1String("material"),
+            QJsonObject { { QLatin1String("ambient"), m.ambient }, { QLatin1String("diffuse"), m.diffuse },
+                { QLatin1String("specular"), m.specular }, { QLatin1String("specularPower"), m.specularPower } } },
+        { QLatin1String("jitter"), s.jitter },
+        { QLatin1String("emptySpaceSkipping"), s.emptySpaceSkipping },
+        { QLatin1String("sampleDistance"), s.sampleDistance },
+        { QLatin1String("opacityUnitDistance"), s.opacityUnitDistance },
+        { QLatin1String("crop"),
+            QJsonObject { { QLatin1String("enabled"), s.crop.enabled }, { QLatin1String("min"), vec(s.crop.min) },
+                { QLatin1String("max"), vec(s.crop.max) } } },
+        { QLatin1String("clip"),
+            QJsonObject { { QLatin1String("enabled"), s.clip.enabled }, { QLatin1String("point"), vec(s.clip.point) },
+                { QLatin1String("normal"), vec(s.clip.normal) } } },
+        { QLatin1String("targetFrameMs"), s.targetFrameMs },
+        { QLatin1String("inverseIterations"), s.inverseIterations },
+        { QLatin1String("background"), vec(glm::dvec3(s.background)) },
     };
 }
 
@@ -234,7 +237,8 @@ bool settingsFromJson(Reader &r, const QJsonObject &o, RenderSettings *s)
     }
     QJsonObject mat, crop, clip;
     const bool ok = r.number(o, "isoValue", &s->isoValue, w) && r.boolean(o, "shading", &s->shading, w)
-        && r.object(o, "material", &mat, w) && floatField(r, mat, "ambient", &s->material.ambient, w + QStringLiteral(".material"))
+        && r.object(o, "material", &mat, w)
+        && floatField(r, mat, "ambient", &s->material.ambient, w + QStringLiteral(".material"))
         && floatField(r, mat, "diffuse", &s->material.diffuse, w + QStringLiteral(".material"))
         && floatField(r, mat, "specular", &s->material.specular, w + QStringLiteral(".material"))
         && floatField(r, mat, "specularPower", &s->material.specularPower, w + QStringLiteral(".material"))
@@ -247,11 +251,12 @@ bool settingsFromJson(Reader &r, const QJsonObject &o, RenderSettings *s)
         && r.boolean(clip, "enabled", &s->clip.enabled, w + QStringLiteral(".clip"))
         && r.vector(clip, "point", &s->clip.point, w + QStringLiteral(".clip"))
         && r.vector(clip, "normal", &s->clip.normal, w + QStringLiteral(".clip"))
-        && r.number(o, "targetFrameMs", &s->targetFrameMs, w) && r.integer(o, "inverseIterations", &s->inverseIterations, w)
-        && r.vector(o, "background", &s->background, w);
+        && r.number(o, "targetFrameMs", &s->targetFrameMs, w)
+        && r.integer(o, "inverseIterations", &s->inverseIterations, w) && r.vector(o, "background", &s->background, w);
     if (!ok)
         return false;
-    if (!(s->sampleDistance > 0.0) || !(s->opacityUnitDistance > 0.0) || s->inverseIterations < 0 || s->inverseIterations > 64)
+    if (!(s->sampleDistance > 0.0) || !(s->opacityUnitDistance > 0.0) || s->inverseIterations < 0
+        || s->inverseIterations > 64)
         return r.fail(QStringLiteral("renderSettings: sample distances must be positive and inverseIterations 0..64"));
     return true;
 }
@@ -260,23 +265,23 @@ bool settingsFromJson(Reader &r, const QJsonObject &o, RenderSettings *s)
 
 QByteArray Session::toJson() const
 {
-    QJsonObject volume{{QLatin1String("source"), volumeSource}};
+    QJsonObject volume { { QLatin1String("source"), volumeSource } };
     if (!loadOptions.seriesId.isEmpty())
         volume[QLatin1String("seriesId")] = loadOptions.seriesId;
     const QJsonObject raw = rawToJson(loadOptions.raw);
     if (!raw.isEmpty())
         volume[QLatin1String("raw")] = raw;
-    QJsonObject root{
-        {QLatin1String("format"), QLatin1String(kFormat)},
-        {QLatin1String("version"), kVersion},
-        {QLatin1String("volume"), volume},
-        {QLatin1String("transferFunction"), QJsonDocument::fromJson(transferFunction.toJson()).object()},
-        {QLatin1String("camera"), cameraToJson(camera)},
-        {QLatin1String("renderSettings"), settingsToJson(renderSettings)},
-        {QLatin1String("window"),
-         QJsonObject{{QLatin1String("geometry"), QString::fromLatin1(windowGeometry.toBase64())},
-                     {QLatin1String("state"), QString::fromLatin1(windowState.toBase64())},
-                     {QLatin1String("maximisedView"), maximisedView}}},
+    QJsonObject root {
+        { QLatin1String("format"), QLatin1String(kFormat) },
+        { QLatin1String("version"), kVersion },
+        { QLatin1String("volume"), volume },
+        { QLatin1String("transferFunction"), QJsonDocument::fromJson(transferFunction.toJson()).object() },
+        { QLatin1String("camera"), cameraToJson(camera) },
+        { QLatin1String("renderSettings"), settingsToJson(renderSettings) },
+        { QLatin1String("window"),
+            QJsonObject { { QLatin1String("geometry"), QString::fromLatin1(windowGeometry.toBase64()) },
+                { QLatin1String("state"), QString::fromLatin1(windowState.toBase64()) },
+                { QLatin1String("maximisedView"), maximisedView } } },
     };
     if (!deformationFile.isEmpty())
         root[QLatin1String("deformation")] = deformationFile;
@@ -295,12 +300,14 @@ std::optional<Session> Session::fromJson(const QByteArray &json, QString *error)
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
     if (parseError.error != QJsonParseError::NoError)
-        return failWith(QStringLiteral("not JSON: %1 at offset %2").arg(parseError.errorString()).arg(parseError.offset));
+        return failWith(
+            QStringLiteral("not JSON: %1 at offset %2").arg(parseError.errorString()).arg(parseError.offset));
     if (!doc.isObject())
         return failWith(QStringLiteral("not a Palpate session (the top level must be an object)"));
     const QJsonObject root = doc.object();
     if (root.value(QLatin1String("format")).toString() != QLatin1String(kFormat))
-        return failWith(QStringLiteral("not a Palpate session (\"format\" must be \"%1\")").arg(QLatin1String(kFormat)));
+        return failWith(
+            QStringLiteral("not a Palpate session (\"format\" must be \"%1\")").arg(QLatin1String(kFormat)));
     const int version = root.value(QLatin1String("version")).toInt(-1);
     if (version < 1 || version > kVersion)
         return failWith(QStringLiteral("session version %1 is not supported (this Palpate reads up to %2)")
@@ -311,7 +318,8 @@ std::optional<Session> Session::fromJson(const QByteArray &json, QString *error)
     Reader r;
     const QString top = QStringLiteral("session");
     QJsonObject volume, raw, camera, settings, window;
-    if (!r.object(root, "volume", &volume, top, true) || !r.string(volume, "source", &s.volumeSource, QStringLiteral("volume"))
+    if (!r.object(root, "volume", &volume, top, true)
+        || !r.string(volume, "source", &s.volumeSource, QStringLiteral("volume"))
         || !r.string(volume, "seriesId", &s.loadOptions.seriesId, QStringLiteral("volume"))
         || !r.object(volume, "raw", &raw, QStringLiteral("volume")) || !rawFromJson(r, raw, &s.loadOptions.raw)
         || !r.object(root, "camera", &camera, top) || !cameraFromJson(r, camera, &s.camera)

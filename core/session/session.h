@@ -35,8 +35,8 @@ struct Session
     QString deformationFile; // empty: the session has no deformation
     std::optional<glm::dvec3> crosshair;
     QByteArray windowGeometry; // QMainWindow::saveGeometry(), opaque here
-    QByteArray windowState;    // QMainWindow::saveState()
-    int maximisedView = -1;    // ViewLayout index, -1: all views shown
+    QByteArray windowState; // QMainWindow::saveState()
+    int maximisedView = -1; // ViewLayout index, -1: all views shown
 
     QByteArray toJson() const;
     // nullopt with the reason in *error when the text is not a session or a field has the wrong shape.

@@ -46,7 +46,7 @@ struct Timing
     int samples = 0;
 };
 
-template <typename F> Timing measure(F &&f, bool quick)
+template<typename F> Timing measure(F &&f, bool quick)
 {
     std::vector<double> ms;
     QElapsedTimer total;
@@ -59,13 +59,13 @@ template <typename F> Timing measure(F &&f, bool quick)
         ms.push_back(double(t.nsecsElapsed()) * 1e-6);
     }
     std::sort(ms.begin(), ms.end());
-    return {ms[ms.size() / 2], ms.front(), int(ms.size())};
+    return { ms[ms.size() / 2], ms.front(), int(ms.size()) };
 }
 
 void report(const char *what, const QSize &size, const Timing &t)
 {
-    std::printf("%-44s %4dx%-4d median %8.2f ms  min %8.2f ms  (%d runs)\n", what, size.width(), size.height(), t.medianMs,
-                t.minMs, t.samples);
+    std::printf("%-44s %4dx%-4d median %8.2f ms  min %8.2f ms  (%d runs)\n", what, size.width(), size.height(),
+        t.medianMs, t.minMs, t.samples);
 }
 
 int runSlice(const QStringList &args)
@@ -108,7 +108,7 @@ int runSlice(const QStringList &args)
 
     DeformationEngine engine(g, 32);
     report("no deformation (inverse skipped)", size,
-           measure([&] { SliceResampler(*v, &engine.field(), 3).render(img, img.rect(), frame, style); }, quick));
+        measure([&] { SliceResampler(*v, &engine.field(), 3).render(img, img.rect(), frame, style); }, quick));
 
     // One grab stroke of several steps, as a drag in the 3D view makes it.
     const glm::dvec3 grabAt = box * 0.5;
@@ -116,19 +116,25 @@ int runSlice(const QStringList &args)
     for (int step = 0; step < 8; ++step)
         last = engine.grab(grabAt, 15.0, glm::dvec3(1.0, 0.5, 0.0));
     std::printf("field %dx%dx%d nodes, max |u| %.1f mm\n", engine.nodes().x, engine.nodes().y, engine.nodes().z,
-                double(engine.field().maxMagnitude()));
-    for (int k : {1, 3}) {
+        double(engine.field().maxMagnitude()));
+    for (int k : { 1, 3 }) {
         const QByteArray what = QByteArray("deformed, full slice, k = ") + QByteArray::number(k);
-        report(what.constData(), size, measure([&] { SliceResampler(*v, &engine.field(), k).render(img, img.rect(), frame, style); }, quick));
+        report(what.constData(), size,
+            measure([&] { SliceResampler(*v, &engine.field(), k).render(img, img.rect(), frame, style); }, quick));
     }
-    const QByteArray coarseWhat = QByteArray("deformed, full slice, k = 3, interactive step ") + QByteArray::number(SliceView::kInteractiveStep);
-    report(coarseWhat.constData(), size, measure([&] {
-               SliceResampler(*v, &engine.field(), 3).render(img, img.rect(), frame, style, SliceView::kInteractiveStep);
-           }, quick));
+    const QByteArray coarseWhat = QByteArray("deformed, full slice, k = 3, interactive step ")
+        + QByteArray::number(SliceView::kInteractiveStep);
+    report(coarseWhat.constData(), size,
+        measure(
+            [&] {
+                SliceResampler(*v, &engine.field(), 3)
+                    .render(img, img.rect(), frame, style, SliceView::kInteractiveStep);
+            },
+            quick));
     SliceStyle overlays = style;
     overlays.heatMap = overlays.foldWarning = true;
     report("deformed, full slice, k = 3, heat + fold", size,
-           measure([&] { SliceResampler(*v, &engine.field(), 3).render(img, img.rect(), frame, overlays); }, quick));
+        measure([&] { SliceResampler(*v, &engine.field(), 3).render(img, img.rect(), frame, overlays); }, quick));
 
     // The partial update of one grab step: the cells around its dirty nodes, grown by the largest displacement.
     const glm::dvec3 h = engine.field().nodeSpacingMm();
@@ -139,16 +145,22 @@ int runSlice(const QStringList &args)
         return QPoint(int(std::floor(d.x / mmPerPixel)), int(std::floor(d.y / mmPerPixel)));
     };
     const QRect dirty = QRect(toPixel(lo), toPixel(hi)).normalized().adjusted(-2, -2, 2, 2).intersected(img.rect());
-    const QByteArray what = QByteArray("one grab step, dirty rect ") + QByteArray::number(dirty.width()) + "x" + QByteArray::number(dirty.height());
-    report(what.constData(), size, measure([&] { SliceResampler(*v, &engine.field(), 3).render(img, dirty, frame, style); }, quick));
-    report("  the same, interactive step", size, measure([&] {
-               SliceResampler(*v, &engine.field(), 3).render(img, dirty, frame, style, SliceView::kInteractiveStep);
-           }, quick));
-    report("one grab step itself (ChainMail, for scale)", size, measure([&] { engine.grab(grabAt, 15.0, glm::dvec3(0.2, 0.0, 0.0)); }, quick));
+    const QByteArray what = QByteArray("one grab step, dirty rect ") + QByteArray::number(dirty.width()) + "x"
+        + QByteArray::number(dirty.height());
+    report(what.constData(), size,
+        measure([&] { SliceResampler(*v, &engine.field(), 3).render(img, dirty, frame, style); }, quick));
+    report("  the same, interactive step", size,
+        measure(
+            [&] {
+                SliceResampler(*v, &engine.field(), 3).render(img, dirty, frame, style, SliceView::kInteractiveStep);
+            },
+            quick));
+    report("one grab step itself (ChainMail, for scale)", size,
+        measure([&] { engine.grab(grabAt, 15.0, glm::dvec3(0.2, 0.0, 0.0)); }, quick));
     return 0;
 }
 
-const bool registered = palpate::bench::registerCommand(QStringLiteral("slice"),
-                                                        QStringLiteral("CPU slice resampling of the slice views (256^3)"), runSlice);
+const bool registered = palpate::bench::registerCommand(
+    QStringLiteral("slice"), QStringLiteral("CPU slice resampling of the slice views (256^3)"), runSlice);
 
 } // namespace

@@ -20,7 +20,9 @@ VolumePtr patternVolume(int n, double spacing, const glm::dvec3 &origin)
     for (int k = 0; k < n; ++k)
         for (int j = 0; j < n; ++j)
             for (int i = 0; i < n; ++i)
-                v->setValue(i, j, k, 1000.0 + 400.0 * std::sin(i * 0.45) + 300.0 * std::cos(j * 0.37) + 200.0 * std::sin(k * 0.29 + 0.5) + 3.0 * i);
+                v->setValue(i, j, k,
+                    1000.0 + 400.0 * std::sin(i * 0.45) + 300.0 * std::cos(j * 0.37) + 200.0 * std::sin(k * 0.29 + 0.5)
+                        + 3.0 * i);
     v->markModified();
     return v;
 }

@@ -21,8 +21,8 @@
 
 #include <QDoubleSpinBox>
 #include <QMimeData>
-#include <QSpinBox>
 #include <QSettings>
+#include <QSpinBox>
 #include <QTemporaryDir>
 
 using namespace palpate;
@@ -50,7 +50,7 @@ struct Fixture
 
 glm::ivec3 nearest(const glm::dvec3 &index)
 {
-    return {int(std::lround(index.x)), int(std::lround(index.y)), int(std::lround(index.z))};
+    return { int(std::lround(index.x)), int(std::lround(index.y)), int(std::lround(index.z)) };
 }
 
 } // namespace
@@ -79,7 +79,7 @@ private Q_SLOTS:
         const glm::dvec3 lps = axial->widgetToLps(click);
         const glm::ivec3 idx = nearest(f.volume->geometry().physicalToIndex(lps));
         QCOMPARE(sagittal->sliceIndex(), idx.x); // sagittal cuts along x (L/R)
-        QCOMPARE(coronal->sliceIndex(), idx.y);  // coronal along y (A/P)
+        QCOMPARE(coronal->sliceIndex(), idx.y); // coronal along y (A/P)
         QCOMPARE(axial->sliceIndex(), axialBefore);
         QVERIFY(idx.x != 24 && idx.y != 24);
         const glm::dvec3 c = f.layout->crosshair()->position();
@@ -93,12 +93,13 @@ private Q_SLOTS:
         QVERIFY(px);
         const Ray ray = f.window.volumeView()->pixelRay(*px);
         const glm::dvec3 toMarker = glm::normalize(c - ray.origin);
-        QVERIFY2(glm::dot(toMarker, ray.direction) > 1.0 - 1e-9, "the marker is not where the 3D view shows the crosshair");
+        QVERIFY2(
+            glm::dot(toMarker, ray.direction) > 1.0 - 1e-9, "the marker is not where the 3D view shows the crosshair");
 
         // The wheel scrolls the slice, and the other views follow the crosshair along that axis.
         auto wheel = [axial](int delta) {
-            QWheelEvent e(QPointF(10, 10), axial->mapToGlobal(QPointF(10, 10)), QPoint(), QPoint(0, delta), Qt::NoButton,
-                          Qt::NoModifier, Qt::NoScrollPhase, false);
+            QWheelEvent e(QPointF(10, 10), axial->mapToGlobal(QPointF(10, 10)), QPoint(), QPoint(0, delta),
+                Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
             QApplication::sendEvent(axial, &e);
         };
         wheel(120);
@@ -116,7 +117,8 @@ private Q_SLOTS:
         SliceView *axial = f.slice("axialSliceView");
         const double w0 = axial->style().window, l0 = axial->style().level;
         QTest::mousePress(axial, Qt::RightButton, {}, QPoint(50, 50));
-        QMouseEvent move(QEvent::MouseMove, QPointF(90, 30), axial->mapToGlobal(QPointF(90, 30)), Qt::NoButton, Qt::RightButton, Qt::NoModifier);
+        QMouseEvent move(QEvent::MouseMove, QPointF(90, 30), axial->mapToGlobal(QPointF(90, 30)), Qt::NoButton,
+            Qt::RightButton, Qt::NoModifier);
         QApplication::sendEvent(axial, &move);
         QTest::mouseRelease(axial, Qt::RightButton, {}, QPoint(90, 30));
         QVERIFY(axial->style().window > w0);
@@ -175,10 +177,13 @@ private Q_SLOTS:
         QVERIFY(QTest::qWaitForWindowExposed(&f.window));
         SliceView *axial = f.slice("axialSliceView");
         const VolumeGeometry &g = f.volume->geometry();
-        const QPointF a = axial->lpsToWidget(DeformationGrid::lpsFromBoxMm(g, f.centreBox() - glm::dvec3(15.0, 0.0, 0.0)));
-        const QPointF b = axial->lpsToWidget(DeformationGrid::lpsFromBoxMm(g, f.centreBox() + glm::dvec3(15.0, 0.0, 0.0)));
+        const QPointF a
+            = axial->lpsToWidget(DeformationGrid::lpsFromBoxMm(g, f.centreBox() - glm::dvec3(15.0, 0.0, 0.0)));
+        const QPointF b
+            = axial->lpsToWidget(DeformationGrid::lpsFromBoxMm(g, f.centreBox() + glm::dvec3(15.0, 0.0, 0.0)));
         QTest::mousePress(axial, Qt::LeftButton, Qt::ControlModifier, a.toPoint());
-        QMouseEvent move(QEvent::MouseMove, b, axial->mapToGlobal(b), Qt::NoButton, Qt::LeftButton, Qt::ControlModifier);
+        QMouseEvent move(
+            QEvent::MouseMove, b, axial->mapToGlobal(b), Qt::NoButton, Qt::LeftButton, Qt::ControlModifier);
         QApplication::sendEvent(axial, &move);
         QTest::mouseRelease(axial, Qt::LeftButton, Qt::ControlModifier, b.toPoint());
         QVERIFY(axial->ruler().isValid());
@@ -186,7 +191,8 @@ private Q_SLOTS:
         const double rest0 = axial->ruler().restLengthMm();
         const double def0 = axial->ruler().deformedLengthMm(field);
         const double mmPerPixel = glm::length(axial->widgetToLps(QPointF(1, 0)) - axial->widgetToLps(QPointF(0, 0)));
-        QVERIFY2(std::abs(rest0 - 30.0) < 2.0 * mmPerPixel, qPrintable(QString::number(rest0))); // clicks land on pixels
+        QVERIFY2(
+            std::abs(rest0 - 30.0) < 2.0 * mmPerPixel, qPrintable(QString::number(rest0))); // clicks land on pixels
         QCOMPARE(def0, rest0);
         QVERIFY(axial->rulerText().contains(QStringLiteral("rest")));
 
@@ -206,7 +212,8 @@ private Q_SLOTS:
         Fixture f;
         QTemporaryDir dir;
         QString error;
-        const QImage slice = ScreenshotAction::renderView(f.layout, f.window.workspace(), ViewLayout::ViewCoronal, QSize(321, 123), &error);
+        const QImage slice = ScreenshotAction::renderView(
+            f.layout, f.window.workspace(), ViewLayout::ViewCoronal, QSize(321, 123), &error);
         QCOMPARE(slice.size(), QSize(321, 123));
         const QString path = dir.filePath(QStringLiteral("coronal.png"));
         QVERIFY2(ScreenshotAction::savePng(slice, path, &error), qPrintable(error));
@@ -215,7 +222,8 @@ private Q_SLOTS:
         QVERIFY(error.contains(QStringLiteral("x.png")));
         QVERIFY(ScreenshotAction::renderView(f.layout, f.window.workspace(), 0, QSize(0, 10), &error).isNull());
 
-        const QImage threeD = ScreenshotAction::renderView(f.layout, f.window.workspace(), ViewLayout::View3D, QSize(96, 64), &error);
+        const QImage threeD
+            = ScreenshotAction::renderView(f.layout, f.window.workspace(), ViewLayout::View3D, QSize(96, 64), &error);
         if (threeD.isNull())
             QSKIP(qPrintable(QStringLiteral("no offscreen GL here: ") + error));
         QCOMPARE(threeD.size(), QSize(96, 64));
@@ -273,7 +281,7 @@ private Q_SLOTS:
         const QString header = dir.filePath(QStringLiteral("dropped.nhdr"));
 
         QMimeData mime;
-        mime.setUrls({QUrl::fromLocalFile(header)});
+        mime.setUrls({ QUrl::fromLocalFile(header) });
         QDragEnterEvent enter(QPoint(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
         QApplication::sendEvent(&f.window, &enter);
         QVERIFY(enter.isAccepted());

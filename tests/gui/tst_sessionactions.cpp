@@ -66,8 +66,8 @@ private:
     {
         QVERIFY(w.openVolumeQuietly(rawPath, headerlessOptions(v)).ok());
         TransferFunction tf = w.workspace()->transferFunction();
-        tf.addPoint({1234.5, {0.2f, 0.7f, 0.1f}, 0.3125});
-        tf.setStiffnessCurve({{900.0, 0.25}, {1500.0, 0.9}});
+        tf.addPoint({ 1234.5, { 0.2f, 0.7f, 0.1f }, 0.3125 });
+        tf.setStiffnessCurve({ { 900.0, 0.25 }, { 1500.0, 0.9 } });
         w.workspace()->setTransferFunction(tf);
         VolumeView *view = w.volumeView();
         RenderSettings rs = view->renderSettings();
@@ -75,8 +75,8 @@ private:
         rs.shading = true;
         rs.inverseIterations = 4;
         rs.sampleDistance = 0.75;
-        rs.crop = {true, {0.1, 0.0, 0.2}, {1.0, 0.9, 0.8}};
-        rs.background = {0.25f, 0.5f, 0.75f};
+        rs.crop = { true, { 0.1, 0.0, 0.2 }, { 1.0, 0.9, 0.8 } };
+        rs.background = { 0.25f, 0.5f, 0.75f };
         view->setRenderSettings(rs);
         view->camera().orbit(33.0, -12.0);
         view->camera().zoom(1.7);
@@ -136,7 +136,7 @@ private Q_SLOTS:
         QVERIFY(b.findChild<QDockWidget *>(QStringLiteral("metadataDock"))->isFloating());
         // saveState() bytes also hold the floating dock's frame, which the window system may place anew.
         QCOMPARE(b.findChild<QDockWidget *>(QStringLiteral("metadataDock"))->isVisible(),
-                 a.findChild<QDockWidget *>(QStringLiteral("metadataDock"))->isVisible());
+            a.findChild<QDockWidget *>(QStringLiteral("metadataDock"))->isVisible());
         QCOMPARE(b.size(), a.size());
         QVERIFY(!wb->hasUnsavedChanges());
         QCOMPARE(actions(b)->currentPath(), path);
@@ -168,7 +168,7 @@ private Q_SLOTS:
         });
         QVERIFY(!actions(b)->openSession(path, &error));
         QVERIFY2(error.contains(QStringLiteral("missing")), qPrintable(error));
-        QCOMPARE(asked, QStringList{QFileInfo(oldPath).absoluteFilePath()});
+        QCOMPARE(asked, QStringList { QFileInfo(oldPath).absoluteFilePath() });
         QCOMPARE(b.workspace()->source(), QStringLiteral("phantom:shell:24"));
 
         // Answering: the volume comes from the new place with the session's loader parameters and deformation.
@@ -193,7 +193,8 @@ private Q_SLOTS:
         const QString bad = dir.filePath(QStringLiteral("bad.palpate"));
         QFile f(bad);
         QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(R"({"format": "palpate-session", "version": 1, "volume": {"source": "phantom:orbital:16"}, "camera": {"position": "x"}})");
+        f.write(
+            R"({"format": "palpate-session", "version": 1, "volume": {"source": "phantom:orbital:16"}, "camera": {"position": "x"}})");
         f.close();
         QString error;
         QVERIFY(!actions(w)->openSession(bad, &error));

@@ -53,7 +53,7 @@ private Q_SLOTS:
         Fixture f;
         QVERIFY(f.layout);
         QCOMPARE(f.layout->view(ViewLayout::View3D), static_cast<QWidget *>(f.window.volumeView()));
-        for (const char *name : {"axialSliceView", "coronalSliceView", "sagittalSliceView"})
+        for (const char *name : { "axialSliceView", "coronalSliceView", "sagittalSliceView" })
             QVERIFY2(f.slice(name), name);
         f.window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&f.window));
@@ -85,9 +85,11 @@ private Q_SLOTS:
             for (int x = 20; x < 180; x += 41) {
                 const glm::dvec3 lps = axial->widgetToLps(QPointF(x + 0.5, y + 0.5));
                 const double v = f.volume->sampleLinear(f.volume->geometry().physicalToIndex(lps));
-                const int expected = int(std::clamp((v - (st.level - 0.5 * st.window)) * 255.0 / st.window, 0.0, 255.0));
+                const int expected
+                    = int(std::clamp((v - (st.level - 0.5 * st.window)) * 255.0 / st.window, 0.0, 255.0));
                 QVERIFY2(std::abs(qGray(img.pixel(x, y)) - expected) <= 1,
-                         qPrintable(QStringLiteral("(%1,%2): %3 vs %4").arg(x).arg(y).arg(qGray(img.pixel(x, y))).arg(expected)));
+                    qPrintable(
+                        QStringLiteral("(%1,%2): %3 vs %4").arg(x).arg(y).arg(qGray(img.pixel(x, y))).arg(expected)));
                 ++checked;
             }
         QVERIFY(checked > 10);
@@ -208,15 +210,21 @@ private Q_SLOTS:
                     const glm::dvec3 yBox = DeformationGrid::boxMmFromLps(g, lps);
                     const glm::dvec3 xBox = field.inverse(yBox, 1);
                     const glm::dvec3 index = DeformationGrid::indexFromBoxMm(g, xBox);
-                    if (glm::any(glm::lessThan(index, glm::dvec3(-0.5))) || glm::any(glm::greaterThan(index, glm::dvec3(g.dims) - 0.5))) {
+                    if (glm::any(glm::lessThan(index, glm::dvec3(-0.5)))
+                        || glm::any(glm::greaterThan(index, glm::dvec3(g.dims) - 0.5))) {
                         QCOMPARE(k1.pixel(x, y), qRgb(0, 0, 0)); // nothing outside the box
                         continue;
                     }
                     moved += glm::length(xBox - yBox) > 0.5;
                     const double v = f.volume->sampleLinear(index);
-                    const int expected = int(std::clamp((v - (st.level - 0.5 * st.window)) * 255.0 / st.window, 0.0, 255.0));
+                    const int expected
+                        = int(std::clamp((v - (st.level - 0.5 * st.window)) * 255.0 / st.window, 0.0, 255.0));
                     QVERIFY2(std::abs(qGray(k1.pixel(x, y)) - expected) <= 1,
-                             qPrintable(QStringLiteral("(%1,%2): %3 vs %4").arg(x).arg(y).arg(qGray(k1.pixel(x, y))).arg(expected)));
+                        qPrintable(QStringLiteral("(%1,%2): %3 vs %4")
+                                       .arg(x)
+                                       .arg(y)
+                                       .arg(qGray(k1.pixel(x, y)))
+                                       .arg(expected)));
                 }
             QVERIFY(moved > 5);
         }
@@ -266,7 +274,8 @@ private Q_SLOTS:
         int magenta = 0;
         for (int y = 0; y < warn.height(); ++y)
             for (int x = 0; x < warn.width(); ++x)
-                magenta += warn.pixel(x, y) == qRgb(255, qGreen(warn.pixel(x, y)), 255) && qGreen(warn.pixel(x, y)) < 100;
+                magenta
+                    += warn.pixel(x, y) == qRgb(255, qGreen(warn.pixel(x, y)), 255) && qGreen(warn.pixel(x, y)) < 100;
         QVERIFY2(magenta > 0, "no fold-over warning on a folded field");
     }
 };

@@ -46,11 +46,17 @@ private Q_SLOTS:
         a[2] = glm::dvec3(-0.01, 0.02, -0.08);
         const DisplacementField f = affineField(a, glm::dvec3(1.0, -2.0, 0.5));
         const glm::dmat3 expected = glm::dmat3(1.0) + a;
-        for (const glm::dvec3 &p : {glm::dvec3(0.0), glm::dvec3(17.3, 22.2, 41.0), glm::dvec3(50.0, 40.0, 60.0), glm::dvec3(9.99, 10.0, 10.01)}) {
+        for (const glm::dvec3 &p : { glm::dvec3(0.0), glm::dvec3(17.3, 22.2, 41.0), glm::dvec3(50.0, 40.0, 60.0),
+                 glm::dvec3(9.99, 10.0, 10.01) }) {
             const glm::dmat3 j = Jacobian::at(f, p);
             for (int c = 0; c < 3; ++c)
                 for (int r = 0; r < 3; ++r)
-                    QVERIFY2(std::abs(j[c][r] - expected[c][r]) < 1e-6, qPrintable(QStringLiteral("J[%1][%2] = %3, expected %4").arg(c).arg(r).arg(j[c][r]).arg(expected[c][r])));
+                    QVERIFY2(std::abs(j[c][r] - expected[c][r]) < 1e-6,
+                        qPrintable(QStringLiteral("J[%1][%2] = %3, expected %4")
+                                       .arg(c)
+                                       .arg(r)
+                                       .arg(j[c][r])
+                                       .arg(expected[c][r])));
             QVERIFY(std::abs(Jacobian::determinantAt(f, p) - glm::determinant(expected)) < 1e-6);
         }
         QVERIFY(std::abs(Jacobian::minimumDeterminant(f) - glm::determinant(expected)) < 1e-6);

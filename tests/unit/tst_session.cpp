@@ -27,12 +27,13 @@ Session richSession()
     s.loadOptions.raw.spacing = glm::dvec3(0.488281, 0.488281, 1.25);
     s.loadOptions.seriesId = QStringLiteral("1.2.840.113619.2.1.99|ct");
     TransferFunction tf;
-    tf.setPoints({{-1000.0, {0.0f, 0.0f, 0.0f}, 0.0}, {40.1, {0.9f, 0.3f, 0.1f}, 0.123456789}, {1200.0, {1.0f, 1.0f, 0.95f}, 0.8}});
-    tf.setStiffnessCurve({{-100.0, 0.1}, {300.0, 1.0}});
+    tf.setPoints({ { -1000.0, { 0.0f, 0.0f, 0.0f }, 0.0 }, { 40.1, { 0.9f, 0.3f, 0.1f }, 0.123456789 },
+        { 1200.0, { 1.0f, 1.0f, 0.95f }, 0.8 } });
+    tf.setStiffnessCurve({ { -100.0, 0.1 }, { 300.0, 1.0 } });
     s.transferFunction = tf;
-    s.camera.position = {1.0 / 3.0, -250.125, 17.0};
-    s.camera.focalPoint = {0.1, 0.2, 0.3};
-    s.camera.viewUp = {0.0, 0.0, 1.0};
+    s.camera.position = { 1.0 / 3.0, -250.125, 17.0 };
+    s.camera.focalPoint = { 0.1, 0.2, 0.3 };
+    s.camera.viewUp = { 0.0, 0.0, 1.0 };
     s.camera.viewAngleDeg = 33.3;
     s.camera.orthographic = true;
     s.camera.parallelScale = 123.456;
@@ -40,16 +41,16 @@ Session richSession()
     r.blendMode = BlendMode::Isosurface;
     r.isoValue = 312.5;
     r.shading = true;
-    r.material = {0.1f, 0.6f, 0.45f, 33.0f};
+    r.material = { 0.1f, 0.6f, 0.45f, 33.0f };
     r.jitter = true;
     r.emptySpaceSkipping = false;
     r.sampleDistance = 0.37;
     r.opacityUnitDistance = 2.5;
-    r.crop = {true, {0.1, 0.2, 0.3}, {0.9, 0.8, 0.7}};
-    r.clip = {true, {10.0, -20.0, 30.0}, {0.0, 0.6, 0.8}};
+    r.crop = { true, { 0.1, 0.2, 0.3 }, { 0.9, 0.8, 0.7 } };
+    r.clip = { true, { 10.0, -20.0, 30.0 }, { 0.0, 0.6, 0.8 } };
     r.targetFrameMs = 33.0;
     r.inverseIterations = 5;
-    r.background = {0.1f, 0.2f, 0.3f};
+    r.background = { 0.1f, 0.2f, 0.3f };
     s.deformationFile = QStringLiteral("/data/ct/head.deformation.nrrd");
     s.crosshair = glm::dvec3(-12.25, 40.5, 99.0);
     s.windowGeometry = QByteArray("\x01\xd9\xd0\xcb\x00\x03", 6);
@@ -102,7 +103,8 @@ private Q_SLOTS:
         QFile f(path);
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QJsonObject root = QJsonDocument::fromJson(f.readAll()).object();
-        QCOMPARE(root.value(QStringLiteral("volume")).toObject().value(QStringLiteral("source")).toString(), QStringLiteral("data/vol.nrrd"));
+        QCOMPARE(root.value(QStringLiteral("volume")).toObject().value(QStringLiteral("source")).toString(),
+            QStringLiteral("data/vol.nrrd"));
         QCOMPARE(root.value(QStringLiteral("deformation")).toString(), QStringLiteral("case.deformation.nrrd"));
 
         const auto back = SessionFile::load(path, &error);
@@ -125,19 +127,30 @@ private Q_SLOTS:
         QTest::addColumn<QString>("reason");
         QTest::newRow("not json") << QByteArray("{\"format\": ") << QStringLiteral("not JSON");
         QTest::newRow("array") << QByteArray("[1, 2]") << QStringLiteral("top level");
-        QTest::newRow("other format") << QByteArray(R"({"format": "palpate-transfer-function", "version": 1})") << QStringLiteral("not a Palpate session");
-        QTest::newRow("future version") << QByteArray(R"({"format": "palpate-session", "version": 99})") << QStringLiteral("version 99");
-        QTest::newRow("no volume") << QByteArray(R"({"format": "palpate-session", "version": 1})") << QStringLiteral("volume is missing");
+        QTest::newRow("other format") << QByteArray(R"({"format": "palpate-transfer-function", "version": 1})")
+                                      << QStringLiteral("not a Palpate session");
+        QTest::newRow("future version") << QByteArray(R"({"format": "palpate-session", "version": 99})")
+                                        << QStringLiteral("version 99");
+        QTest::newRow("no volume") << QByteArray(R"({"format": "palpate-session", "version": 1})")
+                                   << QStringLiteral("volume is missing");
         const QByteArray head = R"({"format": "palpate-session", "version": 1, "volume": {"source": "a.nrrd")";
-        const QByteArray tf = R"("transferFunction": {"format": "palpate-transfer-function", "version": 1, "points": []})";
-        QTest::newRow("bad dims") << head + R"(, "raw": {"dims": [1, -2, 3]}}, )" + tf + "}" << QStringLiteral("volume.raw.dims");
-        QTest::newRow("bad type") << head + R"(, "raw": {"type": "complex128"}}, )" + tf + "}" << QStringLiteral("volume.raw.type");
-        QTest::newRow("camera shape") << head + R"(}, "camera": {"position": [1, 2]}, )" + tf + "}" << QStringLiteral("camera.position");
-        QTest::newRow("blend") << head + R"(}, "renderSettings": {"blendMode": "xray"}, )" + tf + "}" << QStringLiteral("blendMode");
-        QTest::newRow("iterations") << head + R"(}, "renderSettings": {"inverseIterations": 1.5}, )" + tf + "}" << QStringLiteral("inverseIterations");
-        QTest::newRow("window base64") << head + R"(}, "window": {"state": "@@@"}, )" + tf + "}" << QStringLiteral("window.state");
+        const QByteArray tf
+            = R"("transferFunction": {"format": "palpate-transfer-function", "version": 1, "points": []})";
+        QTest::newRow("bad dims") << head + R"(, "raw": {"dims": [1, -2, 3]}}, )" + tf + "}"
+                                  << QStringLiteral("volume.raw.dims");
+        QTest::newRow("bad type") << head + R"(, "raw": {"type": "complex128"}}, )" + tf + "}"
+                                  << QStringLiteral("volume.raw.type");
+        QTest::newRow("camera shape") << head + R"(}, "camera": {"position": [1, 2]}, )" + tf + "}"
+                                      << QStringLiteral("camera.position");
+        QTest::newRow("blend") << head + R"(}, "renderSettings": {"blendMode": "xray"}, )" + tf + "}"
+                               << QStringLiteral("blendMode");
+        QTest::newRow("iterations") << head + R"(}, "renderSettings": {"inverseIterations": 1.5}, )" + tf + "}"
+                                    << QStringLiteral("inverseIterations");
+        QTest::newRow("window base64") << head + R"(}, "window": {"state": "@@@"}, )" + tf + "}"
+                                       << QStringLiteral("window.state");
         QTest::newRow("no tf") << head + "}}" << QStringLiteral("transferFunction is missing");
-        QTest::newRow("bad tf") << head + R"(}, "transferFunction": {"format": "x"}})" << QStringLiteral("transferFunction:");
+        QTest::newRow("bad tf") << head + R"(}, "transferFunction": {"format": "x"}})"
+                                << QStringLiteral("transferFunction:");
         QTest::newRow("crosshair") << head + R"(}, "crosshair": "here", )" + tf + "}" << QStringLiteral("crosshair");
     }
 
@@ -164,7 +177,8 @@ private Q_SLOTS:
         f.close();
         QVERIFY(!SessionFile::load(bad, &error));
         QVERIFY(error.startsWith(bad));
-        QVERIFY(!SessionFile::save(dir.filePath(QStringLiteral("no/such/dir/x.palpate")), richSession(), nullptr, &error));
+        QVERIFY(
+            !SessionFile::save(dir.filePath(QStringLiteral("no/such/dir/x.palpate")), richSession(), nullptr, &error));
         QVERIFY(error.contains(QStringLiteral("x.palpate")));
     }
 };

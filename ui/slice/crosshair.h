@@ -28,7 +28,7 @@ Q_SIGNALS:
     void positionChanged(const glm::dvec3 &lps);
 
 private:
-    glm::dvec3 m_position{0.0};
+    glm::dvec3 m_position { 0.0 };
 };
 
 } // namespace palpate

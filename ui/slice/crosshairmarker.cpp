@@ -30,7 +30,8 @@ std::optional<QPointF> CrosshairMarker::markerWidgetPosition() const
     const Camera &cam = m_view->camera();
     const double w = std::max(1, m_view->width()), h = std::max(1, m_view->height());
     const double d = std::max(cam.distance(), 1e-6);
-    const glm::dvec4 clip = cam.projectionMatrix(w / h, d * 1e-3, d * 1e3) * cam.viewMatrix() * glm::dvec4(markerPosition(), 1.0);
+    const glm::dvec4 clip
+        = cam.projectionMatrix(w / h, d * 1e-3, d * 1e3) * cam.viewMatrix() * glm::dvec4(markerPosition(), 1.0);
     if (clip.w <= 0.0)
         return std::nullopt;
     const glm::dvec2 ndc = glm::dvec2(clip) / clip.w;

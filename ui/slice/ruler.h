@@ -15,7 +15,7 @@ class Ruler
 {
 public:
     Ruler() = default;
-    Ruler(const glm::dvec3 &restA, const glm::dvec3 &restB) : m_a(restA), m_b(restB), m_valid(true) {}
+    Ruler(const glm::dvec3 &restA, const glm::dvec3 &restB) : m_a(restA), m_b(restB), m_valid(true) { }
 
     bool isValid() const { return m_valid; }
     const glm::dvec3 &restA() const { return m_a; } // box mm
@@ -27,11 +27,17 @@ public:
     {
         return glm::length(deformedB(field) - deformedA(field));
     }
-    glm::dvec3 deformedA(const DisplacementField *field) const { return field && !field->isEmpty() ? field->forward(m_a) : m_a; }
-    glm::dvec3 deformedB(const DisplacementField *field) const { return field && !field->isEmpty() ? field->forward(m_b) : m_b; }
+    glm::dvec3 deformedA(const DisplacementField *field) const
+    {
+        return field && !field->isEmpty() ? field->forward(m_a) : m_a;
+    }
+    glm::dvec3 deformedB(const DisplacementField *field) const
+    {
+        return field && !field->isEmpty() ? field->forward(m_b) : m_b;
+    }
 
 private:
-    glm::dvec3 m_a{0.0}, m_b{0.0};
+    glm::dvec3 m_a { 0.0 }, m_b { 0.0 };
     bool m_valid = false;
 };
 

@@ -15,7 +15,7 @@ enum class SliceOrientation { Axial, Coronal, Sagittal };
 struct SliceAxes
 {
     glm::dvec3 right; // LPS direction of screen +x
-    glm::dvec3 down;  // LPS direction of screen +y
+    glm::dvec3 down; // LPS direction of screen +y
     glm::dvec3 normal;
     QString leftLabel, rightLabel, topLabel, bottomLabel;
 
@@ -23,20 +23,26 @@ struct SliceAxes
     {
         switch (o) {
         case SliceOrientation::Axial:
-            return {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, QStringLiteral("R"), QStringLiteral("L"), QStringLiteral("A"), QStringLiteral("P")};
+            return { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, QStringLiteral("R"), QStringLiteral("L"),
+                QStringLiteral("A"), QStringLiteral("P") };
         case SliceOrientation::Coronal:
-            return {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}, QStringLiteral("R"), QStringLiteral("L"), QStringLiteral("S"), QStringLiteral("I")};
+            return { { 1, 0, 0 }, { 0, 0, -1 }, { 0, 1, 0 }, QStringLiteral("R"), QStringLiteral("L"),
+                QStringLiteral("S"), QStringLiteral("I") };
         case SliceOrientation::Sagittal:
             break;
         }
-        return {{0, 1, 0}, {0, 0, -1}, {1, 0, 0}, QStringLiteral("A"), QStringLiteral("P"), QStringLiteral("S"), QStringLiteral("I")};
+        return { { 0, 1, 0 }, { 0, 0, -1 }, { 1, 0, 0 }, QStringLiteral("A"), QStringLiteral("P"), QStringLiteral("S"),
+            QStringLiteral("I") };
     }
     static QString name(SliceOrientation o)
     {
         switch (o) {
-        case SliceOrientation::Axial: return QStringLiteral("axial");
-        case SliceOrientation::Coronal: return QStringLiteral("coronal");
-        case SliceOrientation::Sagittal: break;
+        case SliceOrientation::Axial:
+            return QStringLiteral("axial");
+        case SliceOrientation::Coronal:
+            return QStringLiteral("coronal");
+        case SliceOrientation::Sagittal:
+            break;
         }
         return QStringLiteral("sagittal");
     }

@@ -7,9 +7,9 @@
 #include <QtConcurrent/QtConcurrentMap>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <mutex>
-#include <cmath>
 #include <vector>
 
 namespace palpate {
@@ -18,10 +18,10 @@ namespace {
 
 // Trilinear in continuous voxel index, clamped inside the box; nullopt outside the box [-0.5, n - 0.5]
 // (where the texture has nothing, so the shader's ray sees nothing either).
-template <typename T>
-inline std::optional<double> sampleBox(const T *d, const glm::ivec3 &n, const glm::dvec3 &index)
+template<typename T> inline std::optional<double> sampleBox(const T *d, const glm::ivec3 &n, const glm::dvec3 &index)
 {
-    if (index.x < -0.5 || index.y < -0.5 || index.z < -0.5 || index.x > n.x - 0.5 || index.y > n.y - 0.5 || index.z > n.z - 0.5)
+    if (index.x < -0.5 || index.y < -0.5 || index.z < -0.5 || index.x > n.x - 0.5 || index.y > n.y - 0.5
+        || index.z > n.z - 0.5)
         return std::nullopt;
     const glm::dvec3 p = glm::clamp(index, glm::dvec3(0.0), glm::dvec3(n - 1));
     const glm::ivec3 i0 = glm::min(glm::ivec3(p), n - 1);
@@ -172,8 +172,8 @@ std::optional<double> SliceResampler::deformedValue(const glm::dvec3 &deformedLp
     });
 }
 
-void SliceResampler::render(QImage &image, const QRect &rect, const SliceFrame &frame, const SliceStyle &style,
-                            int inverseStep) const
+void SliceResampler::render(
+    QImage &image, const QRect &rect, const SliceFrame &frame, const SliceStyle &style, int inverseStep) const
 {
     const QRect r = rect.intersected(image.rect());
     if (r.isEmpty())

@@ -16,18 +16,18 @@ namespace palpate {
 // Where the pixels of a slice image lie: pixel (x, y)'s centre is at origin + x * right + y * down, LPS mm.
 struct SliceFrame
 {
-    glm::dvec3 origin{0.0};
-    glm::dvec3 right{1.0, 0.0, 0.0};
-    glm::dvec3 down{0.0, 1.0, 0.0};
+    glm::dvec3 origin { 0.0 };
+    glm::dvec3 right { 1.0, 0.0, 0.0 };
+    glm::dvec3 down { 0.0, 1.0, 0.0 };
 };
 
 struct SliceStyle
 {
     double window = 1.0;
     double level = 0.5;
-    bool heatMap = false;     // |u| of the tissue shown, over the grey image
+    bool heatMap = false; // |u| of the tissue shown, over the grey image
     bool foldWarning = false; // det J ≤ 0 of φ at the tissue shown, in magenta
-    double heatMaxMm = 0.0;   // |u| that maps to full heat; <= 0: the field's largest
+    double heatMaxMm = 0.0; // |u| that maps to full heat; <= 0: the field's largest
 };
 
 // Resamples the deformed volume V'(y) = V(φ⁻¹(y)) on a slice, on the CPU, with the shader's fixed-point
@@ -42,7 +42,8 @@ public:
     // Fills `rect` of `image` (Format_ARGB32, the size the frame describes); rows run in parallel.
     // inverseStep > 1 (while the user drags): the inverse once per inverseStep² pixels of moved tissue, its
     // offset reused across the block; 1: the exact function at every pixel.
-    void render(QImage &image, const QRect &rect, const SliceFrame &frame, const SliceStyle &style, int inverseStep = 1) const;
+    void render(
+        QImage &image, const QRect &rect, const SliceFrame &frame, const SliceStyle &style, int inverseStep = 1) const;
 
     // The tissue's rest position for a displayed position, both LPS mm.
     glm::dvec3 restPosition(const glm::dvec3 &deformedLps) const;
@@ -54,7 +55,7 @@ public:
     // (revisions are unique across fields).
     struct Support
     {
-        glm::ivec3 lo{0}, hi{-1};
+        glm::ivec3 lo { 0 }, hi { -1 };
         double maxLength = 0.0;
     };
     static Support supportOf(const DisplacementField &field);
@@ -66,11 +67,11 @@ private:
     const Volume &m_volume;
     const DisplacementField *m_field = nullptr; // null when absent or zero
     int m_iterations = 3;
-    glm::dmat3 m_lpsToBox{1.0};
-    glm::dvec3 m_lpsOrigin{0.0};
-    glm::dvec3 m_halfSpacing{0.5};
+    glm::dmat3 m_lpsToBox { 1.0 };
+    glm::dvec3 m_lpsOrigin { 0.0 };
+    glm::dvec3 m_halfSpacing { 0.5 };
     // The node-unit box of cells that touch a non-zero node; outside it u is exactly zero.
-    glm::dvec3 m_supportMin{0.0}, m_supportMax{-1.0};
+    glm::dvec3 m_supportMin { 0.0 }, m_supportMax { -1.0 };
     double m_heatMax = 0.0;
 };
 

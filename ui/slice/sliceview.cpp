@@ -129,7 +129,7 @@ void SliceView::deformationChanged(const glm::ivec3 &nodeMin, const glm::ivec3 &
     if (m_planeCoord < nMin || m_planeCoord > nMax)
         return; // the change does not reach this slice
     const QRect r = QRect(QPoint(int(std::floor(x0)) - 2, int(std::floor(y0)) - 2),
-                          QPoint(int(std::ceil(x1)) + 2, int(std::ceil(y1)) + 2))
+        QPoint(int(std::ceil(x1)) + 2, int(std::ceil(y1)) + 2))
                         .intersected(rect());
     if (r.isEmpty())
         return;
@@ -161,7 +161,8 @@ int SliceView::sliceAxis() const
         return 2;
     int best = 0;
     for (int a = 1; a < 3; ++a)
-        if (std::abs(glm::dot(v->geometry().direction[a], m_axes.normal)) > std::abs(glm::dot(v->geometry().direction[best], m_axes.normal)))
+        if (std::abs(glm::dot(v->geometry().direction[a], m_axes.normal))
+            > std::abs(glm::dot(v->geometry().direction[best], m_axes.normal)))
             best = a;
     return best;
 }
@@ -189,7 +190,8 @@ SliceView::Placement SliceView::placement(const QSize &size) const
     const VolumeGeometry &g = v->geometry();
     glm::dvec2 lo(1e300), hi(-1e300);
     for (int c = 0; c < 8; ++c) {
-        const glm::dvec3 idx((c & 1) ? g.dims.x - 0.5 : -0.5, (c & 2) ? g.dims.y - 0.5 : -0.5, (c & 4) ? g.dims.z - 0.5 : -0.5);
+        const glm::dvec3 idx(
+            (c & 1) ? g.dims.x - 0.5 : -0.5, (c & 2) ? g.dims.y - 0.5 : -0.5, (c & 4) ? g.dims.z - 0.5 : -0.5);
         const glm::dvec3 lps = g.indexToPhysical(idx);
         const glm::dvec2 uv(glm::dot(lps, m_axes.right), glm::dot(lps, m_axes.down));
         lo = glm::min(lo, uv);
@@ -222,7 +224,7 @@ QPointF SliceView::lpsToWidget(const glm::dvec3 &lps) const
     const Placement p = placement(size());
     const glm::dvec2 uv(glm::dot(lps, m_axes.right), glm::dot(lps, m_axes.down));
     const glm::dvec2 w = (uv - p.centre) / p.mmPerPixel + 0.5 * glm::dvec2(width(), height());
-    return {w.x, w.y};
+    return { w.x, w.y };
 }
 
 void SliceView::ensureImage()
@@ -245,7 +247,8 @@ void SliceView::ensureImage()
         return;
     QElapsedTimer t;
     t.start();
-    SliceResampler(*v, field(), m_iterations).render(m_image, r, frameFor(size()), m_style, m_interactive ? kInteractiveStep : 1);
+    SliceResampler(*v, field(), m_iterations)
+        .render(m_image, r, frameFor(size()), m_style, m_interactive ? kInteractiveStep : 1);
     if (m_interactive)
         m_coarse = m_coarse.united(r);
     else
@@ -295,7 +298,9 @@ QString SliceView::rulerText() const
 {
     if (!m_ruler.isValid())
         return {};
-    return tr("%1 mm (rest %2 mm)").arg(m_ruler.deformedLengthMm(field()), 0, 'f', 1).arg(m_ruler.restLengthMm(), 0, 'f', 1);
+    return tr("%1 mm (rest %2 mm)")
+        .arg(m_ruler.deformedLengthMm(field()), 0, 'f', 1)
+        .arg(m_ruler.restLengthMm(), 0, 'f', 1);
 }
 
 void SliceView::paintEvent(QPaintEvent *)
@@ -314,21 +319,22 @@ void SliceView::drawOverlay(QPainter &p) const
     const QFontMetrics fm(font());
     const int m = 4;
     p.drawText(QRect(0, 0, width(), height()).adjusted(m, 0, 0, 0), Qt::AlignVCenter | Qt::AlignLeft, m_axes.leftLabel);
-    p.drawText(QRect(0, 0, width(), height()).adjusted(0, 0, -m, 0), Qt::AlignVCenter | Qt::AlignRight, m_axes.rightLabel);
+    p.drawText(
+        QRect(0, 0, width(), height()).adjusted(0, 0, -m, 0), Qt::AlignVCenter | Qt::AlignRight, m_axes.rightLabel);
     p.drawText(QRect(0, m, width(), height()), Qt::AlignTop | Qt::AlignHCenter, m_axes.topLabel);
     p.drawText(QRect(0, 0, width(), height() - m), Qt::AlignBottom | Qt::AlignHCenter, m_axes.bottomLabel);
     if (!v)
         return;
     p.setPen(Qt::white);
     const QString title = tr("%1 %2/%3")
-                              .arg(m_orientation == SliceOrientation::Axial     ? tr("Axial")
-                                       : m_orientation == SliceOrientation::Coronal ? tr("Coronal")
+                              .arg(m_orientation == SliceOrientation::Axial        ? tr("Axial")
+                                      : m_orientation == SliceOrientation::Coronal ? tr("Coronal")
                                                                                    : tr("Sagittal"))
                               .arg(sliceIndex() + 1)
                               .arg(sliceCount());
     p.drawText(QPoint(m, fm.ascent() + m), title);
     p.drawText(QPoint(m, height() - fm.descent() - m),
-               tr("W %1 L %2").arg(m_style.window, 0, 'g', 4).arg(m_style.level, 0, 'g', 4));
+        tr("W %1 L %2").arg(m_style.window, 0, 'g', 4).arg(m_style.level, 0, 'g', 4));
 
     const QPointF c = lpsToWidget(m_crosshair->position());
     p.setPen(QPen(QColor(0, 200, 255, 170), 1.0));
@@ -368,7 +374,8 @@ void SliceView::mousePressEvent(QMouseEvent *event)
         return;
     if (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ControlModifier)) {
         const SliceResampler s(*v, field(), m_iterations);
-        const glm::dvec3 rest = DeformationGrid::boxMmFromLps(v->geometry(), s.restPosition(widgetToLps(event->position())));
+        const glm::dvec3 rest
+            = DeformationGrid::boxMmFromLps(v->geometry(), s.restPosition(widgetToLps(event->position())));
         m_ruler = Ruler(rest, rest);
         m_drag = Drag::Ruler;
         update();
@@ -397,7 +404,7 @@ void SliceView::mouseMoveEvent(QMouseEvent *event)
         const QPointF d = event->position() - m_dragStart;
         const double range = std::max(v->maxValue() - v->minValue(), 1e-6);
         setWindowLevel(std::clamp(m_startWindow * std::exp2(d.x() / std::max(1, width())), range * 1e-4, range * 4.0),
-                       m_startLevel - d.y() / std::max(1, height()) * m_startWindow);
+            m_startLevel - d.y() / std::max(1, height()) * m_startWindow);
         break;
     }
     case Drag::Ruler: {
@@ -444,7 +451,7 @@ void SliceView::keyPressEvent(QKeyEvent *event)
     }
     if (event->key() == Qt::Key_PageUp || event->key() == Qt::Key_PageDown) {
         QWheelEvent wheel(QPointF(), QPointF(), QPoint(), QPoint(0, event->key() == Qt::Key_PageUp ? 120 : -120),
-                          Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+            Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
         wheelEvent(&wheel);
         return;
     }

@@ -94,7 +94,7 @@ protected:
 private:
     struct Placement
     {
-        glm::dvec2 centre{0.0}; // in-plane (right, down) coordinates of the widget centre, mm
+        glm::dvec2 centre { 0.0 }; // in-plane (right, down) coordinates of the widget centre, mm
         double mmPerPixel = 1.0;
     };
     Placement placement(const QSize &size) const;
