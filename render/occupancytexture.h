@@ -1,19 +1,22 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "core/deform/displacementfield.h"
 #include "core/raycast/brickranges.h"
 #include "render/glfunctions.h"
 
 namespace palpate {
 
 // TF-aware empty-space skipping: brick min/max ranges computed once per volume, classified against the baked
-// TF table into an R8 3D texture (nearest filtering), re-classified when the table or the deformation's
-// dilation changes.
+// TF table, turned into each brick's Chebyshev distance to the nearest visible brick and uploaded as an R8 3D
+// texture (nearest filtering); re-classified when the table or the deformation's dilation changes.
 class OccupancyTexture
 {
 public:
     void setVolume(const ConstVolumePtr &sampled);
-    void update(GlFunctions &gl, const TfTable &table, std::uint64_t tableBake, const glm::ivec3 &dilation);
+    // field: null when undeformed; fieldVersion (DisplacementTexture::version) says when to recompute.
+    void update(GlFunctions &gl, const TfTable &table, std::uint64_t classificationKey, const DisplacementField *field,
+                std::uint64_t fieldVersion);
     void release(GlFunctions &gl);
 
     GLuint id() const { return m_id; }
@@ -28,7 +31,9 @@ private:
     ConstVolumePtr m_volume;
     BrickRanges m_ranges;
     std::uint64_t m_tableBake = 0;
-    glm::ivec3 m_dilation{-1};
+    std::vector<std::uint8_t> m_rest; // classified in rest space
+    const DisplacementField *m_field = nullptr;
+    std::uint64_t m_fieldRevision = 0;
     bool m_dirty = true;
     double m_emptyFraction = 0.0;
 };
