@@ -171,7 +171,8 @@ bool MainWindow::openVolume(const QString &path, const LoadOptions &options)
 {
     if (!m_deformActions->guard()->confirm(tr("open another volume")))
         return false;
-    const LoadResult result = VolumeOpener::open(this, path, options);
+    LoadOptions used = options; // with the series and RAW parameters the flow asked for, for sessions
+    const LoadResult result = VolumeOpener::open(this, path, options, &used);
     if (result.cancelled)
         return false;
     if (!result.ok()) {
@@ -183,7 +184,7 @@ bool MainWindow::openVolume(const QString &path, const LoadOptions &options)
         box.exec();
         return false;
     }
-    applyLoadResult(result, path, options);
+    applyLoadResult(result, path, used);
     if (!result.warnings.isEmpty()) {
         QMessageBox box(QMessageBox::Information, tr("Volume loaded with warnings"),
                         result.warnings.join(QLatin1Char('\n')), QMessageBox::Ok, this);

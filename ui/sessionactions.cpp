@@ -6,6 +6,7 @@
 #include "core/session/sessionfile.h"
 #include "ui/mainwindow.h"
 #include "ui/slice/crosshair.h"
+#include "ui/unsavedchangesguard.h"
 #include "ui/viewlayout.h"
 #include "ui/volumeview.h"
 #include "ui/workspace.h"
@@ -71,6 +72,7 @@ bool SessionActions::saveSession(const QString &path, QString *error)
     const DeformationState state = ws->deformation().state();
     if (!SessionFile::save(path, capture(), &state, error))
         return false;
+    m_window->workspace()->markSaved(); // the deformation is on disk now, in the session's state file
     m_path = path;
     Q_EMIT sessionSaved(path);
     return true;
@@ -138,6 +140,9 @@ QString SessionActions::defaultLocate(const QString &missingPath)
 
 void SessionActions::openSessionInteractively(const QString &path)
 {
+    // The same question File ▸ Open asks before unsaved deformation work is replaced.
+    if (auto *guard = m_window->findChild<UnsavedChangesGuard *>(); guard && !guard->confirm(tr("open a session")))
+        return;
     QString error;
     if (!openSession(path, &error)) {
         QMessageBox box(QMessageBox::Warning, tr("Cannot open session"), tr("Palpate could not open the session."),

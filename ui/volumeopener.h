@@ -19,10 +19,12 @@ class VolumeOpener
 public:
     using Loader = std::function<LoadResult(const QString &path, const LoadOptions &options)>;
 
-    // Loads through loadVolume() (core/io/volumeloader.h).
-    static LoadResult open(QWidget *parent, const QString &path, LoadOptions options);
+    // Loads through loadVolume() (core/io/volumeloader.h). *used (when given) receives the options the load
+    // ran with, including the series the browser chose and the RAW import dialog's answers (sessions keep them).
+    static LoadResult open(QWidget *parent, const QString &path, LoadOptions options, LoadOptions *used = nullptr);
     // The same flow with another loader (tests, or a caller with its own dispatcher).
-    static LoadResult open(QWidget *parent, const QString &path, LoadOptions options, const Loader &loader);
+    static LoadResult open(QWidget *parent, const QString &path, LoadOptions options, const Loader &loader,
+                           LoadOptions *used = nullptr);
 };
 
 } // namespace palpate

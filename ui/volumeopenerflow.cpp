@@ -73,7 +73,8 @@ LoadResult cancelledResult(const QString &path)
 
 } // namespace
 
-LoadResult VolumeOpener::open(QWidget *parent, const QString &path, LoadOptions options, const Loader &loader)
+LoadResult VolumeOpener::open(QWidget *parent, const QString &path, LoadOptions options, const Loader &loader,
+                              LoadOptions *used)
 {
     if (isDicomFolderLike(path) && options.seriesId.isEmpty()) {
         struct Scan
@@ -108,8 +109,13 @@ LoadResult VolumeOpener::open(QWidget *parent, const QString &path, LoadOptions 
                                                        o.progress = progress;
                                                        return loader(path, o);
                                                    });
-        if (!r.needsRawParameters || r.cancelled)
+        if (!r.needsRawParameters || r.cancelled) {
+            if (used) {
+                *used = attempt;
+                used->progress = nullptr;
+            }
             return r;
+        }
         const auto raw = RawImportDialog::ask(parent, path, options.raw);
         if (!raw)
             return cancelledResult(path);

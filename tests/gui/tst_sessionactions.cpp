@@ -13,9 +13,15 @@
 #include "common/guiinspect.h"
 #include "common/guitestmain.h"
 
+#include <QComboBox>
+#include <QDialog>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QFile>
+#include <QPushButton>
+#include <QSpinBox>
 #include <QTemporaryDir>
+#include <QTimer>
 
 using namespace palpate;
 
@@ -140,6 +146,47 @@ private Q_SLOTS:
         QCOMPARE(b.size(), a.size());
         QVERIFY(!wb->hasUnsavedChanges());
         QCOMPARE(actions(b)->currentPath(), path);
+    }
+
+    void rawImportAnswersReachTheSession()
+    {
+        // File ▸ Open on a headerless file asks for its layout; the answers are what the session must keep.
+        QTemporaryDir dir;
+        VolumePtr v = test::patternVolume(10, 1.0);
+        const QString raw = writeHeaderless(*v, dir.filePath(QStringLiteral("scan.bin")));
+        MainWindow w;
+        bool answered = false;
+        std::function<void()> answer = [&] {
+            auto *dialog = qobject_cast<QDialog *>(QApplication::activeModalWidget());
+            if (!dialog || dialog->objectName() != QStringLiteral("rawImportDialog")) {
+                QTimer::singleShot(20, answer);
+                return;
+            }
+            for (const char *axis : { "X", "Y", "Z" })
+                dialog->findChild<QSpinBox *>(QStringLiteral("rawDim") + QLatin1String(axis))->setValue(10);
+            dialog->findChild<QDoubleSpinBox *>(QStringLiteral("rawSpacingZ"))->setValue(2.5);
+            auto *type = dialog->findChild<QComboBox *>(QStringLiteral("rawType"));
+            type->setCurrentIndex(type->findText(QStringLiteral("uint16")));
+            dialog->findChild<QSpinBox *>(QStringLiteral("rawHeaderSkip"))->setValue(17);
+            dialog->findChild<QPushButton *>(QStringLiteral("rawOpenButton"))->click();
+            answered = true;
+        };
+        QTimer::singleShot(0, answer);
+        QVERIFY(w.openVolume(raw));
+        QVERIFY(answered);
+        const RawParameters &p = w.workspace()->loadOptions().raw;
+        QCOMPARE(p.dims, std::optional<glm::ivec3>(glm::ivec3(10)));
+        QCOMPARE(p.type, std::optional<VoxelType>(VoxelType::UInt16));
+        QCOMPARE(p.headerSkip, std::optional<std::int64_t>(17));
+        QVERIFY(p.spacing && p.spacing->z == 2.5);
+
+        QString error;
+        const QString path = dir.filePath(QStringLiteral("scan.palpate"));
+        QVERIFY2(actions(w)->saveSession(path, &error), qPrintable(error));
+        MainWindow b;
+        QVERIFY2(actions(b)->openSession(path, &error), qPrintable(error)); // no dialog: the session knows
+        QCOMPARE(b.workspace()->volume()->geometry().spacing.z, 2.5);
+        QCOMPARE(std::memcmp(b.workspace()->volume()->data(), v->data(), std::size_t(v->byteSize())), 0);
     }
 
     void movedVolumeAsksForItsNewLocation()
