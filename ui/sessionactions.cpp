@@ -6,6 +6,7 @@
 #include "core/session/sessionfile.h"
 #include "ui/mainwindow.h"
 #include "ui/slice/crosshair.h"
+#include "ui/unsavedchangesguard.h"
 #include "ui/viewlayout.h"
 #include "ui/volumeview.h"
 #include "ui/workspace.h"
@@ -35,7 +36,8 @@ void SessionActions::addTo(QMenu *menu, QAction *before)
         menu->insertAction(before, a);
         return a;
     };
-    add(tr("Open &Session…"), "actionOpenSession", QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_O), &SessionActions::showOpenDialog);
+    add(tr("Open &Session…"), "actionOpenSession", QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_O),
+        &SessionActions::showOpenDialog);
     add(tr("&Save Session"), "actionSaveSession", QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_S), &SessionActions::save);
     add(tr("Save Session &As…"), "actionSaveSessionAs", QKeySequence(Qt::CTRL | Qt::ALT | Qt::SHIFT | Qt::Key_S),
         &SessionActions::saveAs);
@@ -70,6 +72,7 @@ bool SessionActions::saveSession(const QString &path, QString *error)
     const DeformationState state = ws->deformation().state();
     if (!SessionFile::save(path, capture(), &state, error))
         return false;
+    m_window->workspace()->markSaved(); // the deformation is on disk now, in the session's state file
     m_path = path;
     Q_EMIT sessionSaved(path);
     return true;
@@ -128,19 +131,22 @@ bool SessionActions::openSession(const QString &path, QString *error)
 QString SessionActions::defaultLocate(const QString &missingPath)
 {
     QMessageBox::information(m_window, tr("Volume moved"),
-                             tr("The session's volume is no longer at\n%1\nPlease show where it is now.").arg(missingPath));
+        tr("The session's volume is no longer at\n%1\nPlease show where it is now.").arg(missingPath));
     const QFileInfo info(missingPath);
-    const QString found = QFileDialog::getOpenFileName(m_window, tr("Locate %1").arg(info.fileName()), info.absolutePath(),
-                                                       tr("%1;;All files (*)").arg(info.fileName()));
+    const QString found = QFileDialog::getOpenFileName(m_window, tr("Locate %1").arg(info.fileName()),
+        info.absolutePath(), tr("%1;;All files (*)").arg(info.fileName()));
     return found;
 }
 
 void SessionActions::openSessionInteractively(const QString &path)
 {
+    // The same question File ▸ Open asks before unsaved deformation work is replaced.
+    if (auto *guard = m_window->findChild<UnsavedChangesGuard *>(); guard && !guard->confirm(tr("open a session")))
+        return;
     QString error;
     if (!openSession(path, &error)) {
         QMessageBox box(QMessageBox::Warning, tr("Cannot open session"), tr("Palpate could not open the session."),
-                        QMessageBox::Ok, m_window);
+            QMessageBox::Ok, m_window);
         box.setObjectName(QStringLiteral("sessionErrorBox"));
         box.setInformativeText(error);
         box.exec();
@@ -150,7 +156,7 @@ void SessionActions::openSessionInteractively(const QString &path)
 void SessionActions::showOpenDialog()
 {
     const QString path = QFileDialog::getOpenFileName(m_window, tr("Open Session"), QFileInfo(m_path).absolutePath(),
-                                                      tr("Palpate sessions (*.palpate);;All files (*)"));
+        tr("Palpate sessions (*.palpate);;All files (*)"));
     if (!path.isEmpty())
         openSessionInteractively(path);
 }
@@ -168,7 +174,8 @@ void SessionActions::save()
 
 void SessionActions::saveAs()
 {
-    QString path = QFileDialog::getSaveFileName(m_window, tr("Save Session"), m_path, tr("Palpate sessions (*.palpate)"));
+    QString path
+        = QFileDialog::getSaveFileName(m_window, tr("Save Session"), m_path, tr("Palpate sessions (*.palpate)"));
     if (path.isEmpty())
         return;
     if (!path.endsWith(QStringLiteral(".palpate")))

@@ -13,9 +13,15 @@
 #include "common/guiinspect.h"
 #include "common/guitestmain.h"
 
+#include <QComboBox>
+#include <QDialog>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QFile>
+#include <QPushButton>
+#include <QSpinBox>
 #include <QTemporaryDir>
+#include <QTimer>
 
 using namespace palpate;
 
@@ -66,8 +72,8 @@ private:
     {
         QVERIFY(w.openVolumeQuietly(rawPath, headerlessOptions(v)).ok());
         TransferFunction tf = w.workspace()->transferFunction();
-        tf.addPoint({1234.5, {0.2f, 0.7f, 0.1f}, 0.3125});
-        tf.setStiffnessCurve({{900.0, 0.25}, {1500.0, 0.9}});
+        tf.addPoint({ 1234.5, { 0.2f, 0.7f, 0.1f }, 0.3125 });
+        tf.setStiffnessCurve({ { 900.0, 0.25 }, { 1500.0, 0.9 } });
         w.workspace()->setTransferFunction(tf);
         VolumeView *view = w.volumeView();
         RenderSettings rs = view->renderSettings();
@@ -75,8 +81,8 @@ private:
         rs.shading = true;
         rs.inverseIterations = 4;
         rs.sampleDistance = 0.75;
-        rs.crop = {true, {0.1, 0.0, 0.2}, {1.0, 0.9, 0.8}};
-        rs.background = {0.25f, 0.5f, 0.75f};
+        rs.crop = { true, { 0.1, 0.0, 0.2 }, { 1.0, 0.9, 0.8 } };
+        rs.background = { 0.25f, 0.5f, 0.75f };
         view->setRenderSettings(rs);
         view->camera().orbit(33.0, -12.0);
         view->camera().zoom(1.7);
@@ -136,10 +142,51 @@ private Q_SLOTS:
         QVERIFY(b.findChild<QDockWidget *>(QStringLiteral("metadataDock"))->isFloating());
         // saveState() bytes also hold the floating dock's frame, which the window system may place anew.
         QCOMPARE(b.findChild<QDockWidget *>(QStringLiteral("metadataDock"))->isVisible(),
-                 a.findChild<QDockWidget *>(QStringLiteral("metadataDock"))->isVisible());
+            a.findChild<QDockWidget *>(QStringLiteral("metadataDock"))->isVisible());
         QCOMPARE(b.size(), a.size());
         QVERIFY(!wb->hasUnsavedChanges());
         QCOMPARE(actions(b)->currentPath(), path);
+    }
+
+    void rawImportAnswersReachTheSession()
+    {
+        // File ▸ Open on a headerless file asks for its layout; the answers are what the session must keep.
+        QTemporaryDir dir;
+        VolumePtr v = test::patternVolume(10, 1.0);
+        const QString raw = writeHeaderless(*v, dir.filePath(QStringLiteral("scan.bin")));
+        MainWindow w;
+        bool answered = false;
+        std::function<void()> answer = [&] {
+            auto *dialog = qobject_cast<QDialog *>(QApplication::activeModalWidget());
+            if (!dialog || dialog->objectName() != QStringLiteral("rawImportDialog")) {
+                QTimer::singleShot(20, answer);
+                return;
+            }
+            for (const char *axis : { "X", "Y", "Z" })
+                dialog->findChild<QSpinBox *>(QStringLiteral("rawDim") + QLatin1String(axis))->setValue(10);
+            dialog->findChild<QDoubleSpinBox *>(QStringLiteral("rawSpacingZ"))->setValue(2.5);
+            auto *type = dialog->findChild<QComboBox *>(QStringLiteral("rawType"));
+            type->setCurrentIndex(type->findText(QStringLiteral("uint16")));
+            dialog->findChild<QSpinBox *>(QStringLiteral("rawHeaderSkip"))->setValue(17);
+            dialog->findChild<QPushButton *>(QStringLiteral("rawOpenButton"))->click();
+            answered = true;
+        };
+        QTimer::singleShot(0, answer);
+        QVERIFY(w.openVolume(raw));
+        QVERIFY(answered);
+        const RawParameters &p = w.workspace()->loadOptions().raw;
+        QCOMPARE(p.dims, std::optional<glm::ivec3>(glm::ivec3(10)));
+        QCOMPARE(p.type, std::optional<VoxelType>(VoxelType::UInt16));
+        QCOMPARE(p.headerSkip, std::optional<std::int64_t>(17));
+        QVERIFY(p.spacing && p.spacing->z == 2.5);
+
+        QString error;
+        const QString path = dir.filePath(QStringLiteral("scan.palpate"));
+        QVERIFY2(actions(w)->saveSession(path, &error), qPrintable(error));
+        MainWindow b;
+        QVERIFY2(actions(b)->openSession(path, &error), qPrintable(error)); // no dialog: the session knows
+        QCOMPARE(b.workspace()->volume()->geometry().spacing.z, 2.5);
+        QCOMPARE(std::memcmp(b.workspace()->volume()->data(), v->data(), std::size_t(v->byteSize())), 0);
     }
 
     void movedVolumeAsksForItsNewLocation()
@@ -168,7 +215,7 @@ private Q_SLOTS:
         });
         QVERIFY(!actions(b)->openSession(path, &error));
         QVERIFY2(error.contains(QStringLiteral("missing")), qPrintable(error));
-        QCOMPARE(asked, QStringList{QFileInfo(oldPath).absoluteFilePath()});
+        QCOMPARE(asked, QStringList { QFileInfo(oldPath).absoluteFilePath() });
         QCOMPARE(b.workspace()->source(), QStringLiteral("phantom:shell:24"));
 
         // Answering: the volume comes from the new place with the session's loader parameters and deformation.
@@ -193,7 +240,8 @@ private Q_SLOTS:
         const QString bad = dir.filePath(QStringLiteral("bad.palpate"));
         QFile f(bad);
         QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(R"({"format": "palpate-session", "version": 1, "volume": {"source": "phantom:orbital:16"}, "camera": {"position": "x"}})");
+        f.write(
+            R"({"format": "palpate-session", "version": 1, "volume": {"source": "phantom:orbital:16"}, "camera": {"position": "x"}})");
         f.close();
         QString error;
         QVERIFY(!actions(w)->openSession(bad, &error));
