@@ -37,6 +37,10 @@ foreach(label unit integration gl gui)
       PALPATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PALPATE_BINARY_DIR="${PROJECT_BINARY_DIR}")
     palpate_set_warnings(${name})
     add_test(NAME ${name} COMMAND ${name})
+    if(label STREQUAL "gui")
+      # GUI tests share one X display: parallel ones steal each other's focus and window activation.
+      set_tests_properties(${name} PROPERTIES RESOURCE_LOCK x_display)
+    endif()
     set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${PALPATE_TEST_TIMEOUT_${label}}
       ENVIRONMENT "QT_QPA_PLATFORM=offscreen;PALPATE_APP=$<TARGET_FILE:palpate>")
   endforeach()

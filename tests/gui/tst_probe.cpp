@@ -244,7 +244,12 @@ private Q_SLOTS:
         const QPoint onRing = (c + QPointF(r, 0.0)).toPoint();
         const QPoint outside = (c + QPointF(r + 6.0, 0.0)).toPoint();
         QVERIFY(r > 4.0);
-        QVERIFY2(qAlpha(img.pixel(onRing)) > 100, "no ring at the probe radius");
+        // The 1.5 px antialiased pen covers the ring pixel only partly at some sub-pixel positions: look at the
+        // pixel and its horizontal neighbours.
+        int ringAlpha = 0;
+        for (int dx = -1; dx <= 1; ++dx)
+            ringAlpha = std::max(ringAlpha, qAlpha(img.pixel(onRing + QPoint(dx, 0))));
+        QVERIFY2(ringAlpha > 100, "no ring at the probe radius");
         QCOMPARE(qAlpha(img.pixel(outside)), 0);
         f.tools->grabTool().endStroke();
         f.tools->setTool(ToolController::Tool::Rotate);
