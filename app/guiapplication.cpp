@@ -3,6 +3,8 @@
 
 #include "app/headlesscommands.h"
 #include "ui/mainwindow.h"
+#include "ui/sessionactions.h"
+#include "ui/workspace.h"
 
 #include <QApplication>
 #include <QMessageBox>
@@ -30,10 +32,21 @@ int runGui(int &argc, char **argv, const CommandLine &cl)
 
     MainWindow window;
     window.show();
+    // A session (--session FILE or FILE.palpate) restores volume, TF, camera, deformation and layout.
+    const QString session = !cl.session.isEmpty() ? cl.session
+                            : cl.input.endsWith(QStringLiteral(".palpate"), Qt::CaseInsensitive) ? cl.input : QString();
+    if (!session.isEmpty()) {
+        if (auto *sessions = window.findChild<SessionActions *>(QStringLiteral("sessionActions"))) {
+            sessions->openSessionInteractively(session);
+            if (window.workspace()->volume())
+                return app.exec();
+        }
+    }
     // The window is never empty: a file that fails to load leaves the phantom in its place and says why.
     const QString phantom = QStringLiteral("phantom:shepp-logan");
-    if (cl.input.isEmpty() || !window.openVolume(cl.input, cl.load)) {
-        if (!cl.input.isEmpty())
+    const QString input = session.isEmpty() ? cl.input : QString();
+    if (input.isEmpty() || !window.openVolume(input, cl.load)) {
+        if (!input.isEmpty())
             qWarning("palpate: %s", qPrintable(window.lastError()));
         window.openVolumeQuietly(phantom);
     }
