@@ -3,6 +3,7 @@
 
 #include "app/headlesscommands.h"
 #include "ui/mainwindow.h"
+#include "ui/recoverycontroller.h"
 
 #include <QApplication>
 #include <QMessageBox>
@@ -37,6 +38,7 @@ int runGui(int &argc, char **argv, const CommandLine &cl)
             qWarning("palpate: %s", qPrintable(window.lastError()));
         window.openVolumeQuietly(phantom);
     }
+    RecoveryController::install(&window); // offers to restore a crashed session, then autosaves this one
     return app.exec();
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/volume.h"
 
+#include "core/io/allocationlimit.h"
+
 #include <QCoreApplication>
 
 #include <algorithm>
@@ -55,6 +57,11 @@ std::shared_ptr<Volume> Volume::create(const VolumeGeometry &geometry, VoxelType
     const std::int64_t bytes = requiredBytes(geometry.dims, type);
     if (bytes < 0 || std::uint64_t(bytes) > std::uint64_t(std::numeric_limits<std::size_t>::max()))
         return fail(QStringLiteral("volume size %1×%2×%3 overflows").arg(geometry.dims.x).arg(geometry.dims.y).arg(geometry.dims.z));
+    if (const QString why = checkVolumeAllocation(bytes, QStringLiteral("a %1×%2×%3 %4 volume")
+                                                             .arg(geometry.dims.x).arg(geometry.dims.y).arg(geometry.dims.z)
+                                                             .arg(voxelTypeName(type)));
+        !why.isEmpty())
+        return fail(why);
     std::shared_ptr<Volume> v(new Volume);
     v->m_geometry = geometry;
     v->m_type = type;

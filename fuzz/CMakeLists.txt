@@ -7,7 +7,8 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 # One harness per reader: the same entry point the app uses (loadVolume), fed a file with the extension
-# that selects that reader.
+# that selects that reader. fuzz_raw also takes the RAW import parameters from its input (rawfuzzinput.h);
+# every fuzz_*.cpp here is one more harness (deformation state, TF JSON, ...).
 set(loader_harnesses
   "raw|.raw" "scivis|_8x6x5_uint16.raw" "voreen_dat|.dat" "den|.den" "nrrd|.nrrd" "nhdr|.nhdr"
   "nifti|.nii" "nifti_gz|.nii.gz" "dicom|.dcm")
@@ -17,6 +18,9 @@ foreach(entry IN LISTS loader_harnesses)
   list(GET parts 1 ext)
   add_executable(fuzz_${name} fuzzvolumeloader.cpp fuzzinput.cpp)
   target_compile_definitions(fuzz_${name} PRIVATE PALPATE_FUZZ_EXTENSION="${ext}")
+  if(name STREQUAL "raw")
+    target_compile_definitions(fuzz_${name} PRIVATE PALPATE_FUZZ_RAW)
+  endif()
   target_link_libraries(fuzz_${name} PRIVATE palpate_core)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "core/io/niftireader.h"
 
+#include "core/io/allocationlimit.h"
 #include "core/io/geometryfrommatrix.h"
 
 #include <nifti2_io.h>
@@ -125,8 +126,21 @@ LoadResult readNifti(const QString &path, const LoadOptions &options)
     const std::int64_t fileBytes = volumeBytes < 0 ? -1 : volumeBytes * extra * nim->nbyper;
     if (volumeBytes < 0 || nim->nbyper <= 0 || fileBytes < 0 || fileBytes / nim->nbyper / extra != volumeBytes)
         return LoadResult::failure(path, QStringLiteral("the header's size %1×%2×%3 overflows").arg(dims.x).arg(dims.y).arg(dims.z));
-    // An uncompressed image must be at least as long as the header says; gzip streams are checked by nifticlib.
-    if (nim->iname && !nifti_is_gzfile(nim->iname)) {
+    // nifticlib allocates every volume of the file at once, before reading.
+    if (const QString why = checkVolumeAllocation(fileBytes, QStringLiteral("the NIfTI image data (%1×%2×%3%4, %5 bytes per voxel)")
+                                                                 .arg(dims.x).arg(dims.y).arg(dims.z)
+                                                                 .arg(extra > 1 ? QStringLiteral("×%1").arg(extra) : QString())
+                                                                 .arg(nim->nbyper));
+        !why.isEmpty())
+        return LoadResult::failure(path, why);
+    // An uncompressed image must be at least as long as the header says; a gzip stream at least long enough to
+    // expand that far (nifticlib finds the short read, but only after allocating).
+    if (nim->iname && nifti_is_gzfile(nim->iname)) {
+        const std::int64_t have = nifti_get_filesize(nim->iname);
+        if (have < 0 || !deflateCanHold(have, nim->iname_offset + fileBytes))
+            return LoadResult::failure(path, QStringLiteral("the compressed file %1 (%2 bytes) cannot hold the %3 bytes of image data the header declares")
+                                                 .arg(QString::fromLocal8Bit(nim->iname)).arg(have).arg(fileBytes));
+    } else if (nim->iname) {
         const std::int64_t have = nifti_get_filesize(nim->iname);
         if (have < 0)
             return LoadResult::failure(path, QStringLiteral("the image file %1 is missing").arg(QString::fromLocal8Bit(nim->iname)));

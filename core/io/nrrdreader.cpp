@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "core/io/nrrdreader.h"
 
+#include "core/io/allocationlimit.h"
 #include "core/io/geometryfrommatrix.h"
 
 #include <teem/nrrd.h>
@@ -127,8 +128,14 @@ LoadResult readNrrd(const QString &path, const LoadOptions &options)
     const std::int64_t bytes = voxels < 0 ? -1 : voxels * std::int64_t(nrrdTypeSize[head->type]);
     if (voxels < 0 || bytes < 0)
         return LoadResult::failure(path, QStringLiteral("sizes %1×%2×%3 overflow").arg(dims.x).arg(dims.y).arg(dims.z));
-    if (nio->encoding == nrrdEncodingRaw && nio->byteSkip >= 0 && nio->dataFNArr && nio->dataFNArr->len <= 1) {
-        // teem would allocate the whole array and then find a short read; check the length here.
+    // teem allocates the whole array before it reads a byte: refuse what memory cannot hold, then sizes the data
+    // cannot fill (a short raw file, a gzip stream too small to expand that far, a device or pipe as data file).
+    if (const QString why = checkVolumeAllocation(bytes, QStringLiteral("the NRRD array (%1×%2×%3 %4)")
+                                                             .arg(dims.x).arg(dims.y).arg(dims.z)
+                                                             .arg(QString::fromLatin1(airEnumStr(nrrdType, head->type))));
+        !why.isEmpty())
+        return LoadResult::failure(path, why);
+    if (nio->dataFNArr && nio->dataFNArr->len <= 1) {
         QString dataPath = path;
         qint64 offset = attachedHeaderLength(path);
         if (nio->dataFNArr->len == 1 && nio->dataFN[0]) {
@@ -137,12 +144,21 @@ LoadResult readNrrd(const QString &path, const LoadOptions &options)
                 dataPath = QFileInfo(path).absoluteDir().filePath(dataPath);
             offset = 0;
         }
-        if (nio->lineSkip == 0 && offset >= 0) {
-            const qint64 have = QFileInfo(dataPath).size() - offset - nio->byteSkip;
-            if (have < bytes)
-                return LoadResult::failure(path, QStringLiteral("truncated: %1 data bytes in %2, the header needs %3")
-                                                     .arg(std::max<qint64>(0, have)).arg(dataPath).arg(bytes));
-        }
+        const QFileInfo dataInfo(dataPath);
+        if (!dataInfo.isFile())
+            return LoadResult::failure(path, QStringLiteral("the data file %1 is missing or not a regular file").arg(dataPath));
+        const qint64 have = dataInfo.size() - std::max<qint64>(0, offset) - std::max<long>(0, nio->byteSkip);
+        if (nio->encoding == nrrdEncodingRaw && nio->byteSkip >= 0 && nio->lineSkip == 0 && offset >= 0 && have < bytes)
+            return LoadResult::failure(path, QStringLiteral("truncated: %1 data bytes in %2, the header needs %3")
+                                                 .arg(std::max<qint64>(0, have)).arg(dataPath).arg(bytes));
+        if (nio->encoding == nrrdEncodingGzip && !deflateCanHold(dataInfo.size(), bytes))
+            return LoadResult::failure(path, QStringLiteral("the gzip data in %1 (%2 bytes) cannot expand to the %3 bytes the header declares")
+                                                 .arg(dataPath).arg(dataInfo.size()).arg(bytes));
+        // Text encodings spend at least two characters per value ("0 ") or per byte (hex).
+        if ((nio->encoding == nrrdEncodingAscii && voxels > (dataInfo.size() + 1) / 2)
+            || (nio->encoding == nrrdEncodingHex && bytes > dataInfo.size() / 2))
+            return LoadResult::failure(path, QStringLiteral("truncated: %1 holds %2 bytes of text, too few for the %3 values the header declares")
+                                                 .arg(dataPath).arg(dataInfo.size()).arg(voxels));
     }
     if (options.progress && !options.progress(0.0)) {
         LoadResult r = LoadResult::failure(path, QStringLiteral("loading cancelled"));
