@@ -113,8 +113,9 @@ bool VolumeTexture::upload(GlFunctions &gl, const ConstVolumePtr &volume, std::i
     gl.glBindTexture(GL_TEXTURE_3D, 0);
     if (err != GL_NO_ERROR) {
         if (error)
-            *error = QStringLiteral("could not upload a %1×%2×%3 volume texture (GL error 0x%4)")
-                         .arg(n.x).arg(n.y).arg(n.z).arg(err, 0, 16);
+            *error = QStringLiteral("could not upload a %1×%2×%3 volume texture (%4)")
+                         .arg(n.x).arg(n.y).arg(n.z)
+                         .arg(err == GL_OUT_OF_MEMORY ? QStringLiteral("out of GPU memory") : QStringLiteral("GL error 0x%1").arg(err, 0, 16));
         release(gl);
         return false;
     }

@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer, run under xvfb-run.
+# The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer (gcc), run under xvfb-run.
+# Any ASan/UBSan/LSan report fails its test (abort_on_error, halt_on_error). Only third-party leaks are
+# suppressed, each with its reason, in tests/sanitizer/*.supp.
+# Usage: scripts/sanitize.sh [ctest args...]   Environment: PALPATE_ASAN_BUILD_DIR (default build-asan).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${PALPATE_ASAN_BUILD_DIR:-$here/build-asan}
-"$here/scripts/setup.sh" "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPALPATE_SANITIZE=ON -DPALPATE_WARNINGS_AS_ERRORS=ON
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:suppressions="$here/tests/sanitizer/asan.supp"
+# Debug (assertions on) at -O1 with line tables only: ASan's recommended optimisation, file:line in reports, and
+# about half the compile time of RelWithDebInfo's -O2 -g.
+"$here/scripts/setup.sh" "$build" -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" "-DCMAKE_C_FLAGS_DEBUG=-O1 -g1" \
+  -DPALPATE_SANITIZE=ON -DPALPATE_WARNINGS_AS_ERRORS=ON
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0:suppressions="$here/tests/sanitizer/asan.supp"
 export LSAN_OPTIONS=suppressions="$here/tests/sanitizer/lsan.supp":print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions="$here/tests/sanitizer/ubsan.supp"
 cd "$build"

@@ -150,7 +150,29 @@ std::optional<DeformationState> DeformationStateFile::load(const QString &path, 
     };
     if (!QFileInfo(path).isFile())
         return fail(QStringLiteral("no such file"));
+    // The header alone first: teem allocates what "sizes" says before reading, so a hostile header must be
+    // refused before the data is loaded.
     std::unique_ptr<Nrrd, NrrdDeleter> n(nrrdNew());
+    {
+        NrrdIoState *nio = nrrdIoStateNew();
+        nrrdIoStateSet(nio, nrrdIoStateSkipData, AIR_TRUE);
+        const int rc = nrrdLoad(n.get(), QFile::encodeName(path).constData(), nio);
+        const bool detached = nio->dataFNArr && nio->dataFNArr->len > 0;
+        nrrdIoStateNix(nio);
+        if (rc != 0)
+            return fail(QStringLiteral("not a readable NRRD file: %1").arg(teemio::takeError()));
+        // Palpate writes the data attached; a "data file:" line could name a device or a pipe that never ends.
+        if (detached)
+            return fail(QStringLiteral("a detached header: a deformation state holds its data in the same file"));
+        if (n->dim != 4 || n->type != nrrdTypeFloat || n->axis[0].size != 3)
+            return fail(QStringLiteral("expected 3-component float vectors on a 3D grid"));
+        for (int a = 1; a < 4; ++a)
+            if (n->axis[a].size < std::size_t(DeformationGrid::minNodes) || n->axis[a].size > std::size_t(DeformationGrid::maxNodes))
+                return fail(QStringLiteral("the grid %1x%2x%3 is outside %4..%5 nodes per axis")
+                                .arg(n->axis[1].size).arg(n->axis[2].size).arg(n->axis[3].size)
+                                .arg(DeformationGrid::minNodes).arg(DeformationGrid::maxNodes));
+    }
+    n.reset(nrrdNew());
     if (nrrdLoad(n.get(), QFile::encodeName(path).constData(), nullptr) != 0)
         return fail(QStringLiteral("not a readable NRRD file: %1").arg(teemio::takeError()));
     char *version = nrrdKeyValueGet(n.get(), formatKey);

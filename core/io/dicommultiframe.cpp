@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "dcmtk/config/osconfig.h" // DCMTK requires its configuration first
 
+#include "core/io/allocationlimit.h"
 #include "core/io/dicomdataset.h"
 #include "core/io/dicompixels.h"
 #include "core/io/dicomreader.h"
@@ -8,6 +9,7 @@
 
 #include "dcmtk/dcmdata/dctk.h"
 
+#include <QFileInfo>
 #include <QLoggingCategory>
 
 #include <cmath>
@@ -123,6 +125,15 @@ LoadResult readDicomMultiFrame(const QString &path, const DicomHeader &scanned, 
     if (const QString why = dicomUnsupportedReason(h); !why.isEmpty())
         return LoadResult::failure(path, why);
 
+    // NumberOfFrames sizes per-frame tables before any pixel is decoded: every frame takes at least a byte of
+    // the file (an item header when compressed), and the volume must fit in memory.
+    const qint64 fileBytes = QFileInfo(path).size();
+    if (h.frames > fileBytes)
+        return LoadResult::failure(path, QStringLiteral("NumberOfFrames %1 is more than a %2-byte file can hold").arg(h.frames).arg(fileBytes));
+    if (const QString why = checkVolumeAllocation(std::int64_t(h.rows) * h.columns * h.frames * 4,
+                                                  QStringLiteral("%1 frames of %2×%3").arg(h.frames).arg(h.columns).arg(h.rows));
+        !why.isEmpty())
+        return LoadResult::failure(path, why);
     FrameGeometry fg = frameGeometry(file->getDataset(), h);
     if (!fg.error.isEmpty())
         return LoadResult::failure(path, fg.error);
