@@ -212,6 +212,9 @@ std::optional<DeformationState> DeformationStateFile::load(const QString &path, 
     s.params.compression = comp;
     s.params.stretch = stretch;
     s.params.shear = shear;
+    // Range before the cast: a double beyond int's range does not convert (undefined behaviour).
+    if (!(relax >= 0.0 && relax <= 1e6) || !(count >= 0.0 && count <= 1e9) || !(crc >= 0.0 && crc <= 4294967295.0))
+        return fail(QStringLiteral("the ChainMail parameters or the stroke count are out of range"));
     s.params.relaxIterations = int(relax);
     s.params.pinBorder = pin != 0.0;
     if (!s.params.isValid() || relax != std::floor(relax))
