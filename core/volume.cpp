@@ -142,14 +142,15 @@ void Volume::computeStatistics() const
         m_max = hi;
         constexpr int bins = 256;
         m_histogram.lo = lo;
-        m_histogram.hi = hi > lo ? hi : lo + 1.0;
+        m_histogram.hi = hi > lo ? hi : lo + std::max(1.0, std::abs(lo) * 1e-6); // lo + 1 == lo when |lo| > 2^53
         m_histogram.counts.assign(bins, 0);
         const double scale = bins / (m_histogram.hi - m_histogram.lo);
         for (std::int64_t i = 0; i < n; ++i) {
             const double v = double(d[i]);
             if (!std::isfinite(v))
                 continue;
-            const int b = std::clamp(int((v - lo) * scale), 0, bins - 1);
+            const double t = (v - lo) * scale;
+            const int b = t >= bins - 1 ? bins - 1 : (t > 0.0 ? int(t) : 0); // range first: int(NaN or 1e300) is UB
             ++m_histogram.counts[std::size_t(b)];
         }
     });

@@ -44,6 +44,8 @@ for harness in "$build"/fuzz/fuzz_*; do
   mkdir -p "$corpus"
   seed_args=()
   [ -d "$seeds/$name" ] && seed_args+=("$seeds/$name")
+  # Inputs that once crashed or leaked (committed): each run starts by replaying them.
+  [ -d "$here/fuzz/regressions/$name" ] && seed_args+=("$here/fuzz/regressions/$name")
   log="$build/$name.log"
   # The harnesses cap volumes at PALPATE_MAX_VOLUME_MB=512 (fuzz/fuzzinput.cpp), below -malloc_limit_mb, so a
   # header that asks for more is refused by the reader's own check; a bigger malloc is a missing check.

@@ -4,6 +4,7 @@
 #include "core/deform/deformationengine.h"
 #include "core/deform/deformationgrid.h"
 #include "core/deform/teemio.h"
+#include "core/io/nrrdreader.h"
 
 #include <QFileInfo>
 #include <QStringList>
@@ -152,6 +153,8 @@ std::optional<DeformationState> DeformationStateFile::load(const QString &path, 
         return fail(QStringLiteral("no such file"));
     // The header alone first: teem allocates what "sizes" says before reading, so a hostile header must be
     // refused before the data is loaded.
+    if (!hasNrrdMagicLine(path))
+        return fail(QStringLiteral("not a NRRD file (the first line must be NRRD0001 to NRRD0005)"));
     std::unique_ptr<Nrrd, NrrdDeleter> n(nrrdNew());
     {
         NrrdIoState *nio = nrrdIoStateNew();

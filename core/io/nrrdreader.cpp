@@ -90,6 +90,15 @@ bool looksLikeNrrd(const QString &path)
     return f.open(QIODevice::ReadOnly) && f.read(7) == "NRRD000";
 }
 
+bool hasNrrdMagicLine(const QString &path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return false;
+    const QByteArray head = f.read(9);
+    return head.size() == 9 && head.startsWith("NRRD000") && head[7] >= '1' && head[7] <= '5' && (head[8] == '\n' || head[8] == '\r');
+}
+
 LoadResult readNrrd(const QString &path, const LoadOptions &options)
 {
     quietTeem();
@@ -97,6 +106,8 @@ LoadResult readNrrd(const QString &path, const LoadOptions &options)
         return LoadResult::failure(path, QStringLiteral("no such file"));
     if (!looksLikeNrrd(path))
         return LoadResult::failure(path, QStringLiteral("not a NRRD file (no NRRD000X magic)"));
+    if (!hasNrrdMagicLine(path))
+        return LoadResult::failure(path, QStringLiteral("not a NRRD file this reader knows (the first line must be NRRD0001 to NRRD0005)"));
     const QByteArray name = QFile::encodeName(path);
 
     // Header first (skipData), so the sizes are checked before teem allocates or reads anything.

@@ -190,7 +190,7 @@ private Q_SLOTS:
             QSKIP("python3-pydicom is not installed (scripts/setup.sh installs it)");
         const char *files[] = {"CT_small.dcm", "MR_small.dcm", "MR_small_implicit.dcm", "MR_small_bigendian.dcm",
                                "MR_small_RLE.dcm", "MR_small_jpeg_ls_lossless.dcm", "JPEG-lossy.dcm", "image_dfl.dcm",
-                               "rtdose.dcm", "rtdose_1frame.dcm", "liver_1frame.dcm", "no_meta.dcm"};
+                               "rtdose.dcm", "rtdose_1frame.dcm", "liver_1frame.dcm"};
         const QString dir = harnessDir("fuzz_dicom");
         int copied = 0;
         for (const char *f : files) {

@@ -84,7 +84,7 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("huge.nrrd"));
-        QVERIFY(writeAll(path, "NRRD0004\ntype: float\ndimension: 3\nsizes: 60000 60000 60000\nencoding: raw\n\n1234"));
+        QVERIFY(writeAll(path, "NRRD0004\ntype: float\ndimension: 3\nsizes: 60000 60000 60000\nencoding: raw\nendian: little\n\n1234"));
         const LoadResult r = loadVolume(path);
         QVERIFY(!r.ok());
         QVERIFY2(r.error.contains(u"MiB") && r.error.contains(u"NRRD array"), qPrintable(r.error));
@@ -139,7 +139,7 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("state.nrrd"));
-        QVERIFY(writeAll(path, "NRRD0004\ntype: float\ndimension: 4\nsizes: 3 100000 100000 100000\nencoding: raw\n"
+        QVERIFY(writeAll(path, "NRRD0004\ntype: float\ndimension: 4\nsizes: 3 100000 100000 100000\nencoding: raw\nendian: little\n"
                                "palpate_deformation_state:=1\n\n"));
         QString error;
         QVERIFY(!DeformationStateFile::load(path, &error));
