@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "app/headlesscommands.h"
+#include "core/io/savefilecommit.h"
 
 #include "core/io/volumeloader.h"
 #include "core/raycast/camera.h"
@@ -89,7 +90,7 @@ int runRenderCommand(const CommandLine &cl)
     // Through QSaveFile, so a full disk never leaves half a PNG where an old one was.
     QSaveFile file(cl.output);
     QImageWriter writer(&file, "png");
-    if (!file.open(QIODevice::WriteOnly) || !writer.write(image) || !file.commit()) {
+    if (!file.open(QIODevice::WriteOnly) || !writer.write(image) || !commitSaveFile(file)) {
         const QString why = writer.error() != QImageWriter::UnknownError ? writer.errorString() : file.errorString();
         std::fprintf(stderr, "palpate: cannot write %s: %s\n", qPrintable(cl.output), qPrintable(why));
         return 1;

@@ -49,9 +49,11 @@ for harness in "$build"/fuzz/fuzz_*; do
   log="$build/$name.log"
   # The harnesses cap volumes at PALPATE_MAX_VOLUME_MB=512 (fuzz/fuzzinput.cpp), below -malloc_limit_mb, so a
   # header that asks for more is refused by the reader's own check; a bigger malloc is a missing check.
+  # fast_unwind_on_malloc=0: teem and zlib have no frame pointers, so only the slow unwinder sees the teem
+  # frames (_nrrdRead) that the narrow leak suppressions in tests/sanitizer/lsan-fuzz.supp name.
   rc=0
-  ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1:handle_abort=1 \
-  LSAN_OPTIONS=suppressions="$here/tests/sanitizer/lsan.supp":print_suppressions=0 \
+  ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1:handle_abort=1:fast_unwind_on_malloc=0 \
+  LSAN_OPTIONS=suppressions="$here/tests/sanitizer/lsan-fuzz.supp":print_suppressions=0 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions="$here/tests/sanitizer/ubsan.supp" \
   QT_LOGGING_RULES="*=false" \
     "$harness" -max_total_time="$seconds" -rss_limit_mb=3072 -malloc_limit_mb=2048 -timeout=20 \

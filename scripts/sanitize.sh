@@ -11,6 +11,7 @@ build=${PALPATE_ASAN_BUILD_DIR:-$here/build-asan}
 # about half the compile time of RelWithDebInfo's -O2 -g.
 "$here/scripts/setup.sh" "$build" -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" "-DCMAKE_C_FLAGS_DEBUG=-O1 -g1" \
   -DPALPATE_SANITIZE=ON -DPALPATE_WARNINGS_AS_ERRORS=ON
+# Fast unwinding (the default): the slow unwinder deadlocks in libgcc when llvmpipe JIT-registers EH frames.
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0:suppressions="$here/tests/sanitizer/asan.supp"
 export LSAN_OPTIONS=suppressions="$here/tests/sanitizer/lsan.supp":print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions="$here/tests/sanitizer/ubsan.supp"

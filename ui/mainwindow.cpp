@@ -73,7 +73,13 @@ void MainWindow::createDocks()
     m_tfDock->raise();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // The workspace (the first child) is deleted first and its undo stack signals on the way out (cleanChanged,
+    // indexChanged): nothing may hear that once this window is half destroyed (UBSan: QWidget downcast to MainWindow).
+    m_workspace->undoStack()->disconnect();
+    m_workspace->disconnect();
+}
 
 void MainWindow::createMenus()
 {

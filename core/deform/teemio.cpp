@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "core/deform/teemio.h"
+#include "core/io/savefilecommit.h"
 
 #include <QRegularExpression>
 #include <QSaveFile>
@@ -70,7 +71,7 @@ bool saveAtomically(const QString &path, const QByteArray &bytes, QString *error
         *error = QStringLiteral("%1: cannot write: %2").arg(path, file.errorString());
         return false;
     }
-    if (file.write(bytes) != bytes.size() || !file.commit()) {
+    if (file.write(bytes) != bytes.size() || !commitSaveFile(file)) {
         *error = QStringLiteral("%1: writing failed: %2").arg(path, file.errorString());
         file.cancelWriting();
         return false;

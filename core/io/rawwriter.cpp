@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "core/io/rawwriter.h"
+#include "core/io/savefilecommit.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -138,9 +139,9 @@ WriteResult writeRawVolume(const Volume &volume, const QString &rawPath, RawHead
     if (header.write(text) != text.size())
         return fail(headerPath, QStringLiteral("write failed: %1").arg(header.errorString()));
     // Commit the data first: a header never points at a file that is not there.
-    if (!data.commit())
+    if (!commitSaveFile(data))
         return fail(rawPath, QStringLiteral("cannot commit: %1").arg(data.errorString()));
-    if (!header.commit())
+    if (!commitSaveFile(header))
         return fail(headerPath, QStringLiteral("cannot commit: %1").arg(header.errorString()));
     return result;
 }

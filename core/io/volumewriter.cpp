@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "core/io/volumewriter.h"
+#include "core/io/savefilecommit.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -61,7 +62,7 @@ bool saveVolume(const Volume &volume, const QString &path, QString *error)
         out.cancelWriting();
         return fail(in.errorString());
     }
-    if (!out.commit())
+    if (!commitSaveFile(out))
         return fail(out.errorString());
     return true;
 }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "core/recovery/recoverystore.h"
+#include "core/io/savefilecommit.h"
 
 #include "core/deform/deformationstatefile.h"
 
@@ -78,7 +79,7 @@ bool RecoveryStore::save(const RecoverySnapshot &snapshot, QString *error)
         return false;
     QSaveFile index(dir.filePath(QLatin1String(kIndexName)));
     const QByteArray json = snapshot.toJson(stateName);
-    if (!index.open(QIODevice::WriteOnly) || index.write(json) != json.size() || !index.commit()) {
+    if (!index.open(QIODevice::WriteOnly) || index.write(json) != json.size() || !commitSaveFile(index)) {
         *error = QStringLiteral("%1: %2").arg(index.fileName(), index.errorString());
         QFile::remove(dir.filePath(stateName));
         return false;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // JSON and file forms of TransferFunction, kept apart from the sampling code.
 #include "core/tf/tflogging.h"
+#include "core/io/savefilecommit.h"
 #include "core/tf/transferfunction.h"
 
 #include <QFile>
@@ -196,7 +197,7 @@ bool TransferFunction::saveToFile(const QString &path, QString *error) const
         return false;
     }
     const QByteArray bytes = toJson();
-    if (file.write(bytes) != bytes.size() || !file.commit()) {
+    if (file.write(bytes) != bytes.size() || !commitSaveFile(file)) {
         setError(error, QStringLiteral("%1: cannot write: %2").arg(path, file.errorString()));
         return false;
     }

@@ -246,7 +246,7 @@ private Q_SLOTS:
         else
             QVERIFY(QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::ExeOwner));
         expectFailureKeepsOld(c, dir.path(), old,
-                              QRegularExpression(QStringLiteral("read-only|permission|denied"), QRegularExpression::CaseInsensitiveOption));
+                              QRegularExpression(QStringLiteral("read-only|permission|denied|not writable"), QRegularExpression::CaseInsensitiveOption));
         if (!fs)
             QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
     }
