@@ -27,6 +27,10 @@ VolumeView::VolumeView(QWidget *parent) : QOpenGLWidget(parent)
 
 VolumeView::~VolumeView()
 {
+    // ~QOpenGLWidget destroys the context after this destructor: the slot must not run on a half-destroyed view
+    // (UBSan: downcast to VolumeView), so release here and disconnect.
+    if (context())
+        disconnect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &VolumeView::cleanupGL);
     cleanupGL();
 }
 
