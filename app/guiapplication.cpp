@@ -3,6 +3,7 @@
 
 #include "app/headlesscommands.h"
 #include "ui/mainwindow.h"
+#include "ui/recoverycontroller.h"
 #include "ui/sessionactions.h"
 #include "ui/workspace.h"
 
@@ -36,20 +37,20 @@ int runGui(int &argc, char **argv, const CommandLine &cl)
     const QString session = !cl.session.isEmpty() ? cl.session
                             : cl.input.endsWith(QStringLiteral(".palpate"), Qt::CaseInsensitive) ? cl.input : QString();
     if (!session.isEmpty()) {
-        if (auto *sessions = window.findChild<SessionActions *>(QStringLiteral("sessionActions"))) {
+        if (auto *sessions = window.findChild<SessionActions *>(QStringLiteral("sessionActions")))
             sessions->openSessionInteractively(session);
-            if (window.workspace()->volume())
-                return app.exec();
-        }
     }
     // The window is never empty: a file that fails to load leaves the phantom in its place and says why.
     const QString phantom = QStringLiteral("phantom:shepp-logan");
     const QString input = session.isEmpty() ? cl.input : QString();
-    if (input.isEmpty() || !window.openVolume(input, cl.load)) {
+    if (window.workspace()->volume()) {
+        // the session opened
+    } else if (input.isEmpty() || !window.openVolume(input, cl.load)) {
         if (!input.isEmpty())
             qWarning("palpate: %s", qPrintable(window.lastError()));
         window.openVolumeQuietly(phantom);
     }
+    RecoveryController::install(&window); // offers to restore a crashed session, then autosaves this one
     return app.exec();
 }
 

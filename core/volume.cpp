@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/volume.h"
 
+#include "core/io/allocationlimit.h"
+
 #include <QCoreApplication>
 
 #include <algorithm>
@@ -55,6 +57,11 @@ std::shared_ptr<Volume> Volume::create(const VolumeGeometry &geometry, VoxelType
     const std::int64_t bytes = requiredBytes(geometry.dims, type);
     if (bytes < 0 || std::uint64_t(bytes) > std::uint64_t(std::numeric_limits<std::size_t>::max()))
         return fail(QStringLiteral("volume size %1×%2×%3 overflows").arg(geometry.dims.x).arg(geometry.dims.y).arg(geometry.dims.z));
+    if (const QString why = checkVolumeAllocation(bytes, QStringLiteral("a %1×%2×%3 %4 volume")
+                                                             .arg(geometry.dims.x).arg(geometry.dims.y).arg(geometry.dims.z)
+                                                             .arg(voxelTypeName(type)));
+        !why.isEmpty())
+        return fail(why);
     std::shared_ptr<Volume> v(new Volume);
     v->m_geometry = geometry;
     v->m_type = type;
@@ -135,14 +142,15 @@ void Volume::computeStatistics() const
         m_max = hi;
         constexpr int bins = 256;
         m_histogram.lo = lo;
-        m_histogram.hi = hi > lo ? hi : lo + 1.0;
+        m_histogram.hi = hi > lo ? hi : lo + std::max(1.0, std::abs(lo) * 1e-6); // lo + 1 == lo when |lo| > 2^53
         m_histogram.counts.assign(bins, 0);
         const double scale = bins / (m_histogram.hi - m_histogram.lo);
         for (std::int64_t i = 0; i < n; ++i) {
             const double v = double(d[i]);
             if (!std::isfinite(v))
                 continue;
-            const int b = std::clamp(int((v - lo) * scale), 0, bins - 1);
+            const double t = (v - lo) * scale;
+            const int b = t >= bins - 1 ? bins - 1 : (t > 0.0 ? int(t) : 0); // range first: int(NaN or 1e300) is UB
             ++m_histogram.counts[std::size_t(b)];
         }
     });

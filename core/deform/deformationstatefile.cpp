@@ -4,6 +4,7 @@
 #include "core/deform/deformationengine.h"
 #include "core/deform/deformationgrid.h"
 #include "core/deform/teemio.h"
+#include "core/io/nrrdreader.h"
 
 #include <QFileInfo>
 #include <QStringList>
@@ -150,7 +151,31 @@ std::optional<DeformationState> DeformationStateFile::load(const QString &path, 
     };
     if (!QFileInfo(path).isFile())
         return fail(QStringLiteral("no such file"));
+    // The header alone first: teem allocates what "sizes" says before reading, so a hostile header must be
+    // refused before the data is loaded.
+    if (!hasNrrdMagicLine(path))
+        return fail(QStringLiteral("not a NRRD file (the first line must be NRRD0001 to NRRD0005)"));
     std::unique_ptr<Nrrd, NrrdDeleter> n(nrrdNew());
+    {
+        NrrdIoState *nio = nrrdIoStateNew();
+        nrrdIoStateSet(nio, nrrdIoStateSkipData, AIR_TRUE);
+        const int rc = nrrdLoad(n.get(), QFile::encodeName(path).constData(), nio);
+        const bool detached = nio->dataFNArr && nio->dataFNArr->len > 0;
+        nrrdIoStateNix(nio);
+        if (rc != 0)
+            return fail(QStringLiteral("not a readable NRRD file: %1").arg(teemio::takeError()));
+        // Palpate writes the data attached; a "data file:" line could name a device or a pipe that never ends.
+        if (detached)
+            return fail(QStringLiteral("a detached header: a deformation state holds its data in the same file"));
+        if (n->dim != 4 || n->type != nrrdTypeFloat || n->axis[0].size != 3)
+            return fail(QStringLiteral("expected 3-component float vectors on a 3D grid"));
+        for (int a = 1; a < 4; ++a)
+            if (n->axis[a].size < std::size_t(DeformationGrid::minNodes) || n->axis[a].size > std::size_t(DeformationGrid::maxNodes))
+                return fail(QStringLiteral("the grid %1x%2x%3 is outside %4..%5 nodes per axis")
+                                .arg(n->axis[1].size).arg(n->axis[2].size).arg(n->axis[3].size)
+                                .arg(DeformationGrid::minNodes).arg(DeformationGrid::maxNodes));
+    }
+    n.reset(nrrdNew());
     if (nrrdLoad(n.get(), QFile::encodeName(path).constData(), nullptr) != 0)
         return fail(QStringLiteral("not a readable NRRD file: %1").arg(teemio::takeError()));
     char *version = nrrdKeyValueGet(n.get(), formatKey);
@@ -190,6 +215,9 @@ std::optional<DeformationState> DeformationStateFile::load(const QString &path, 
     s.params.compression = comp;
     s.params.stretch = stretch;
     s.params.shear = shear;
+    // Range before the cast: a double beyond int's range does not convert (undefined behaviour).
+    if (!(relax >= 0.0 && relax <= 1e6) || !(count >= 0.0 && count <= 1e9) || !(crc >= 0.0 && crc <= 4294967295.0))
+        return fail(QStringLiteral("the ChainMail parameters or the stroke count are out of range"));
     s.params.relaxIterations = int(relax);
     s.params.pinBorder = pin != 0.0;
     if (!s.params.isValid() || relax != std::floor(relax))
