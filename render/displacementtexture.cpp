@@ -5,6 +5,21 @@
 
 namespace palpate {
 
+namespace {
+GLuint makeTexture(GlFunctions &gl, GLint filter)
+{
+    GLuint id = 0;
+    gl.glGenTextures(1, &id);
+    gl.glBindTexture(GL_TEXTURE_3D, id);
+    gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, filter);
+    gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, filter);
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        gl.glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
+    gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, 0);
+    return id;
+}
+} // namespace
+
 void DisplacementTexture::markDirty(const glm::ivec3 &nodeMin, const glm::ivec3 &nodeMax)
 {
     if (m_haveDirty) {
@@ -20,17 +35,38 @@ void DisplacementTexture::markDirty(const glm::ivec3 &nodeMin, const glm::ivec3 
 void DisplacementTexture::uploadBox(GlFunctions &gl, const DisplacementField &field, const glm::ivec3 &lo, const glm::ivec3 &hi)
 {
     const glm::ivec3 size = hi - lo + 1;
-    // Padded to RGBA: llvmpipe samples four-channel float textures with aligned loads.
-    std::vector<glm::vec4> buf(std::size_t(size.x) * std::size_t(size.y) * std::size_t(size.z));
+    const std::size_t count = std::size_t(size.x) * std::size_t(size.y) * std::size_t(size.z);
+    // Four channels each: llvmpipe samples four-channel float textures with aligned loads.
+    std::vector<glm::vec4> a(count), b(count), c(count);
     std::size_t o = 0;
-    for (int c = lo.z; c <= hi.z; ++c)
-        for (int b = lo.y; b <= hi.y; ++b)
-            for (int a = lo.x; a <= hi.x; ++a)
-                buf[o++] = glm::vec4(field.at(field.nodeIndex(a, b, c)), 0.0f);
+    for (int z = lo.z; z <= hi.z; ++z)
+        for (int y = lo.y; y <= hi.y; ++y)
+            for (int x = lo.x; x <= hi.x; ++x, ++o) {
+                const glm::mat3 m = gradientCorrectionAt(field, x, y, z);
+                a[o] = glm::vec4(field.at(field.nodeIndex(x, y, z)), m[0][0]);
+                b[o] = glm::vec4(m[1][0], m[2][0], m[0][1], m[1][1]);
+                c[o] = glm::vec4(m[2][1], m[0][2], m[1][2], m[2][2]);
+            }
     gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    gl.glTexSubImage3D(GL_TEXTURE_3D, 0, lo.x, lo.y, lo.z, size.x, size.y, size.z, GL_RGBA, GL_FLOAT, buf.data());
-    m_uploadedNodes += std::int64_t(buf.size());
+    const std::pair<GLuint, const std::vector<glm::vec4> *> parts[] = {{m_id, &a}, {m_corrB, &b}, {m_corrC, &c}};
+    for (const auto &[id, data] : parts) {
+        gl.glBindTexture(GL_TEXTURE_3D, id);
+        gl.glTexSubImage3D(GL_TEXTURE_3D, 0, lo.x, lo.y, lo.z, size.x, size.y, size.z, GL_RGBA, GL_FLOAT, data->data());
+    }
+    m_uploadedNodes += std::int64_t(count);
     ++m_version;
+}
+
+void DisplacementTexture::uploadCells(GlFunctions &gl, const DisplacementField &field, bool resize)
+{
+    m_cells = deformedCells(field);
+    const glm::ivec3 c = m_cells.count;
+    gl.glBindTexture(GL_TEXTURE_3D, m_mask);
+    gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    if (resize)
+        gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, c.x, c.y, c.z, 0, GL_RED, GL_UNSIGNED_BYTE, m_cells.mask.data());
+    else
+        gl.glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, c.x, c.y, c.z, GL_RED, GL_UNSIGNED_BYTE, m_cells.mask.data());
 }
 
 bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
@@ -45,28 +81,28 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
     if (sameGrid && m_revision == field->revision() && !m_haveDirty)
         return m_active;
     if (!m_id) {
-        gl.glGenTextures(1, &m_id);
-        gl.glBindTexture(GL_TEXTURE_3D, m_id);
-        gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-            gl.glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
-        gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, 0);
-    } else {
-        gl.glBindTexture(GL_TEXTURE_3D, m_id);
+        m_id = makeTexture(gl, GL_LINEAR);
+        m_corrB = makeTexture(gl, GL_LINEAR);
+        m_corrC = makeTexture(gl, GL_LINEAR);
+        m_mask = makeTexture(gl, GL_NEAREST);
     }
     const glm::ivec3 n = field->nodes();
     if (!sameGrid) {
-        gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA32F, n.x, n.y, n.z, 0, GL_RGBA, GL_FLOAT, nullptr);
+        for (GLuint id : {m_id, m_corrB, m_corrC}) {
+            gl.glBindTexture(GL_TEXTURE_3D, id);
+            gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA32F, n.x, n.y, n.z, 0, GL_RGBA, GL_FLOAT, nullptr);
+        }
         uploadBox(gl, *field, glm::ivec3(0), n - 1);
     } else if (m_haveDirty) {
-        const glm::ivec3 lo = glm::clamp(m_dirtyMin, glm::ivec3(0), n - 1);
-        const glm::ivec3 hi = glm::clamp(m_dirtyMax, glm::ivec3(0), n - 1);
-        if (glm::all(glm::lessThanEqual(lo, hi)))
+        // C at a node takes its neighbours' u: the nodes next to the changed box change too.
+        const glm::ivec3 lo = glm::clamp(m_dirtyMin - 1, glm::ivec3(0), n - 1);
+        const glm::ivec3 hi = glm::clamp(m_dirtyMax + 1, glm::ivec3(0), n - 1);
+        if (glm::all(glm::lessThanEqual(m_dirtyMin, m_dirtyMax)))
             uploadBox(gl, *field, lo, hi);
     } else {
         uploadBox(gl, *field, glm::ivec3(0), n - 1); // values changed without a dirty box: send everything
     }
+    uploadCells(gl, *field, !sameGrid);
     gl.glBindTexture(GL_TEXTURE_3D, 0);
     m_field = field;
     m_nodes = n;
@@ -79,9 +115,11 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
 
 void DisplacementTexture::release(GlFunctions &gl)
 {
-    if (m_id)
-        gl.glDeleteTextures(1, &m_id);
-    m_id = 0;
+    for (GLuint *id : {&m_id, &m_corrB, &m_corrC, &m_mask}) {
+        if (*id)
+            gl.glDeleteTextures(1, id);
+        *id = 0;
+    }
     m_field = nullptr;
     m_nodes = glm::ivec3(0);
 }

@@ -2,13 +2,18 @@
 #pragma once
 
 #include "core/deform/displacementfield.h"
+#include "core/raycast/deformedsampling.h"
 #include "render/glfunctions.h"
 
 namespace palpate {
 
-// The displacement grid as an RGBA32F 3D texture (alpha unused) holding exactly the field's values (mm), so the shader and
-// the CPU reference interpolate the same numbers. After an operation only the dirty node box goes up, with
-// glTexSubImage3D.
+// The displacement grid as three RGBA32F 3D textures holding exactly the field's values (mm) and the shading
+// correction C = J^-T - I per node (core/raycast/deformedsampling.h), so the shader and the CPU reference
+// interpolate the same numbers:
+//   field  = (u.x, u.y, u.z, C[0][0])      corrB = (C[1][0], C[2][0], C[0][1], C[1][1])
+//   corrC  = (C[2][1], C[0][2], C[1][2], C[2][2])        (glm's C[column][row])
+// plus an R8 mask over the cells (DeformedCells) where samples can move at all. After an operation only the
+// dirty node box goes up, with glTexSubImage3D, grown by one node because C takes central differences.
 class DisplacementTexture
 {
 public:
@@ -19,6 +24,10 @@ public:
     void release(GlFunctions &gl);
 
     GLuint id() const { return m_id; }
+    GLuint correctionB() const { return m_corrB; }
+    GLuint correctionC() const { return m_corrC; }
+    GLuint cellMask() const { return m_mask; }
+    const DeformedCells &cells() const { return m_cells; }
     bool active() const { return m_active; }
     float maxMagnitude() const { return m_maxMagnitude; }
     std::int64_t uploadedNodes() const { return m_uploadedNodes; } // total nodes sent, for tests
@@ -26,8 +35,13 @@ public:
 
 private:
     void uploadBox(GlFunctions &gl, const DisplacementField &field, const glm::ivec3 &lo, const glm::ivec3 &hi);
+    void uploadCells(GlFunctions &gl, const DisplacementField &field, bool resize);
 
     GLuint m_id = 0;
+    GLuint m_corrB = 0;
+    GLuint m_corrC = 0;
+    GLuint m_mask = 0;
+    DeformedCells m_cells;
     const DisplacementField *m_field = nullptr;
     glm::ivec3 m_nodes{0};
     std::uint64_t m_revision = 0;

@@ -23,7 +23,7 @@ QString RaycastFeatures::defines() const
         d += QStringLiteral("#define SHADING\n");
     if (deform)
         d += QStringLiteral("#define DEFORM\n#define INVERSE_ITERATIONS %1\n").arg(std::max(1, inverseIterations));
-    if (neighbours && !deform)
+    if (neighbours)
         d += QStringLiteral("#define NEIGHBOURS\n");
     if (skipping)
         d += QStringLiteral("#define SKIPPING\n");

@@ -19,7 +19,7 @@ struct RaycastFeatures
     bool shading = false;
     bool deform = false;
     int inverseIterations = 3;
-    bool neighbours = false; // shading from NeighbourTextures (undeformed only)
+    bool neighbours = false; // shading from NeighbourTextures (at the rest position when deformed)
     bool skipping = false;
     bool jitter = false;
     bool clipPlane = false;

@@ -16,7 +16,7 @@ Q_LOGGING_CATEGORY(lcRenderer, "palpate.render.renderer")
 namespace palpate {
 
 namespace {
-enum TextureUnit { VolumeUnit = 0, TfUnit = 1, OccupancyUnit = 2, FieldUnit = 3, PlusUnit = 4, MinusUnit = 5 };
+enum TextureUnit { VolumeUnit = 0, TfUnit = 1, OccupancyUnit = 2, FieldUnit = 3, PlusUnit = 4, MinusUnit = 5, CorrBUnit = 6, CorrCUnit = 7, CellMaskUnit = 8 };
 
 QVector3D qv(const glm::vec3 &v)
 {
@@ -226,6 +226,11 @@ void VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &camera, 
         p.setUniformValue("u_fieldScale", qv(glm::vec3((nodes - 1.0) / nodes)));
         p.setUniformValue("u_fieldOffset", qv(glm::vec3(0.5 / nodes)));
         p.setUniformValue("u_fieldToTex", qv(glm::vec3(1.0 / g.boxSizeMm())));
+        p.setUniformValue("u_corrB", int(CorrBUnit));
+        p.setUniformValue("u_corrC", int(CorrCUnit));
+        p.setUniformValue("u_cellMask", int(CellMaskUnit));
+        p.setUniformValue("u_deformMin", qv(m_fieldTexture.cells().boxMin));
+        p.setUniformValue("u_deformMax", qv(m_fieldTexture.cells().boxMax));
     }
 }
 
@@ -263,11 +268,11 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
     features.shading = settings.shading;
     features.deform = deform;
     features.inverseIterations = std::clamp(settings.inverseIterations, 1, 16);
-    const bool shadedUndeformed = settings.shading && !deform
-        && (settings.blendMode == BlendMode::Composite || settings.blendMode == BlendMode::Isosurface);
-    if (shadedUndeformed && !m_neighbours.valid() && m_neighbourBudget > 0)
+    // Under deformation too: the gradient is taken at the rest position and corrected by C = J^-T - I.
+    const bool shaded = settings.shading && (settings.blendMode == BlendMode::Composite || settings.blendMode == BlendMode::Isosurface);
+    if (shaded && !m_neighbours.valid() && m_neighbourBudget > 0)
         m_neighbours.upload(gl, *m_volumeTexture.sampled(), m_neighbourBudget);
-    features.neighbours = shadedUndeformed && m_neighbours.valid();
+    features.neighbours = shaded && m_neighbours.valid();
     features.skipping = skipping;
     features.jitter = settings.jitter;
     features.clipPlane = settings.clip.enabled;
@@ -302,6 +307,12 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
     gl.glBindTexture(GL_TEXTURE_3D, features.neighbours ? m_neighbours.plus() : 0);
     gl.glActiveTexture(GL_TEXTURE0 + MinusUnit);
     gl.glBindTexture(GL_TEXTURE_3D, features.neighbours ? m_neighbours.minus() : 0);
+    gl.glActiveTexture(GL_TEXTURE0 + CorrBUnit);
+    gl.glBindTexture(GL_TEXTURE_3D, deform ? m_fieldTexture.correctionB() : 0);
+    gl.glActiveTexture(GL_TEXTURE0 + CorrCUnit);
+    gl.glBindTexture(GL_TEXTURE_3D, deform ? m_fieldTexture.correctionC() : 0);
+    gl.glActiveTexture(GL_TEXTURE0 + CellMaskUnit);
+    gl.glBindTexture(GL_TEXTURE_3D, deform ? m_fieldTexture.cellMask() : 0);
     gl.glBindVertexArray(m_vao);
     gl.glDrawArrays(GL_TRIANGLES, 0, 3);
     gl.glBindVertexArray(0);

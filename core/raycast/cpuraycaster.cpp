@@ -20,8 +20,10 @@ CpuRayCaster::CpuRayCaster(ConstVolumePtr volume, const TransferFunction &tf, co
                            const DisplacementField *field, int tableSize)
     : m_volume(std::move(volume)), m_settings(settings), m_tableSize(std::max(2, tableSize)), m_tf(tf)
 {
-    if (field && !field->isEmpty() && !field->isZero())
+    if (field && !field->isEmpty() && !field->isZero()) {
         m_field = field;
+        m_corrections = gradientCorrections(*field);
+    }
     if (!m_volume)
         return;
     m_box = glm::vec3(m_volume->geometry().boxSizeMm());
@@ -64,13 +66,17 @@ glm::vec3 CpuRayCaster::displacementTex(const glm::vec3 &x) const
     return glm::vec3(m_field->sample(glm::dvec3(x * m_box))) / m_box;
 }
 
-glm::vec3 CpuRayCaster::restPosition(const glm::vec3 &y) const
+glm::vec3 CpuRayCaster::restPosition(const glm::vec3 &y, glm::vec3 *lastArg) const
 {
-    if (!m_field)
-        return y;
     glm::vec3 x = y;
-    for (int i = 0; i < m_settings.inverseIterations; ++i)
-        x = y - displacementTex(x);
+    glm::vec3 arg = y;
+    if (m_field)
+        for (int i = 0; i < m_settings.inverseIterations; ++i) {
+            arg = x;
+            x = y - displacementTex(x);
+        }
+    if (lastArg)
+        *lastArg = arg;
     return x;
 }
 
@@ -84,7 +90,7 @@ float CpuRayCaster::valueAt(const glm::vec3 &x) const
 CpuRayCaster::Sample CpuRayCaster::sampleAt(const glm::vec3 &y) const
 {
     Sample s;
-    s.rest = restPosition(y);
+    s.rest = restPosition(y, &s.lastArg);
     s.value = valueAt(s.rest);
     if (m_field) {
         const bool in = glm::all(glm::greaterThanEqual(s.rest, glm::vec3(0.0f))) && glm::all(glm::lessThanEqual(s.rest, glm::vec3(1.0f)));
@@ -93,23 +99,18 @@ CpuRayCaster::Sample CpuRayCaster::sampleAt(const glm::vec3 &y) const
     return s;
 }
 
-glm::vec3 CpuRayCaster::gradientAt(const RayFrame &f, const glm::vec3 &y, const glm::vec3 &x) const
+glm::vec3 CpuRayCaster::gradientAt(const RayFrame &f, const glm::vec3 &x, const glm::vec3 &lastArg) const
 {
+    // Central differences at the rest position; under deformation corrected to deformed space by the
+    // interpolated C = J^-T - I (core/raycast/deformedsampling.h), taken where the last iteration sampled u.
     glm::vec3 g(0.0f);
     for (int a = 0; a < 3; ++a) {
         glm::vec3 d(0.0f);
         d[a] = f.gradDelta[a];
-        float vp, vm;
-        if (m_field) {
-            // In deformed space: the neighbours' rest positions, one fixed-point step warm-started from x +- d.
-            vp = valueAt(y + d - displacementTex(x + d));
-            vm = valueAt(y - d - displacementTex(x - d));
-        } else {
-            vp = valueAt(x + d);
-            vm = valueAt(x - d);
-        }
-        g[a] = (vp - vm) * f.gradScale[a];
+        g[a] = (valueAt(x + d) - valueAt(x - d)) * f.gradScale[a];
     }
+    if (m_field)
+        g += sampleGradientCorrection(*m_field, m_corrections, glm::dvec3(lastArg * m_box)) * g;
     return g;
 }
 
@@ -142,7 +143,7 @@ glm::vec3 CpuRayCaster::castRay(const RayFrame &f, const TexRay &ray, float jitt
             const float a = c.a * s.inside;
             glm::vec3 rgb(c);
             if (m_settings.shading)
-                rgb = shade(f, rgb, gradientAt(f, y, s.rest));
+                rgb = shade(f, rgb, gradientAt(f, s.rest, s.lastArg));
             acc += glm::vec4(rgb * a, a) * (1.0f - acc.a);
             if (acc.a > ertThreshold)
                 break;
@@ -183,10 +184,12 @@ glm::vec3 CpuRayCaster::castRay(const RayFrame &f, const TexRay &ray, float jitt
             const bool valid = s.inside > 0.0f;
             if (valid && prevValid && ((prev < iso) != (s.value < iso))) {
                 const float tHit = t - f.step + f.step * (iso - prev) / (s.value - prev);
-                const glm::vec3 y = position(tHit);
                 glm::vec3 rgb(lookup(iso));
-                if (m_settings.shading)
-                    rgb = shade(f, rgb, gradientAt(f, y, restPosition(y)));
+                if (m_settings.shading) {
+                    glm::vec3 lastArg;
+                    const glm::vec3 x = restPosition(position(tHit), &lastArg);
+                    rgb = shade(f, rgb, gradientAt(f, x, lastArg));
+                }
                 return rgb;
             }
             prev = s.value;

@@ -3,6 +3,7 @@
 
 #include "core/deform/displacementfield.h"
 #include "core/raycast/camera.h"
+#include "core/raycast/deformedsampling.h"
 #include "core/raycast/rayframe.h"
 #include "core/raycast/rendersettings.h"
 #include "core/raycast/rgbaimage.h"
@@ -48,13 +49,14 @@ private:
         float value = 0.0f;  // TF texture coordinate (u + 0.5) / size, as the shader computes it
         float inside = 1.0f; // 0 where the rest position falls outside the data
         glm::vec3 rest{0.0f};
+        glm::vec3 lastArg{0.0f}; // where the last inverse iteration sampled the field (the shading correction's point)
     };
 
     glm::vec3 displacementTex(const glm::vec3 &x) const; // u(x) in texture units
-    glm::vec3 restPosition(const glm::vec3 &y) const;
+    glm::vec3 restPosition(const glm::vec3 &y, glm::vec3 *lastArg = nullptr) const;
     float valueAt(const glm::vec3 &x) const;
     Sample sampleAt(const glm::vec3 &y) const;
-    glm::vec3 gradientAt(const RayFrame &f, const glm::vec3 &y, const glm::vec3 &x) const;
+    glm::vec3 gradientAt(const RayFrame &f, const glm::vec3 &x, const glm::vec3 &lastArg) const;
     glm::vec3 shade(const RayFrame &f, const glm::vec3 &rgb, const glm::vec3 &gradient) const;
     glm::vec4 lookup(float tc) const;
     glm::vec3 castRay(const RayFrame &f, const TexRay &ray, float jitter) const;
@@ -63,6 +65,7 @@ private:
     ConstVolumePtr m_volume;
     RenderSettings m_settings;
     const DisplacementField *m_field = nullptr;
+    std::vector<glm::mat3> m_corrections; // core/raycast/deformedsampling.h
     TfTable m_table;
     int m_tableSize = defaultTableSize;
     TransferFunction m_tf;

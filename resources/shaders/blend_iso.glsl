@@ -36,7 +36,7 @@ vec3 blendEnd(BlendState s, Ray ray)
     vec3 rgb = textureLod(u_tf, u_iso, 0.0).rgb;
 #ifdef SHADING
     vec3 y = ray.origin + ray.dir * s.tHit;
-    rgb = shade(rgb, gradientAt(y, restPosition(y)));
+    rgb = shade(rgb, gradientOf(y));
 #endif
     return rgb;
 }

@@ -8,43 +8,124 @@ float volumeValue(vec3 x)
 }
 
 #ifdef DEFORM
-// V'(y) = V(phi^-1(y)); phi^-1 by the fixed-point iteration x <- y - u(x) from x = y (DESIGN.md).
-vec3 displacement(vec3 x)
+// V'(y) = V(phi^-1(y)); phi^-1 by the fixed-point iteration x <- y - u(x) from x = y (DESIGN.md), skipped where
+// the cell mask says u and the shading correction are zero around y, so X = y there exactly
+// (core/raycast/deformedsampling.h). The skip is a loop with zero trips: llvmpipe leaves a loop when no lane is
+// active, while it would run both sides of an if.
+uniform sampler3D u_corrB;
+uniform sampler3D u_corrC;
+uniform sampler3D u_cellMask;
+uniform vec3 u_deformMin; // texture-space bounds of the marked cells
+uniform vec3 u_deformMax;
+#ifdef NEIGHBOURS
+uniform sampler3D u_neighPlus;
+uniform sampler3D u_neighMinus;
+#endif
+
+vec3 fieldCoord(vec3 x)
 {
-    return textureLod(u_field, x * u_fieldScale + u_fieldOffset, 0.0).xyz * u_fieldToTex;
+    return x * u_fieldScale + u_fieldOffset;
+}
+
+// The cell mask is only fetched inside the bounds of the marked cells (again a loop, so it costs nothing
+// where no lane of the block is near the deformation).
+int inverseIterations(vec3 y)
+{
+    bool near = all(greaterThanEqual(y, u_deformMin)) && all(lessThanEqual(y, u_deformMax));
+    float marked = 0.0;
+    for (int i = int(near); i > 0; --i)
+        marked = textureLod(u_cellMask, y, 0.0).r;
+    return marked > 0.5 ? INVERSE_ITERATIONS : 0;
+}
+
+// x = phi^-1(y); lastArg: where the last iteration sampled the field; a: that sample (u in mm, C[0][0]).
+vec3 restPosition(vec3 y, int n, out vec3 lastArg, out vec4 a)
+{
+    vec3 x = y;
+    lastArg = y;
+    a = vec4(0.0);
+    for (int i = 0; i < n; ++i) {
+        lastArg = x;
+        a = textureLod(u_field, fieldCoord(x), 0.0);
+        x = y - a.xyz * u_fieldToTex;
+    }
+    return x;
 }
 
 vec3 restPosition(vec3 y)
 {
-    vec3 x = y;
-    for (int i = 0; i < INVERSE_ITERATIONS; ++i)
-        x = y - displacement(x);
-    return x;
+    vec3 lastArg;
+    vec4 a;
+    return restPosition(y, inverseIterations(y), lastArg, a);
+}
+
+float insideBox(vec3 x)
+{
+    return float(all(greaterThanEqual(x, vec3(0.0))) && all(lessThanEqual(x, vec3(1.0))));
 }
 
 float sampleValue(vec3 y, out vec3 x, out float inside)
 {
-    x = restPosition(y);
-    inside = float(all(greaterThanEqual(x, vec3(0.0))) && all(lessThanEqual(x, vec3(1.0))));
+    vec3 lastArg;
+    vec4 a;
+    x = restPosition(y, inverseIterations(y), lastArg, a);
+    inside = insideBox(x);
     return volumeValue(x);
 }
 
-// Central differences in deformed space: each neighbour's rest position is one fixed-point step warm-started
-// from x +- d, which is already converged to far below a texel for a smooth field.
-float deformedValue(vec3 y, vec3 x, vec3 d)
+// Central differences at the rest position x, per mm along the box axes.
+vec3 restGradient(vec3 x, out float value)
 {
-    return volumeValue(y + d - displacement(x + d));
-}
-
-vec3 gradientAt(vec3 y, vec3 x)
-{
+#ifdef NEIGHBOURS
+    vec4 plus = textureLod(u_neighPlus, x, 0.0);
+    vec3 minus = textureLod(u_neighMinus, x, 0.0).rgb;
+    value = plus.r * u_valueScale + u_valueOffset;
+    return (plus.gba - minus) * (u_valueScale * u_gradScale);
+#else
     vec3 dx = vec3(u_gradDelta.x, 0.0, 0.0);
     vec3 dy = vec3(0.0, u_gradDelta.y, 0.0);
     vec3 dz = vec3(0.0, 0.0, u_gradDelta.z);
-    return vec3(deformedValue(y, x, dx) - deformedValue(y, x, -dx),
-                deformedValue(y, x, dy) - deformedValue(y, x, -dy),
-                deformedValue(y, x, dz) - deformedValue(y, x, -dz)) * u_gradScale;
+    value = volumeValue(x);
+    return vec3(volumeValue(x + dx) - volumeValue(x - dx),
+                volumeValue(x + dy) - volumeValue(x - dy),
+                volumeValue(x + dz) - volumeValue(x - dz)) * u_gradScale;
+#endif
 }
+
+// In deformed space: g + C g with C = J^-T - I interpolated at lastArg (zero, and not fetched, where n = 0).
+vec3 deformedGradient(vec3 g, int n, vec3 lastArg, vec4 a)
+{
+    vec4 b = vec4(0.0);
+    vec4 c = vec4(0.0);
+    for (int i = min(n, 1); i > 0; --i) {
+        b = textureLod(u_corrB, fieldCoord(lastArg), 0.0);
+        c = textureLod(u_corrC, fieldCoord(lastArg), 0.0);
+    }
+    mat3 corr = mat3(vec3(a.w, b.z, c.y), vec3(b.x, b.w, c.z), vec3(b.y, c.x, c.w));
+    return g + corr * g;
+}
+
+float sampleValueGradient(vec3 y, out vec3 x, out float inside, out vec3 gradient)
+{
+    int n = inverseIterations(y);
+    vec3 lastArg;
+    vec4 a;
+    x = restPosition(y, n, lastArg, a);
+    inside = insideBox(x);
+    float v;
+    gradient = deformedGradient(restGradient(x, v), n, lastArg, a);
+    return v;
+}
+
+vec3 gradientOf(vec3 y)
+{
+    vec3 x;
+    float inside;
+    vec3 g;
+    sampleValueGradient(y, x, inside, g);
+    return g;
+}
+#define HAVE_SAMPLE_VALUE_GRADIENT
 #elif defined(NEIGHBOURS)
 // render/neighbourtextures.h: V(p) and V(p +- one texel) along each axis from two fetches.
 uniform sampler3D u_neighPlus;
@@ -72,9 +153,9 @@ float sampleValueGradient(vec3 y, out vec3 x, out float inside, out vec3 gradien
     return plus.r * u_valueScale + u_valueOffset;
 }
 
-vec3 gradientAt(vec3 y, vec3 x)
+vec3 gradientOf(vec3 y)
 {
-    return (textureLod(u_neighPlus, x, 0.0).gba - textureLod(u_neighMinus, x, 0.0).rgb) * (u_valueScale * u_gradScale);
+    return (textureLod(u_neighPlus, y, 0.0).gba - textureLod(u_neighMinus, y, 0.0).rgb) * (u_valueScale * u_gradScale);
 }
 #define HAVE_SAMPLE_VALUE_GRADIENT
 #else
@@ -90,7 +171,7 @@ float sampleValue(vec3 y, out vec3 x, out float inside)
     return volumeValue(y);
 }
 
-vec3 gradientAt(vec3 y, vec3 x)
+vec3 gradientOf(vec3 x)
 {
     vec3 dx = vec3(u_gradDelta.x, 0.0, 0.0);
     vec3 dy = vec3(0.0, u_gradDelta.y, 0.0);
@@ -105,7 +186,7 @@ vec3 gradientAt(vec3 y, vec3 x)
 float sampleValueGradient(vec3 y, out vec3 x, out float inside, out vec3 gradient)
 {
     float v = sampleValue(y, x, inside);
-    gradient = gradientAt(y, x);
+    gradient = gradientOf(x);
     return v;
 }
 #endif

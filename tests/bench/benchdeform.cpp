@@ -1,15 +1,20 @@
 // SPDX-License-Identifier: MIT
-// palpate-bench deform: the time of one ChainMail grab step against grid size, volume size and drag length.
-//   palpate-bench deform [--outdir DIR] [--quick]
+// palpate-bench deform: the time of one ChainMail grab step against grid size, volume size and drag length,
+// then the render cost of a user's deformation under ../shared/bench/PROTOCOL.md (deformation off and on
+// back to back, shading off and on).
+//   palpate-bench deform [--outdir DIR] [--quick] [--raw name_WxHxD_type.raw] [--grabs 1] [--no-render]
 // Both volumes span the same 256 mm box (64^3 at 4 mm, 512^3 at 0.5 mm), so any difference between them would
 // be a cost of the volume's size: the node stiffness is sampled from the volume once per grid, never per grab.
+#include "benchprotocol.h"
 #include "benchregistry.h"
 
 #include "core/deform/deformationengine.h"
+#include "render/offscreenrenderer.h"
 
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -90,17 +95,84 @@ std::vector<Stats> measureGrab(const std::vector<DeformationEngine *> &engines, 
     return stats;
 }
 
+// Render ms/frame with the deformation off and on, each pair back to back so the ratio sees one machine load.
+// The volume: --raw (a protocol file), else the 64^3 soft ball above. The deformation: bench::userGrabs.
+bool measureRender(const QString &raw, int grabs, bool quick, QJsonArray &rows)
+{
+    QString error;
+    const VolumePtr volume = raw.isEmpty() ? phantom(64) : bench::readProtocolRaw(raw, &error);
+    if (!volume) {
+        std::fprintf(stderr, "%s\n", qPrintable(error));
+        return false;
+    }
+    OffscreenRenderer off;
+    if (!off.create(QSize(512, 512), &error)) {
+        std::fprintf(stderr, "render: %s\n", qPrintable(error));
+        return false;
+    }
+    off.renderer().setVolume(volume);
+    off.renderer().setTransferFunction(bench::protocolTf(volume->minValue(), volume->maxValue()));
+    QString what;
+    const DisplacementField field = bench::userGrabs(volume->geometry(), grabs, 20.0, 10.0, &what);
+    const QString dims = QStringLiteral("%1x%2x%3").arg(volume->dims().x).arg(volume->dims().y).arg(volume->dims().z);
+    const QString vol = raw.isEmpty() ? dims + QStringLiteral(" soft ball") : QFileInfo(raw).fileName();
+    std::printf("\nrender, %s, 512x512, composite, k = 3: deformation = %s, max |u| %.2f mm\n", qPrintable(vol), qPrintable(what),
+                double(field.maxMagnitude()));
+    std::printf("%-8s %-8s %10s %10s %10s\n", "shade", "deform", "median_ms", "ratio", "cells_%");
+    bench::TimingOptions timing;
+    if (quick) {
+        timing.frames = 3;
+        timing.warmup = 1;
+        timing.repeats = 1;
+    }
+    for (bool shade : {false, true}) {
+        double offMs = 0.0;
+        for (bool deform : {false, true}) {
+            RenderSettings s;
+            s.shading = shade;
+            off.renderer().setDisplacementField(deform ? &field : nullptr);
+            const bench::FrameTiming t = bench::timeFrames(off, *volume, s, timing);
+            if (!deform)
+                offMs = t.medianMs;
+            const double cells = deform ? 100.0 * off.renderer().deformedCellFraction() : 0.0;
+            std::printf("%-8s %-8s %10.1f %10.3f %10.1f\n", shade ? "on" : "off", deform ? "on" : "off", t.medianMs, t.medianMs / offMs, cells);
+            std::fflush(stdout);
+            QJsonArray blocks;
+            for (double b : t.blockMedians)
+                blocks.append(b);
+            rows.append(QJsonObject{{QStringLiteral("deform"), deform ? "on" : "off"},
+                                    {QStringLiteral("shade"), shade ? "on" : "off"},
+                                    {QStringLiteral("volume"), vol},
+                                    {QStringLiteral("deformation"), deform ? what : QString()},
+                                    {QStringLiteral("median_ms"), t.medianMs},
+                                    {QStringLiteral("block_medians_ms"), blocks},
+                                    {QStringLiteral("ratio_to_off"), t.medianMs / offMs},
+                                    {QStringLiteral("deformed_cells"), cells / 100.0}});
+        }
+    }
+    return true;
+}
+
 int runDeform(const QStringList &args)
 {
     QString outdir;
+    QString raw;
+    int grabs = 1;
     bool quick = false;
+    bool render = true;
     for (int i = 0; i < args.size(); ++i) {
         if (args[i] == QLatin1String("--outdir") && i + 1 < args.size())
             outdir = args[++i];
+        else if (args[i] == QLatin1String("--raw") && i + 1 < args.size())
+            raw = args[++i];
+        else if (args[i] == QLatin1String("--grabs") && i + 1 < args.size())
+            grabs = args[++i].toInt();
         else if (args[i] == QLatin1String("--quick"))
             quick = true;
+        else if (args[i] == QLatin1String("--no-render"))
+            render = false;
         else {
-            std::fprintf(stderr, "usage: palpate-bench deform [--outdir DIR] [--quick]\n");
+            std::fprintf(stderr, "usage: palpate-bench deform [--outdir DIR] [--quick] [--raw name_WxHxD_type.raw] [--grabs 1] [--no-render]\n");
             return 2;
         }
     }
@@ -142,6 +214,9 @@ int runDeform(const QStringList &args)
             }
         }
     }
+    QJsonArray renderRows;
+    if (render && !measureRender(raw, grabs, quick, renderRows))
+        return 1;
     if (!outdir.isEmpty()) {
         QDir().mkpath(outdir);
         QFile f(QDir(outdir).filePath(QStringLiteral("deform.json")));
@@ -149,7 +224,7 @@ int runDeform(const QStringList &args)
             std::fprintf(stderr, "cannot write %s\n", qPrintable(f.fileName()));
             return 1;
         }
-        f.write(QJsonDocument(QJsonObject{{QStringLiteral("grab"), rows}, {QStringLiteral("render"), QJsonArray()}}).toJson());
+        f.write(QJsonDocument(QJsonObject{{QStringLiteral("grab"), rows}, {QStringLiteral("render"), renderRows}}).toJson());
         std::printf("wrote %s\n", qPrintable(f.fileName()));
     }
     return 0;

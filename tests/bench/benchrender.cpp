@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // palpate-bench render: the GL ray caster under ../shared/bench/PROTOCOL.md, so its figures stand beside
 // vtk_peer.py's (VTK 9.1's GPU ray caster) from one run on one machine.
+#include "benchprotocol.h"
 #include "benchregistry.h"
 
 #include "core/deform/displacementfield.h"
@@ -33,7 +34,10 @@ struct Options
     QStringList shading{QStringLiteral("off"), QStringLiteral("on")};
     QStringList blend{QStringLiteral("composite"), QStringLiteral("mip")};
     QStringList skipping{QStringLiteral("on"), QStringLiteral("off")};
-    QStringList deform{QStringLiteral("off")}; // "on": a smooth 10 mm bulge on a 32^3 grid, k = 3
+    QStringList deform{QStringLiteral("off")}; // "on": userGrabs() (benchprotocol.h), k = 3
+    int grabs = 1;
+    double grabRadius = 20.0;
+    double grabDrag = 10.0;
     int frames = 15;
     int minFrames = 5;
     int warmup = 3;
@@ -46,85 +50,6 @@ struct Options
     QString outdir;
 };
 
-VolumePtr readRaw(const QString &path, QString *error)
-{
-    static const QRegularExpression re(QStringLiteral("_(\\d+)x(\\d+)x(\\d+)_([a-z0-9]+)\\.raw$"));
-    const QRegularExpressionMatch m = re.match(QFileInfo(path).fileName());
-    const auto type = m.hasMatch() ? voxelTypeFromName(m.captured(4)) : std::nullopt;
-    if (!type) {
-        *error = QStringLiteral("%1: name must look like name_WxHxD_type.raw").arg(path);
-        return nullptr;
-    }
-    VolumeGeometry g;
-    g.dims = glm::ivec3(m.captured(1).toInt(), m.captured(2).toInt(), m.captured(3).toInt());
-    VolumePtr v = Volume::create(g, *type, error);
-    if (!v)
-        return nullptr;
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly) || f.size() != v->byteSize() || f.read(static_cast<char *>(v->data()), v->byteSize()) != v->byteSize()) {
-        *error = QStringLiteral("%1: cannot read %2 bytes").arg(path).arg(v->byteSize());
-        return nullptr;
-    }
-    v->markModified();
-    return v;
-}
-
-TransferFunction protocolTf(double lo, double hi)
-{
-    // PROTOCOL.md: opacity (0,0) (0.2,0) (0.8,0.6) (1,0.6); colour at 0, 0.2, 0.5, 0.8, 1, linear in between.
-    struct P { double s; glm::vec3 c; };
-    const P colours[] = {{0.0, {0, 0, 0}}, {0.2, {0.55f, 0.25f, 0.15f}}, {0.5, {0.9f, 0.6f, 0.35f}}, {0.8, {1, 0.95f, 0.85f}}, {1.0, {1, 1, 1}}};
-    auto opacity = [](double s) { return s <= 0.2 ? 0.0 : (s >= 0.8 ? 0.6 : (s - 0.2) / 0.6 * 0.6); };
-    std::vector<TfPoint> pts;
-    for (const P &p : colours)
-        pts.push_back({lo + p.s * (hi - lo), p.c, opacity(p.s)});
-    TransferFunction tf;
-    tf.setPoints(pts);
-    return tf;
-}
-
-Camera protocolCamera(const Volume &v)
-{
-    // VTK's bounds are the voxel centres [0, (n-1) * spacing]; ResetCamera's distance from their half diagonal.
-    const glm::dvec3 extent = glm::dvec3(v.dims() - 1) * v.geometry().spacing;
-    const glm::dvec3 centre = v.geometry().origin + 0.5 * extent;
-    Camera c;
-    c.viewAngleDeg = 30.0;
-    c.focalPoint = centre;
-    c.position = centre + glm::dvec3(0.0, 0.0, 0.5 * glm::length(extent) / std::sin(glm::radians(15.0)));
-    c.viewUp = glm::dvec3(0.0, 1.0, 0.0);
-    c.azimuth(30.0);
-    c.elevation(20.0);
-    c.orthogonalizeViewUp();
-    return c;
-}
-
-// A smooth bulge of up to `amount` mm toward the first camera, so the deformed path does real work.
-DisplacementField benchField(const Volume &v, double amount)
-{
-    DisplacementField f(glm::ivec3(32), v.geometry().boxSizeMm());
-    const glm::dvec3 box = f.boxSizeMm();
-    const glm::dvec3 centre = 0.5 * box + glm::dvec3(0.25, 0.15, 0.25) * box;
-    const double radius = 0.25 * glm::length(box);
-    for (int c = 0; c < 32; ++c)
-        for (int b = 0; b < 32; ++b)
-            for (int a = 0; a < 32; ++a) {
-                const double r = glm::length(f.nodeRestPosition(a, b, c) - centre) / radius;
-                f.set(f.nodeIndex(a, b, c), glm::vec3(glm::dvec3(0.5, 0.3, 0.8) * (amount * std::exp(-2.0 * r * r))));
-            }
-    f.touch();
-    return f;
-}
-
-double median(std::vector<double> v)
-{
-    if (v.empty())
-        return 0.0;
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 bool parse(const QStringList &args, Options &o)
 {
     for (int i = 0; i < args.size(); ++i) {
@@ -136,6 +61,9 @@ bool parse(const QStringList &args, Options &o)
         else if (a == QLatin1String("--blend")) o.blend = take().split(QLatin1Char(','));
         else if (a == QLatin1String("--skipping")) o.skipping = take().split(QLatin1Char(','));
         else if (a == QLatin1String("--deform")) o.deform = take().split(QLatin1Char(','));
+        else if (a == QLatin1String("--grabs")) o.grabs = take().toInt();
+        else if (a == QLatin1String("--grab-radius")) o.grabRadius = take().toDouble();
+        else if (a == QLatin1String("--grab-drag")) o.grabDrag = take().toDouble();
         else if (a == QLatin1String("--frames")) o.frames = take().toInt();
         else if (a == QLatin1String("--min-frames")) o.minFrames = take().toInt();
         else if (a == QLatin1String("--warmup")) o.warmup = take().toInt();
@@ -159,12 +87,12 @@ int runRender(const QStringList &args)
     Options o;
     if (!parse(args, o)) {
         std::fprintf(stderr, "usage: palpate-bench render --raw name_WxHxD_type.raw [--shading off,on] [--blend composite,mip]\n"
-                             "       [--skipping on,off] [--deform off,on] [--frames 15] [--warmup 3] [--repeats 2] [--sample-distance 0.5]\n"
+                             "       [--skipping on,off] [--deform off,on] [--grabs 1] [--grab-radius 20] [--grab-drag 10] [--frames 15] [--warmup 3] [--repeats 2] [--sample-distance 0.5]\n"
                              "       [--unit-distance 1] [--size 512] [--outdir DIR]\n");
         return 2;
     }
     QString error;
-    const VolumePtr volume = readRaw(o.raw, &error);
+    const VolumePtr volume = readProtocolRaw(o.raw, &error);
     if (!volume) {
         std::fprintf(stderr, "%s\n", qPrintable(error));
         return 1;
@@ -184,11 +112,22 @@ int runRender(const QStringList &args)
 
     QJsonArray summary;
     bool first = true;
-    const DisplacementField field = benchField(*volume, 10.0);
-    for (const QString &deform : o.deform)
+    QString grabText;
+    const DisplacementField field = userGrabs(volume->geometry(), o.grabs, o.grabRadius, o.grabDrag, &grabText);
+    if (o.deform.contains(QLatin1String("on")))
+        std::printf("deformation: %s, max |u| %.2f mm\n", qPrintable(grabText), double(field.maxMagnitude()));
+    TimingOptions timing;
+    timing.frames = o.frames;
+    timing.minFrames = o.minFrames;
+    timing.warmup = o.warmup;
+    timing.repeats = o.repeats;
+    timing.maxSeconds = o.maxSeconds;
+    timing.azimuthStep = o.azimuthStep;
+    // Deformation innermost: its off/on pair runs back to back, so their ratio sees the same machine load.
     for (const QString &blend : o.blend)
         for (const QString &shade : o.shading)
-            for (const QString &skip : o.skipping) {
+            for (const QString &skip : o.skipping)
+                for (const QString &deform : o.deform) {
                 const bool mip = blend == QLatin1String("mip");
                 // MIP has neither shading nor TF-aware skipping: run it once.
                 if (mip && (shade != o.shading.front() || skip != o.skipping.front()))
@@ -206,51 +145,25 @@ int runRender(const QStringList &args)
                 if (deformed)
                     name += QStringLiteral("_deform");
 
-                Camera cam = protocolCamera(*volume);
-                const Camera canonical = cam;
-                QElapsedTimer t;
-                auto frame = [&]() {
-                    cam.azimuth(o.azimuthStep);
-                    cam.orthogonalizeViewUp();
-                    t.start();
-                    if (!off.draw(cam, s, &error))
-                        std::fprintf(stderr, "draw failed: %s\n", qPrintable(error));
-                    return double(t.nsecsElapsed()) * 1e-6;
-                };
-                t.start();
-                off.draw(cam, s, &error); // first frame: shader compile, uploads (volume only the first time)
-                const double firstMs = double(t.nsecsElapsed()) * 1e-6;
+                const Camera canonical = protocolCamera(*volume);
+                const FrameTiming ft = timeFrames(off, *volume, s, timing);
                 if (first)
-                    std::printf("first frame incl. volume upload and brick ranges: %.1f ms\n", firstMs);
+                    std::printf("first frame incl. volume upload and brick ranges: %.1f ms\n", ft.firstMs);
                 first = false;
-                for (int i = 0; i < o.warmup; ++i)
-                    frame();
-                std::vector<double> all;
+                const double med = ft.medianMs;
+                const std::vector<double> &meds = ft.blockMedians;
                 QJsonArray blockMedians;
-                std::vector<double> meds;
-                for (int r = 0; r < o.repeats; ++r) {
-                    std::vector<double> times;
-                    QElapsedTimer block;
-                    block.start();
-                    while (int(times.size()) < o.frames) {
-                        times.push_back(frame());
-                        if (int(times.size()) >= o.minFrames && block.elapsed() > qint64(o.maxSeconds * 1000.0))
-                            break;
-                    }
-                    meds.push_back(median(times));
-                    blockMedians.append(meds.back());
-                    all.insert(all.end(), times.begin(), times.end());
-                }
-                const double med = median(all);
-                const auto [mn, mx] = std::minmax_element(all.begin(), all.end());
-                std::printf("%-58s median %8.1f ms  (%d frames, blocks %s)  %6.2f fps  first %.0f ms  empty bricks %.0f%%\n", qPrintable(name), med,
-                            int(all.size()), qPrintable([&] { QStringList b; for (double m : meds) b << QString::number(m, 'f', 1); return b.join(QLatin1Char('/')); }()),
-                            1000.0 / med, firstMs, 100.0 * off.renderer().emptyBrickFraction());
+                for (double m : meds)
+                    blockMedians.append(m);
+                std::printf("%-58s median %8.1f ms  (%d frames, blocks %s)  %6.2f fps  first %.0f ms  empty bricks %.0f%%  deformed cells %.0f%%\n",
+                            qPrintable(name), med, ft.frames, qPrintable([&] { QStringList b; for (double m : meds) b << QString::number(m, 'f', 1); return b.join(QLatin1Char('/')); }()),
+                            1000.0 / med, ft.firstMs, 100.0 * off.renderer().emptyBrickFraction(),
+                            deformed ? 100.0 * off.renderer().deformedCellFraction() : 0.0);
                 std::fflush(stdout);
                 summary.append(QJsonObject{{"name", name}, {"dims", dims}, {"dtype", dtype}, {"blend", blend},
                                            {"shade", s.shading ? "on" : "off"}, {"skipping", skip}, {"deform", deform}, {"median_ms", med},
-                                           {"block_medians_ms", blockMedians}, {"min_ms", *mn}, {"max_ms", *mx}, {"first_ms", firstMs},
-                                           {"frames", int(all.size())}, {"sample_distance", o.sampleDistance}, {"gl_renderer", glRenderer}});
+                                           {"block_medians_ms", blockMedians}, {"min_ms", ft.minMs}, {"max_ms", ft.maxMs}, {"first_ms", ft.firstMs},
+                                           {"frames", ft.frames}, {"deformation", deformed ? grabText : QString()}, {"sample_distance", o.sampleDistance}, {"gl_renderer", glRenderer}});
                 if (!o.outdir.isEmpty()) {
                     off.draw(canonical, s, &error);
                     off.image().save(QDir(o.outdir).filePath(name + QStringLiteral(".png")));

@@ -23,7 +23,9 @@ constexpr int imageSize = 64;
 
 // A smooth bulge: tissue near a point on the +x side moves outward (+x) and up, by up to `amount` mm, so
 // part of the shell leaves the original box.
-void bulge(DisplacementField &f, double amount)
+// cutoff > 0: nodes farther than cutoff * radius from the centre stay at zero, so the field is local and the
+// renderer skips the inverse iterations (and the shading correction) in most cells.
+void bulge(DisplacementField &f, double amount, double cutoff = 0.0)
 {
     const glm::dvec3 box = f.boxSizeMm();
     const glm::dvec3 centre(0.85 * box.x, 0.5 * box.y, 0.55 * box.z);
@@ -32,7 +34,7 @@ void bulge(DisplacementField &f, double amount)
         for (int b = 0; b < f.nodes().y; ++b)
             for (int a = 0; a < f.nodes().x; ++a) {
                 const double r = glm::length(f.nodeRestPosition(a, b, c) - centre) / radius;
-                const double w = std::exp(-2.0 * r * r);
+                const double w = cutoff > 0.0 && r > cutoff ? 0.0 : std::exp(-2.0 * r * r);
                 f.set(f.nodeIndex(a, b, c), glm::vec3(glm::dvec3(1.0, 0.0, 0.4) * (amount * w)));
             }
     f.touch();
@@ -91,6 +93,8 @@ private Q_SLOTS:
         QTest::newRow("composite-shaded-k1") << int(BlendMode::Composite) << true << 1;
         QTest::newRow("mip-k3") << int(BlendMode::Maximum) << false << 3;
         QTest::newRow("iso-shaded-k2") << int(BlendMode::Isosurface) << true << 2;
+        QTest::newRow("local-composite-shaded-k3") << int(BlendMode::Composite) << true << -3;
+        QTest::newRow("local-iso-shaded-k3") << int(BlendMode::Isosurface) << true << -3;
     }
 
     void deformedMatchesCpu()
@@ -98,24 +102,39 @@ private Q_SLOTS:
         QFETCH(int, blend);
         QFETCH(bool, shading);
         QFETCH(int, iterations);
-        DisplacementField field(glm::ivec3(9, 8, 10), m_volume->geometry().boxSizeMm());
-        bulge(field, 7.0);
+        // iterations < 0: a local field (most cells provably undeformed) with -iterations iterations.
+        const bool local = iterations < 0;
+        DisplacementField field(local ? glm::ivec3(17, 16, 18) : glm::ivec3(9, 8, 10), m_volume->geometry().boxSizeMm());
+        bulge(field, 7.0, local ? 1.0 : 0.0);
         RenderSettings rs;
         rs.blendMode = BlendMode(blend);
         rs.shading = shading;
-        rs.inverseIterations = iterations;
+        rs.inverseIterations = std::abs(iterations);
         rs.isoValue = 0.55 * 255.0;
         const QImage gl = renderGl(rs, &field);
         const QImage cpu = toQImage(CpuRayCaster(m_volume, m_tf, rs, &field).render(m_camera, imageSize, imageSize));
         const QImage undeformed = toQImage(CpuRayCaster(m_volume, m_tf, rs).render(m_camera, imageSize, imageSize));
         QVERIFY2(psnr(cpu, undeformed) < 40.0, "the deformation does not change the picture: the test shows nothing");
         compare(QString::fromLatin1(QTest::currentDataTag()), gl, cpu, goldenPsnr);
+        if (local) {
+            const double marked = m_gl.renderer().deformedCellFraction();
+            QVERIFY2(marked > 0.0 && marked < 0.75, qPrintable(QString::number(marked)));
+            qInfo() << "cells marked deformed:" << marked;
+        }
+    }
+
+    void skippingAgreesUnderDeformation_data()
+    {
+        QTest::addColumn<bool>("local");
+        QTest::newRow("global") << false;
+        QTest::newRow("local") << true;
     }
 
     void skippingAgreesUnderDeformation()
     {
-        DisplacementField field(glm::ivec3(9, 8, 10), m_volume->geometry().boxSizeMm());
-        bulge(field, 5.0);
+        QFETCH(bool, local);
+        DisplacementField field(local ? glm::ivec3(17, 16, 18) : glm::ivec3(9, 8, 10), m_volume->geometry().boxSizeMm());
+        bulge(field, 5.0, local ? 1.0 : 0.0);
         RenderSettings on;
         on.shading = true;
         RenderSettings off = on;
@@ -152,7 +171,9 @@ private Q_SLOTS:
         field.touch();
         m_gl.renderer().displacementChanged(glm::ivec3(6, 2, 4), glm::ivec3(7, 4, 5));
         const QImage gl = renderGl(rs, &field);
-        QCOMPARE(m_gl.renderer().uploadedDisplacementNodes() - before, std::int64_t(2 * 3 * 2));
+        // The box grown by one node on each side (clamped to the grid): the shading correction C takes central
+        // differences of u, so the neighbours of changed nodes change too.
+        QCOMPARE(m_gl.renderer().uploadedDisplacementNodes() - before, std::int64_t(4 * 5 * 4));
         const QImage cpu = toQImage(CpuRayCaster(m_volume, m_tf, rs, &field).render(m_camera, imageSize, imageSize));
         compare(QStringLiteral("dirty-box"), gl, cpu, goldenPsnr);
     }

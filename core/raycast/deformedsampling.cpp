@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: MIT
+#include "core/raycast/deformedsampling.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace palpate {
+
+namespace {
+constexpr double singularDeterminant = 1e-3; // |det J| below this: a fold; shade with the rest gradient
+
+bool nodeMoves(const DisplacementField &f, int a, int b, int c)
+{
+    return f.at(f.nodeIndex(a, b, c)) != glm::vec3(0.0f);
+}
+} // namespace
+
+glm::mat3 gradientCorrectionAt(const DisplacementField &f, int a, int b, int c)
+{
+    const glm::ivec3 n = f.nodes();
+    const glm::ivec3 p(a, b, c);
+    const glm::dvec3 ns = f.nodeSpacingMm();
+    glm::dmat3 j(1.0); // j[axis] = d phi / d x_axis
+    bool moves = nodeMoves(f, a, b, c);
+    for (int axis = 0; axis < 3; ++axis) {
+        glm::ivec3 lo = p, hi = p;
+        lo[axis] = std::max(0, p[axis] - 1);
+        hi[axis] = std::min(n[axis] - 1, p[axis] + 1);
+        moves = moves || nodeMoves(f, lo.x, lo.y, lo.z) || nodeMoves(f, hi.x, hi.y, hi.z);
+        const glm::dvec3 du = glm::dvec3(f.at(f.nodeIndex(hi.x, hi.y, hi.z))) - glm::dvec3(f.at(f.nodeIndex(lo.x, lo.y, lo.z)));
+        j[axis] += du / (double(hi[axis] - lo[axis]) * ns[axis]);
+    }
+    if (!moves || std::abs(glm::determinant(j)) < singularDeterminant)
+        return glm::mat3(0.0f);
+    return glm::mat3(glm::inverse(glm::transpose(j)) - glm::dmat3(1.0));
+}
+
+std::vector<glm::mat3> gradientCorrections(const DisplacementField &f)
+{
+    std::vector<glm::mat3> out(std::size_t(f.nodeCount()), glm::mat3(0.0f));
+    const glm::ivec3 n = f.nodes();
+    for (int c = 0; c < n.z; ++c)
+        for (int b = 0; b < n.y; ++b)
+            for (int a = 0; a < n.x; ++a)
+                out[std::size_t(f.nodeIndex(a, b, c))] = gradientCorrectionAt(f, a, b, c);
+    return out;
+}
+
+glm::mat3 sampleGradientCorrection(const DisplacementField &f, const std::vector<glm::mat3> &corr, const glm::dvec3 &boxMm)
+{
+    if (f.isEmpty() || corr.size() != std::size_t(f.nodeCount()))
+        return glm::mat3(0.0f);
+    const glm::ivec3 n = f.nodes();
+    const glm::dvec3 g = glm::clamp(boxMm / f.nodeSpacingMm(), glm::dvec3(0.0), glm::dvec3(n - 1));
+    const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(g)), n - 2);
+    const glm::dvec3 t = g - glm::dvec3(i0);
+    glm::dmat3 m(0.0);
+    for (int dz = 0; dz < 2; ++dz)
+        for (int dy = 0; dy < 2; ++dy)
+            for (int dx = 0; dx < 2; ++dx) {
+                const double w = (dx ? t.x : 1.0 - t.x) * (dy ? t.y : 1.0 - t.y) * (dz ? t.z : 1.0 - t.z);
+                m += glm::dmat3(corr[std::size_t(f.nodeIndex(i0.x + dx, i0.y + dy, i0.z + dz))]) * w;
+            }
+    return glm::mat3(m);
+}
+
+DeformedCells deformedCells(const DisplacementField &f)
+{
+    DeformedCells d;
+    if (f.isEmpty())
+        return d;
+    const glm::ivec3 n = f.nodes();
+    d.count = glm::max(n - 1, glm::ivec3(1));
+    // A cell matters when any of its nodes or their neighbours moves: nodes within 1 of the cell's 2x2x2,
+    // then one more cell for rounding at faces: cell i is marked when a moving node lies in [i - 2, i + 3].
+    std::vector<std::uint8_t> moving(std::size_t(f.nodeCount()));
+    for (std::size_t i = 0; i < moving.size(); ++i)
+        moving[i] = f.values()[i] != glm::vec3(0.0f);
+    // Separable max filter from nodes onto cells, one axis at a time.
+    std::vector<std::uint8_t> cur = moving;
+    glm::ivec3 dims = n;
+    for (int axis = 0; axis < 3; ++axis) {
+        glm::ivec3 outDims = dims;
+        outDims[axis] = d.count[axis];
+        std::vector<std::uint8_t> next(std::size_t(outDims.x) * std::size_t(outDims.y) * std::size_t(outDims.z), 0);
+        for (int z = 0; z < outDims.z; ++z)
+            for (int y = 0; y < outDims.y; ++y)
+                for (int x = 0; x < outDims.x; ++x) {
+                    glm::ivec3 p(x, y, z);
+                    const int cell = p[axis];
+                    std::uint8_t m = 0;
+                    for (int o = std::max(0, cell - 2); o <= std::min(dims[axis] - 1, cell + 3) && !m; ++o) {
+                        p[axis] = o;
+                        m = cur[std::size_t(p.x + std::int64_t(dims.x) * (p.y + std::int64_t(dims.y) * p.z))];
+                    }
+                    next[std::size_t(x + std::int64_t(outDims.x) * (y + std::int64_t(outDims.y) * z))] = m;
+                }
+        cur.swap(next);
+        dims = outDims;
+    }
+    d.mask.resize(cur.size());
+    glm::ivec3 lo(d.count), hi(-1);
+    for (int z = 0; z < d.count.z; ++z)
+        for (int y = 0; y < d.count.y; ++y)
+            for (int x = 0; x < d.count.x; ++x) {
+                const std::size_t i = std::size_t(d.index(x, y, z));
+                d.mask[i] = cur[i] ? 255 : 0;
+                if (cur[i]) {
+                    ++d.marked;
+                    lo = glm::min(lo, glm::ivec3(x, y, z));
+                    hi = glm::max(hi, glm::ivec3(x, y, z));
+                }
+            }
+    if (d.marked == 0)
+        return d;
+    const glm::vec3 c(d.count);
+    for (int a = 0; a < 3; ++a) {
+        d.boxMin[a] = lo[a] == 0 ? -1e30f : float(lo[a]) / c[a];
+        d.boxMax[a] = hi[a] == d.count[a] - 1 ? 1e30f : float(hi[a] + 1) / c[a];
+    }
+    return d;
+}
+
+} // namespace palpate

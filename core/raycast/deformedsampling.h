@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "core/deform/displacementfield.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace palpate {
+
+// What the deformed ray caster (GL and CPU alike) needs of a DisplacementField beyond u itself.
+//
+// Shading: V'(y) = V(phi^-1(y)), so grad V'(y) = J(X)^-T grad V(X) with J = I + grad u. The renderers take the
+// central differences of V at the rest position X (the undeformed gradient, two fetches from the neighbour
+// textures) and correct them with G = g + C g, where C = J^-T - I is computed once per node from the field's
+// central differences and interpolated trilinearly like u. C is zero wherever u is zero around a node, so a
+// sample in undeformed tissue gets exactly the undeformed gradient.
+//
+// Locality: where the nodes of a sample's cell and their neighbours are all zero, u = 0 and C = 0 there, so
+// X = y exactly and the sample equals the undeformed one. DeformedCells marks the other cells (and one cell
+// around them, so rounding at cell faces never matters), and the shader skips the inverse iterations elsewhere.
+
+// C at node (a, b, c); zero where the node and its six neighbours do not move; zero too where J is (near)
+// singular, which ChainMail's limits keep from happening.
+glm::mat3 gradientCorrectionAt(const DisplacementField &field, int a, int b, int c);
+std::vector<glm::mat3> gradientCorrections(const DisplacementField &field);
+// Trilinear between the nodes' C at a rest position (box mm), clamped like DisplacementField::sample.
+glm::mat3 sampleGradientCorrection(const DisplacementField &field, const std::vector<glm::mat3> &corrections, const glm::dvec3 &boxMm);
+
+struct DeformedCells
+{
+    glm::ivec3 count{0};              // cells per axis: nodes - 1
+    std::vector<std::uint8_t> mask;   // 255 where a sample may be displaced (x fastest), else 0
+    glm::vec3 boxMin{0.0f};           // texture-space bounds of the marked cells; +-1e30 where they reach
+    glm::vec3 boxMax{-1.0f};          // the border (the clamped field continues outside the box)
+    std::int64_t marked = 0;
+
+    std::int64_t index(int x, int y, int z) const { return x + std::int64_t(count.x) * (y + std::int64_t(count.y) * z); }
+    double markedFraction() const { return mask.empty() ? 0.0 : double(marked) / double(mask.size()); }
+};
+
+DeformedCells deformedCells(const DisplacementField &field);
+
+} // namespace palpate

@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: MIT
+// core/raycast/deformedsampling.h: the shading correction C = J^-T - I and the cells where samples can move.
+#include "core/raycast/deformedsampling.h"
+
+#include <QtTest>
+
+#include <cmath>
+#include <random>
+
+using namespace palpate;
+
+class TestDeformedSampling : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void affineFieldGivesExactCorrection()
+    {
+        // u(X) = A X: J = I + A everywhere, so C = (I + A)^-T - I at every node, borders included.
+        DisplacementField f(glm::ivec3(6, 5, 7), glm::dvec3(50.0, 40.0, 60.0));
+        const glm::dmat3 a(0.10, -0.05, 0.02, 0.03, 0.08, -0.04, -0.02, 0.06, 0.12); // columns
+        for (int c = 0; c < 7; ++c)
+            for (int b = 0; b < 5; ++b)
+                for (int x = 0; x < 6; ++x)
+                    f.set(f.nodeIndex(x, b, c), glm::vec3(a * f.nodeRestPosition(x, b, c)));
+        f.touch();
+        const glm::dmat3 expected = glm::inverse(glm::transpose(glm::dmat3(1.0) + a)) - glm::dmat3(1.0);
+        const std::vector<glm::mat3> corr = gradientCorrections(f);
+        for (const glm::mat3 &m : corr)
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j)
+                    QVERIFY2(std::abs(double(m[i][j]) - expected[i][j]) < 1e-5, qPrintable(QString::number(m[i][j])));
+        const glm::mat3 s = sampleGradientCorrection(f, corr, glm::dvec3(17.0, 23.0, 31.0));
+        QVERIFY(std::abs(double(s[1][2]) - expected[1][2]) < 1e-5);
+    }
+
+    void correctedGradientMatchesDeformedDifferences()
+    {
+        // V(X) = dot(k, X): V'(y) = V(phi^-1(y)); its finite differences must match g + C g with g = k.
+        DisplacementField f(glm::ivec3(17), glm::dvec3(64.0));
+        const glm::dvec3 centre(32.0);
+        for (int c = 0; c < 17; ++c)
+            for (int b = 0; b < 17; ++b)
+                for (int a = 0; a < 17; ++a) {
+                    const glm::dvec3 p = f.nodeRestPosition(a, b, c) - centre;
+                    const double w = std::exp(-glm::dot(p, p) / (2.0 * 12.0 * 12.0));
+                    f.set(f.nodeIndex(a, b, c), glm::vec3(glm::dvec3(5.0, 2.0, -3.0) * w));
+                }
+        f.touch();
+        const std::vector<glm::mat3> corr = gradientCorrections(f);
+        const glm::dvec3 k(0.3, -0.7, 0.5);
+        auto deformedValue = [&](const glm::dvec3 &y) { return glm::dot(k, f.inverse(y, 30)); };
+        double worst = 0.0;
+        for (const glm::dvec3 &y : {glm::dvec3(30.0, 33.0, 29.0), glm::dvec3(40.0, 28.0, 35.0), glm::dvec3(25.0, 37.0, 31.0)}) {
+            glm::dvec3 fd;
+            for (int i = 0; i < 3; ++i) {
+                glm::dvec3 d(0.0);
+                d[i] = 0.05;
+                fd[i] = (deformedValue(y + d) - deformedValue(y - d)) / 0.1;
+            }
+            const glm::dvec3 x = f.inverse(y, 30);
+            const glm::dvec3 g = k + glm::dvec3(sampleGradientCorrection(f, corr, x) * glm::vec3(k));
+            worst = std::max(worst, glm::length(g - fd) / glm::length(fd));
+            QVERIFY2(glm::length(k - fd) / glm::length(fd) > 0.05, "the field does not bend the gradient: the test shows nothing");
+        }
+        // Node-wise central differences, interpolated: a few per cent from the exact derivative on 4 mm cells.
+        QVERIFY2(worst < 0.08, qPrintable(QString::number(worst)));
+        qInfo() << "corrected gradient vs deformed finite differences: worst relative error" << worst;
+    }
+
+    void unmarkedCellsAreExactlyUndeformed()
+    {
+        DisplacementField f(glm::ivec3(20, 18, 16), glm::dvec3(100.0, 90.0, 80.0));
+        for (int c = 7; c <= 9; ++c)
+            for (int b = 8; b <= 9; ++b)
+                for (int a = 3; a <= 5; ++a)
+                    f.set(f.nodeIndex(a, b, c), glm::vec3(1.0f, -2.0f, 0.5f));
+        f.touch();
+        const DeformedCells d = deformedCells(f);
+        QCOMPARE(d.count, glm::ivec3(19, 17, 15));
+        QVERIFY(d.marked > 0 && d.markedFraction() < 0.2);
+        const std::vector<glm::mat3> corr = gradientCorrections(f);
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<double> uni(-0.05, 1.05); // a little outside the box too: the field clamps
+        int unmarked = 0;
+        for (int i = 0; i < 20000; ++i) {
+            const glm::dvec3 t(uni(rng), uni(rng), uni(rng));
+            const glm::ivec3 cell = glm::clamp(glm::ivec3(glm::floor(t * glm::dvec3(d.count))), glm::ivec3(0), d.count - 1);
+            const bool inBox = glm::all(glm::greaterThanEqual(glm::vec3(t), d.boxMin)) && glm::all(glm::lessThanEqual(glm::vec3(t), d.boxMax));
+            const bool marked = d.mask[std::size_t(d.index(cell.x, cell.y, cell.z))] != 0;
+            const glm::dvec3 mm = t * f.boxSizeMm();
+            if (marked) {
+                QVERIFY(inBox);
+                continue;
+            }
+            ++unmarked;
+            QCOMPARE(f.sample(mm), glm::dvec3(0.0));
+            QCOMPARE(sampleGradientCorrection(f, corr, mm), glm::mat3(0.0f));
+        }
+        QVERIFY(unmarked > 10000);
+        // A moving node's own cells are marked.
+        QVERIFY(d.mask[std::size_t(d.index(4, 8, 8))] != 0);
+        QVERIFY(d.mask[std::size_t(d.index(15, 2, 2))] == 0);
+    }
+
+    void zeroFieldMarksNothing()
+    {
+        const DeformedCells d = deformedCells(DisplacementField(glm::ivec3(8), glm::dvec3(10.0)));
+        QCOMPARE(d.marked, std::int64_t(0));
+        QVERIFY(d.boxMin.x > d.boxMax.x);
+    }
+};
+
+QTEST_MAIN(TestDeformedSampling)
+#include "tst_deformedsampling.moc"
