@@ -57,18 +57,6 @@ void DisplacementTexture::uploadBox(GlFunctions &gl, const DisplacementField &fi
     ++m_version;
 }
 
-void DisplacementTexture::uploadCells(GlFunctions &gl, const DisplacementField &field, bool resize)
-{
-    m_cells = deformedCells(field);
-    const glm::ivec3 c = m_cells.count;
-    gl.glBindTexture(GL_TEXTURE_3D, m_mask);
-    gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    if (resize)
-        gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, c.x, c.y, c.z, 0, GL_RED, GL_UNSIGNED_BYTE, m_cells.mask.data());
-    else
-        gl.glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, c.x, c.y, c.z, GL_RED, GL_UNSIGNED_BYTE, m_cells.mask.data());
-}
-
 bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
 {
     if (!field || field->isEmpty()) {
@@ -84,7 +72,6 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
         m_id = makeTexture(gl, GL_LINEAR);
         m_corrB = makeTexture(gl, GL_LINEAR);
         m_corrC = makeTexture(gl, GL_LINEAR);
-        m_mask = makeTexture(gl, GL_NEAREST);
     }
     const glm::ivec3 n = field->nodes();
     if (!sameGrid) {
@@ -102,20 +89,21 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
     } else {
         uploadBox(gl, *field, glm::ivec3(0), n - 1); // values changed without a dirty box: send everything
     }
-    uploadCells(gl, *field, !sameGrid);
+    m_cells = deformedCells(*field);
     gl.glBindTexture(GL_TEXTURE_3D, 0);
     m_field = field;
     m_nodes = n;
     m_revision = field->revision();
     m_haveDirty = false;
     m_maxMagnitude = field->maxMagnitude();
+    outwardExtentMm(*field, m_outwardLo, m_outwardHi);
     m_active = m_maxMagnitude > 0.0f; // a zero field takes the undeformed shader: identical images
     return m_active;
 }
 
 void DisplacementTexture::release(GlFunctions &gl)
 {
-    for (GLuint *id : {&m_id, &m_corrB, &m_corrC, &m_mask}) {
+    for (GLuint *id : {&m_id, &m_corrB, &m_corrC}) {
         if (*id)
             gl.glDeleteTextures(1, id);
         *id = 0;

@@ -12,7 +12,7 @@ namespace palpate {
 // interpolate the same numbers:
 //   field  = (u.x, u.y, u.z, C[0][0])      corrB = (C[1][0], C[2][0], C[0][1], C[1][1])
 //   corrC  = (C[2][1], C[0][2], C[1][2], C[2][2])        (glm's C[column][row])
-// plus an R8 mask over the cells (DeformedCells) where samples can move at all. After an operation only the
+// and which cells samples can move in at all (DeformedCells, reported, not sampled). After an operation only the
 // dirty node box goes up, with glTexSubImage3D, grown by one node because C takes central differences.
 class DisplacementTexture
 {
@@ -26,21 +26,20 @@ public:
     GLuint id() const { return m_id; }
     GLuint correctionB() const { return m_corrB; }
     GLuint correctionC() const { return m_corrC; }
-    GLuint cellMask() const { return m_mask; }
     const DeformedCells &cells() const { return m_cells; }
     bool active() const { return m_active; }
     float maxMagnitude() const { return m_maxMagnitude; }
+    const glm::dvec3 &outwardLo() const { return m_outwardLo; } // outwardExtentMm() of the field
+    const glm::dvec3 &outwardHi() const { return m_outwardHi; }
     std::int64_t uploadedNodes() const { return m_uploadedNodes; } // total nodes sent, for tests
     std::uint64_t version() const { return m_version; } // bumps on every upload: what depends on the values re-derives
 
 private:
     void uploadBox(GlFunctions &gl, const DisplacementField &field, const glm::ivec3 &lo, const glm::ivec3 &hi);
-    void uploadCells(GlFunctions &gl, const DisplacementField &field, bool resize);
 
     GLuint m_id = 0;
     GLuint m_corrB = 0;
     GLuint m_corrC = 0;
-    GLuint m_mask = 0;
     DeformedCells m_cells;
     const DisplacementField *m_field = nullptr;
     glm::ivec3 m_nodes{0};
@@ -50,6 +49,8 @@ private:
     glm::ivec3 m_dirtyMax{-1};
     bool m_active = false;
     float m_maxMagnitude = 0.0f;
+    glm::dvec3 m_outwardLo{0.0};
+    glm::dvec3 m_outwardHi{0.0};
     std::int64_t m_uploadedNodes = 0;
     std::uint64_t m_version = 0;
 };

@@ -30,17 +30,19 @@ glm::dvec3 OccupancyTexture::brickSizeMm() const
 }
 
 void OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64_t tableBake, const DisplacementField *field,
-                              std::uint64_t fieldVersion)
+                              std::uint64_t fieldVersion, int iterations)
 {
-    const std::uint64_t fieldRevision = field ? fieldVersion : 0;
+    const std::uint64_t fieldRevision = field ? fieldVersion * 64 + std::uint64_t(std::clamp(iterations, 1, 63)) : 0;
     const bool restChanged = m_dirty || m_tableBake != tableBake;
     if (!m_volume || (!restChanged && m_field == field && m_fieldRevision == fieldRevision))
         return;
     if (restChanged)
         m_rest = m_ranges.classify(table, glm::ivec3(0));
+    // Samples outside the box (the ray bounds grow by at most max|u| + a voxel) look up the edge bricks.
+    const double outside = field ? double(field->maxMagnitude()) + m_volume->geometry().minSpacing() : 0.0;
     const std::vector<std::uint8_t> classified = field
-        ? splatOccupancy(m_ranges, m_rest, brickReachMm(*field, m_ranges, brickSizeMm()), brickSizeMm(),
-                         0.5 * m_volume->geometry().spacing)
+        ? gatherOccupancy(m_ranges, m_rest, brickReachMm(*field, m_ranges, brickSizeMm(), iterations, outside), brickSizeMm(),
+                          0.5 * m_volume->geometry().spacing, outside)
         : m_rest;
     m_field = field;
     m_fieldRevision = fieldRevision;

@@ -14,9 +14,10 @@ class OccupancyTexture
 {
 public:
     void setVolume(const ConstVolumePtr &sampled);
-    // field: null when undeformed; fieldVersion (DisplacementTexture::version) says when to recompute.
+    // field: null when undeformed; fieldVersion (DisplacementTexture::version) and the inverse iterations say
+    // when to recompute.
     void update(GlFunctions &gl, const TfTable &table, std::uint64_t classificationKey, const DisplacementField *field,
-                std::uint64_t fieldVersion);
+                std::uint64_t fieldVersion, int iterations);
     void release(GlFunctions &gl);
 
     GLuint id() const { return m_id; }

@@ -16,7 +16,7 @@ Q_LOGGING_CATEGORY(lcRenderer, "palpate.render.renderer")
 namespace palpate {
 
 namespace {
-enum TextureUnit { VolumeUnit = 0, TfUnit = 1, OccupancyUnit = 2, FieldUnit = 3, PlusUnit = 4, MinusUnit = 5, CorrBUnit = 6, CorrCUnit = 7, CellMaskUnit = 8 };
+enum TextureUnit { VolumeUnit = 0, TfUnit = 1, OccupancyUnit = 2, FieldUnit = 3, PlusUnit = 4, MinusUnit = 5, CorrBUnit = 6, CorrCUnit = 7 };
 
 QVector3D qv(const glm::vec3 &v)
 {
@@ -181,8 +181,12 @@ void VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &camera, 
 {
     const ConstVolumePtr &sv = m_volumeTexture.sampled();
     const VolumeGeometry &g = sv->geometry();
+    glm::dvec3 growLo(0.0), growHi(0.0);
+    if (deform)
+        rayGrowthMm(m_fieldTexture.outwardLo(), m_fieldTexture.outwardHi(), double(m_fieldTexture.maxMagnitude()),
+                    std::clamp(s.inverseIterations, 1, 16), m_volume->geometry().minSpacing(), growLo, growHi);
     const RayFrame f = makeRayFrame(g, m_volume->geometry().minSpacing(), camera, double(size.width()) / double(size.height()), s,
-                                    deform ? double(m_fieldTexture.maxMagnitude()) : 0.0);
+                                    growLo, growHi);
     p.setUniformValue("u_viewport", QVector2D(float(size.width()), float(size.height())));
     p.setUniformValue("u_eye", qv(f.eye));
     p.setUniformValue("u_forward", qv(f.forward));
@@ -228,9 +232,6 @@ void VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &camera, 
         p.setUniformValue("u_fieldToTex", qv(glm::vec3(1.0 / g.boxSizeMm())));
         p.setUniformValue("u_corrB", int(CorrBUnit));
         p.setUniformValue("u_corrC", int(CorrCUnit));
-        p.setUniformValue("u_cellMask", int(CellMaskUnit));
-        p.setUniformValue("u_deformMin", qv(m_fieldTexture.cells().boxMin));
-        p.setUniformValue("u_deformMax", qv(m_fieldTexture.cells().boxMax));
     }
 }
 
@@ -261,7 +262,7 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
     const bool skipping = composite && settings.emptySpaceSkipping;
     if (skipping)
         m_occupancy.update(gl, m_tfTexture.table(), m_tfTexture.classificationKey(), deform ? m_field : nullptr,
-                            m_fieldTexture.version());
+                            m_fieldTexture.version(), std::clamp(settings.inverseIterations, 1, 16));
 
     RaycastFeatures features;
     features.blend = settings.blendMode;
@@ -311,8 +312,6 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
     gl.glBindTexture(GL_TEXTURE_3D, deform ? m_fieldTexture.correctionB() : 0);
     gl.glActiveTexture(GL_TEXTURE0 + CorrCUnit);
     gl.glBindTexture(GL_TEXTURE_3D, deform ? m_fieldTexture.correctionC() : 0);
-    gl.glActiveTexture(GL_TEXTURE0 + CellMaskUnit);
-    gl.glBindTexture(GL_TEXTURE_3D, deform ? m_fieldTexture.cellMask() : 0);
     gl.glBindVertexArray(m_vao);
     gl.glDrawArrays(GL_TRIANGLES, 0, 3);
     gl.glBindVertexArray(0);

@@ -62,7 +62,7 @@ public:
     std::uint64_t tfBakeCount() const { return m_tfTexture.bakeCount(); }
     std::int64_t uploadedDisplacementNodes() const { return m_fieldTexture.uploadedNodes(); }
     double emptyBrickFraction() const { return m_occupancy.emptyFraction(); }
-    // Share of the field's cells where samples take the inverse iterations (the rest are provably undeformed).
+    // Share of the field's cells where samples can move at all (DeformedCells; the rest are provably undeformed).
     double deformedCellFraction() const { return m_fieldTexture.cells().markedFraction(); }
 
 Q_SIGNALS:

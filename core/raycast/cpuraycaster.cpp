@@ -56,6 +56,17 @@ double CpuRayCaster::baseMinSpacing() const
     return m_volume ? m_volume->geometry().minSpacing() : 1.0;
 }
 
+RayFrame CpuRayCaster::frameFor(const Camera &camera, double aspect) const
+{
+    glm::dvec3 lo(0.0), hi(0.0);
+    if (m_field) {
+        glm::dvec3 outLo, outHi;
+        outwardExtentMm(*m_field, outLo, outHi);
+        rayGrowthMm(outLo, outHi, double(m_field->maxMagnitude()), std::clamp(m_settings.inverseIterations, 1, 16), baseMinSpacing(), lo, hi);
+    }
+    return makeRayFrame(m_volume->geometry(), baseMinSpacing(), camera, aspect, m_settings, lo, hi);
+}
+
 glm::vec4 CpuRayCaster::lookup(float tc) const
 {
     return m_table.lookup(double(tc) * double(m_tableSize) - 0.5);
@@ -212,8 +223,7 @@ RgbaImage CpuRayCaster::render(const Camera &camera, int width, int height) cons
     RgbaImage img(width, height);
     if (!m_volume || width <= 0 || height <= 0)
         return img;
-    const double maxDisp = m_field ? double(m_field->maxMagnitude()) : 0.0;
-    const RayFrame f = makeRayFrame(m_volume->geometry(), baseMinSpacing(), camera, double(width) / double(height), m_settings, maxDisp);
+    const RayFrame f = frameFor(camera, double(width) / double(height));
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             const glm::vec3 c = castPixel(f, x, y, width, height);
@@ -234,8 +244,7 @@ std::optional<glm::dvec3> CpuRayCaster::pickFirstVisible(const Ray &rayLps, floa
     cam.position = rayLps.origin;
     cam.focalPoint = rayLps.origin + rayLps.direction;
     cam.viewUp = std::abs(rayLps.direction.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
-    const double maxDisp = m_field ? double(m_field->maxMagnitude()) : 0.0;
-    const RayFrame f = makeRayFrame(m_volume->geometry(), baseMinSpacing(), cam, 1.0, m_settings, maxDisp);
+    const RayFrame f = frameFor(cam, 1.0);
     const TexRay ray = f.ray(glm::vec2(0.0f));
     float tNear = 0.0f, tFar = 0.0f;
     if (!f.span(ray, tNear, tFar))

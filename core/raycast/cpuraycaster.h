@@ -59,6 +59,7 @@ private:
     glm::vec3 gradientAt(const RayFrame &f, const glm::vec3 &x, const glm::vec3 &lastArg) const;
     glm::vec3 shade(const RayFrame &f, const glm::vec3 &rgb, const glm::vec3 &gradient) const;
     glm::vec4 lookup(float tc) const;
+    RayFrame frameFor(const Camera &camera, double aspect) const; // ray bounds grown by rayGrowthMm()
     glm::vec3 castRay(const RayFrame &f, const TexRay &ray, float jitter) const;
     void bake();
 

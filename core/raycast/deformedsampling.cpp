@@ -121,4 +121,36 @@ DeformedCells deformedCells(const DisplacementField &f)
     return d;
 }
 
+void outwardExtentMm(const DisplacementField &f, glm::dvec3 &lo, glm::dvec3 &hi)
+{
+    lo = hi = glm::dvec3(0.0);
+    const glm::ivec3 n = f.nodes();
+    const glm::dvec3 box = f.boxSizeMm();
+    for (int c = 0; c < n.z; ++c)
+        for (int b = 0; b < n.y; ++b)
+            for (int a = 0; a < n.x; ++a) {
+                const glm::dvec3 y = f.nodeRestPosition(a, b, c) + glm::dvec3(f.at(f.nodeIndex(a, b, c)));
+                lo = glm::max(lo, -y);
+                hi = glm::max(hi, y - box);
+            }
+}
+
+void rayGrowthMm(const glm::dvec3 &outwardLo, const glm::dvec3 &outwardHi, double maxMagnitudeMm, int iterations, double voxelMm,
+                 glm::dvec3 &growLo, glm::dvec3 &growHi)
+{
+    if (maxMagnitudeMm <= 0.0) {
+        growLo = growHi = glm::dvec3(0.0);
+        return;
+    }
+    const double residual = maxMagnitudeMm / std::pow(2.0, std::max(1, iterations)) + voxelMm;
+    auto grow = [&](const glm::dvec3 &out) {
+        glm::dvec3 g;
+        for (int a = 0; a < 3; ++a)
+            g[a] = out[a] > 0.0 ? std::min(out[a] + residual, maxMagnitudeMm + voxelMm) : 0.0;
+        return g;
+    };
+    growLo = grow(outwardLo);
+    growHi = grow(outwardHi);
+}
+
 } // namespace palpate

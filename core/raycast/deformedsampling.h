@@ -43,4 +43,14 @@ struct DeformedCells
 
 DeformedCells deformedCells(const DisplacementField &field);
 
+// How far tissue can be carried out of the box through each face (mm, >= 0; low and high side per axis):
+// phi is trilinear per cell, so the deformed box lies within the bounds of phi(nodes). Growing the ray bounds
+// only by this (instead of max |u| on every side) keeps rays from marching through empty margins.
+void outwardExtentMm(const DisplacementField &field, glm::dvec3 &lo, glm::dvec3 &hi);
+// The ray bounds' growth: the outward extent plus the inverse's residual, at most max|u| / 2^iterations for a
+// field whose node differences stay within half a spacing (ChainMail's limits), plus a voxel; zero where
+// nothing moves out.
+void rayGrowthMm(const glm::dvec3 &outwardLo, const glm::dvec3 &outwardHi, double maxMagnitudeMm, int iterations, double voxelMm,
+                 glm::dvec3 &growLo, glm::dvec3 &growHi);
+
 } // namespace palpate

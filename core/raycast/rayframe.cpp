@@ -49,6 +49,13 @@ bool RayFrame::span(const TexRay &r, float &tNear, float &tFar) const
 RayFrame makeRayFrame(const VolumeGeometry &g, double baseMinSpacing, const Camera &camera, double aspect,
                       const RenderSettings &s, double maxDisplacementMm)
 {
+    const glm::dvec3 grow(std::max(0.0, maxDisplacementMm));
+    return makeRayFrame(g, baseMinSpacing, camera, aspect, s, grow, grow);
+}
+
+RayFrame makeRayFrame(const VolumeGeometry &g, double baseMinSpacing, const Camera &camera, double aspect,
+                      const RenderSettings &s, const glm::dvec3 &growLoMm, const glm::dvec3 &growHiMm)
+{
     const glm::dvec3 box = g.boxSizeMm();
     const glm::dmat3 dinv = glm::inverse(g.direction);
     // texture(p) = (D^-1 (p - o) + s/2) / box: voxel 0's centre sits half a voxel inside the box.
@@ -65,9 +72,8 @@ RayFrame makeRayFrame(const VolumeGeometry &g, double baseMinSpacing, const Came
     f.rightLen2 = float(scale.x * scale.x);
     f.upLen2 = float(scale.y * scale.y);
 
-    const glm::dvec3 grow = glm::dvec3(std::max(0.0, maxDisplacementMm)) / box;
-    glm::dvec3 lo = -grow;
-    glm::dvec3 hi = 1.0 + grow;
+    glm::dvec3 lo = -glm::max(growLoMm, 0.0) / box;
+    glm::dvec3 hi = 1.0 + glm::max(growHiMm, 0.0) / box;
     if (s.crop.enabled) {
         lo = glm::max(lo, glm::min(s.crop.min, s.crop.max));
         hi = glm::min(hi, glm::max(s.crop.min, s.crop.max));

@@ -51,6 +51,10 @@ struct RayFrame
 // volume as loaded, which sample and opacity unit distances are fractions of.
 RayFrame makeRayFrame(const VolumeGeometry &geometry, double baseMinSpacing, const Camera &camera, double aspect,
                       const RenderSettings &settings, double maxDisplacementMm);
+// The ray bounds grown per face (mm along the box axes, low and high side): see rayGrowthMm() in
+// core/raycast/deformedsampling.h, which grows only where the deformation can carry tissue out of the box.
+RayFrame makeRayFrame(const VolumeGeometry &geometry, double baseMinSpacing, const Camera &camera, double aspect,
+                      const RenderSettings &settings, const glm::dvec3 &growLoMm, const glm::dvec3 &growHiMm);
 
 // Where a ray (LPS) enters the volume box grown by growMm on every side (t >= 0 only): the tools' first
 // guess before the TF-aware pick. nullopt when it misses.

@@ -8,15 +8,12 @@ float volumeValue(vec3 x)
 }
 
 #ifdef DEFORM
-// V'(y) = V(phi^-1(y)); phi^-1 by the fixed-point iteration x <- y - u(x) from x = y (DESIGN.md), skipped where
-// the cell mask says u and the shading correction are zero around y, so X = y there exactly
-// (core/raycast/deformedsampling.h). The skip is a loop with zero trips: llvmpipe leaves a loop when no lane is
-// active, while it would run both sides of an if.
+// V'(y) = V(phi^-1(y)); phi^-1 by the fixed-point iteration x <- y - u(x) from x = y (DESIGN.md).
+// Every sample takes the INVERSE_ITERATIONS fetches, even where the field is zero around it: llvmpipe runs a
+// loop body at least once and both sides of an if, so skipping them (core/raycast/deformedsampling.h says
+// where that would be exact) measured slower there, not faster.
 uniform sampler3D u_corrB;
 uniform sampler3D u_corrC;
-uniform sampler3D u_cellMask;
-uniform vec3 u_deformMin; // texture-space bounds of the marked cells
-uniform vec3 u_deformMax;
 #ifdef NEIGHBOURS
 uniform sampler3D u_neighPlus;
 uniform sampler3D u_neighMinus;
@@ -27,24 +24,13 @@ vec3 fieldCoord(vec3 x)
     return x * u_fieldScale + u_fieldOffset;
 }
 
-// The cell mask is only fetched inside the bounds of the marked cells (again a loop, so it costs nothing
-// where no lane of the block is near the deformation).
-int inverseIterations(vec3 y)
-{
-    bool near = all(greaterThanEqual(y, u_deformMin)) && all(lessThanEqual(y, u_deformMax));
-    float marked = 0.0;
-    for (int i = int(near); i > 0; --i)
-        marked = textureLod(u_cellMask, y, 0.0).r;
-    return marked > 0.5 ? INVERSE_ITERATIONS : 0;
-}
-
 // x = phi^-1(y); lastArg: where the last iteration sampled the field; a: that sample (u in mm, C[0][0]).
-vec3 restPosition(vec3 y, int n, out vec3 lastArg, out vec4 a)
+vec3 restPosition(vec3 y, out vec3 lastArg, out vec4 a)
 {
     vec3 x = y;
     lastArg = y;
     a = vec4(0.0);
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < INVERSE_ITERATIONS; ++i) {
         lastArg = x;
         a = textureLod(u_field, fieldCoord(x), 0.0);
         x = y - a.xyz * u_fieldToTex;
@@ -56,7 +42,7 @@ vec3 restPosition(vec3 y)
 {
     vec3 lastArg;
     vec4 a;
-    return restPosition(y, inverseIterations(y), lastArg, a);
+    return restPosition(y, lastArg, a);
 }
 
 float insideBox(vec3 x)
@@ -68,7 +54,7 @@ float sampleValue(vec3 y, out vec3 x, out float inside)
 {
     vec3 lastArg;
     vec4 a;
-    x = restPosition(y, inverseIterations(y), lastArg, a);
+    x = restPosition(y, lastArg, a);
     inside = insideBox(x);
     return volumeValue(x);
 }
@@ -92,28 +78,23 @@ vec3 restGradient(vec3 x, out float value)
 #endif
 }
 
-// In deformed space: g + C g with C = J^-T - I interpolated at lastArg (zero, and not fetched, where n = 0).
-vec3 deformedGradient(vec3 g, int n, vec3 lastArg, vec4 a)
+// In deformed space: g + C g with C = J^-T - I interpolated at lastArg (render/displacementtexture.h packs it).
+vec3 deformedGradient(vec3 g, vec3 lastArg, vec4 a)
 {
-    vec4 b = vec4(0.0);
-    vec4 c = vec4(0.0);
-    for (int i = min(n, 1); i > 0; --i) {
-        b = textureLod(u_corrB, fieldCoord(lastArg), 0.0);
-        c = textureLod(u_corrC, fieldCoord(lastArg), 0.0);
-    }
+    vec4 b = textureLod(u_corrB, fieldCoord(lastArg), 0.0);
+    vec4 c = textureLod(u_corrC, fieldCoord(lastArg), 0.0);
     mat3 corr = mat3(vec3(a.w, b.z, c.y), vec3(b.x, b.w, c.z), vec3(b.y, c.x, c.w));
     return g + corr * g;
 }
 
 float sampleValueGradient(vec3 y, out vec3 x, out float inside, out vec3 gradient)
 {
-    int n = inverseIterations(y);
     vec3 lastArg;
     vec4 a;
-    x = restPosition(y, n, lastArg, a);
+    x = restPosition(y, lastArg, a);
     inside = insideBox(x);
     float v;
-    gradient = deformedGradient(restGradient(x, v), n, lastArg, a);
+    gradient = deformedGradient(restGradient(x, v), lastArg, a);
     return v;
 }
 

@@ -2,13 +2,14 @@
 // palpate-bench deform: the time of one ChainMail grab step against grid size, volume size and drag length,
 // then the render cost of a user's deformation under ../shared/bench/PROTOCOL.md (deformation off and on
 // back to back, shading off and on).
-//   palpate-bench deform [--outdir DIR] [--quick] [--raw name_WxHxD_type.raw] [--grabs 1] [--no-render]
+//   palpate-bench deform [--outdir DIR] [--quick] [--raw name_WxHxD_type.raw] [--grabs 1] [--frames 15] [--no-render] [--no-grab]
 // Both volumes span the same 256 mm box (64^3 at 4 mm, 512^3 at 0.5 mm), so any difference between them would
 // be a cost of the volume's size: the node stiffness is sampled from the volume once per grid, never per grab.
 #include "benchprotocol.h"
 #include "benchregistry.h"
 
 #include "core/deform/deformationengine.h"
+#include "core/raycast/deformedsampling.h"
 #include "render/offscreenrenderer.h"
 
 #include <QDir>
@@ -95,9 +96,10 @@ std::vector<Stats> measureGrab(const std::vector<DeformationEngine *> &engines, 
     return stats;
 }
 
-// Render ms/frame with the deformation off and on, each pair back to back so the ratio sees one machine load.
+// Render ms/frame with the deformation off and on, frames interleaved off/on at each camera of the protocol's
+// path, so the ratio sees one machine load.
 // The volume: --raw (a protocol file), else the 64^3 soft ball above. The deformation: bench::userGrabs.
-bool measureRender(const QString &raw, int grabs, bool quick, QJsonArray &rows)
+bool measureRender(const QString &raw, int grabs, int frames, bool quick, QJsonArray &rows)
 {
     QString error;
     const VolumePtr volume = raw.isEmpty() ? phantom(64) : bench::readProtocolRaw(raw, &error);
@@ -118,36 +120,39 @@ bool measureRender(const QString &raw, int grabs, bool quick, QJsonArray &rows)
     const QString vol = raw.isEmpty() ? dims + QStringLiteral(" soft ball") : QFileInfo(raw).fileName();
     std::printf("\nrender, %s, 512x512, composite, k = 3: deformation = %s, max |u| %.2f mm\n", qPrintable(vol), qPrintable(what),
                 double(field.maxMagnitude()));
+    glm::dvec3 outLo, outHi;
+    outwardExtentMm(field, outLo, outHi);
+    std::printf("tissue carried out of the box (mm, low/high faces): %.2f %.2f %.2f / %.2f %.2f %.2f\n", outLo.x, outLo.y, outLo.z, outHi.x,
+                outHi.y, outHi.z);
     std::printf("%-8s %-8s %10s %10s %10s\n", "shade", "deform", "median_ms", "ratio", "cells_%");
     bench::TimingOptions timing;
+    timing.frames = frames;
     if (quick) {
         timing.frames = 3;
         timing.warmup = 1;
         timing.repeats = 1;
     }
     for (bool shade : {false, true}) {
-        double offMs = 0.0;
-        for (bool deform : {false, true}) {
-            RenderSettings s;
-            s.shading = shade;
-            off.renderer().setDisplacementField(deform ? &field : nullptr);
-            const bench::FrameTiming t = bench::timeFrames(off, *volume, s, timing);
-            if (!deform)
-                offMs = t.medianMs;
-            const double cells = deform ? 100.0 * off.renderer().deformedCellFraction() : 0.0;
-            std::printf("%-8s %-8s %10.1f %10.3f %10.1f\n", shade ? "on" : "off", deform ? "on" : "off", t.medianMs, t.medianMs / offMs, cells);
+        RenderSettings s;
+        s.shading = shade;
+        const std::vector<bench::FrameTiming> t = bench::timeFramesInterleaved(off, *volume, {{s, nullptr}, {s, &field}}, timing);
+        const double cells = 100.0 * off.renderer().deformedCellFraction();
+        for (int deform = 0; deform < 2; ++deform) {
+            const bench::FrameTiming &ft = t[std::size_t(deform)];
+            const double ratio = ft.medianMs / t[0].medianMs;
+            std::printf("%-8s %-8s %10.1f %10.3f %10.1f\n", shade ? "on" : "off", deform ? "on" : "off", ft.medianMs, ratio, deform ? cells : 0.0);
             std::fflush(stdout);
             QJsonArray blocks;
-            for (double b : t.blockMedians)
+            for (double b : ft.blockMedians)
                 blocks.append(b);
             rows.append(QJsonObject{{QStringLiteral("deform"), deform ? "on" : "off"},
                                     {QStringLiteral("shade"), shade ? "on" : "off"},
                                     {QStringLiteral("volume"), vol},
                                     {QStringLiteral("deformation"), deform ? what : QString()},
-                                    {QStringLiteral("median_ms"), t.medianMs},
+                                    {QStringLiteral("median_ms"), ft.medianMs},
                                     {QStringLiteral("block_medians_ms"), blocks},
-                                    {QStringLiteral("ratio_to_off"), t.medianMs / offMs},
-                                    {QStringLiteral("deformed_cells"), cells / 100.0}});
+                                    {QStringLiteral("ratio_to_off"), ratio},
+                                    {QStringLiteral("deformed_cells"), deform ? cells / 100.0 : 0.0}});
         }
     }
     return true;
@@ -158,8 +163,10 @@ int runDeform(const QStringList &args)
     QString outdir;
     QString raw;
     int grabs = 1;
+    int frames = 15;
     bool quick = false;
     bool render = true;
+    bool grab = true;
     for (int i = 0; i < args.size(); ++i) {
         if (args[i] == QLatin1String("--outdir") && i + 1 < args.size())
             outdir = args[++i];
@@ -167,12 +174,16 @@ int runDeform(const QStringList &args)
             raw = args[++i];
         else if (args[i] == QLatin1String("--grabs") && i + 1 < args.size())
             grabs = args[++i].toInt();
+        else if (args[i] == QLatin1String("--frames") && i + 1 < args.size())
+            frames = std::max(1, args[++i].toInt());
         else if (args[i] == QLatin1String("--quick"))
             quick = true;
         else if (args[i] == QLatin1String("--no-render"))
             render = false;
+        else if (args[i] == QLatin1String("--no-grab"))
+            grab = false;
         else {
-            std::fprintf(stderr, "usage: palpate-bench deform [--outdir DIR] [--quick] [--raw name_WxHxD_type.raw] [--grabs 1] [--no-render]\n");
+            std::fprintf(stderr, "usage: palpate-bench deform [--outdir DIR] [--quick] [--raw name_WxHxD_type.raw] [--grabs 1] [--frames 15] [--no-render] [--no-grab]\n");
             return 2;
         }
     }
@@ -186,7 +197,7 @@ int runDeform(const QStringList &args)
     for (int v = 0; v < 2; ++v)
         if (!(volumes[v] = phantom(volumeSizes[v])))
             return 1;
-    for (int g : {16, 32, 64, 128}) {
+    for (int g : grab ? std::vector<int>{16, 32, 64, 128} : std::vector<int>{}) {
         std::vector<std::unique_ptr<DeformationEngine>> engines;
         double stiffMs[2];
         for (int v = 0; v < 2; ++v) {
@@ -215,7 +226,7 @@ int runDeform(const QStringList &args)
         }
     }
     QJsonArray renderRows;
-    if (render && !measureRender(raw, grabs, quick, renderRows))
+    if (render && !measureRender(raw, grabs, frames, quick, renderRows))
         return 1;
     if (!outdir.isEmpty()) {
         QDir().mkpath(outdir);

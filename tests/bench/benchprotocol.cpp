@@ -117,6 +117,56 @@ FrameTiming timeFrames(OffscreenRenderer &off, const Volume &volume, const Rende
     return r;
 }
 
+std::vector<FrameTiming> timeFramesInterleaved(OffscreenRenderer &off, const Volume &volume, const std::vector<Arm> &arms,
+                                               const TimingOptions &o)
+{
+    std::vector<FrameTiming> r(arms.size());
+    std::vector<std::vector<double>> all(arms.size());
+    Camera cam = protocolCamera(volume);
+    QString error;
+    QElapsedTimer t;
+    auto draw = [&](std::size_t a) {
+        off.renderer().setDisplacementField(arms[a].field);
+        t.start();
+        if (!off.draw(cam, arms[a].settings, &error))
+            std::fprintf(stderr, "draw failed: %s\n", qPrintable(error));
+        return double(t.nsecsElapsed()) * 1e-6;
+    };
+    for (std::size_t a = 0; a < arms.size(); ++a)
+        r[a].firstMs = draw(a);
+    for (int i = 0; i < o.warmup; ++i) {
+        cam.azimuth(o.azimuthStep);
+        cam.orthogonalizeViewUp();
+        for (std::size_t a = 0; a < arms.size(); ++a)
+            draw(a);
+    }
+    for (int b = 0; b < o.repeats; ++b) {
+        std::vector<std::vector<double>> times(arms.size());
+        QElapsedTimer block;
+        block.start();
+        while (int(times[0].size()) < o.frames) {
+            cam.azimuth(o.azimuthStep);
+            cam.orthogonalizeViewUp();
+            for (std::size_t a = 0; a < arms.size(); ++a)
+                times[a].push_back(draw(a));
+            if (int(times[0].size()) >= o.minFrames && block.elapsed() > qint64(o.maxSeconds * 1000.0 * double(arms.size())))
+                break;
+        }
+        for (std::size_t a = 0; a < arms.size(); ++a) {
+            r[a].blockMedians.push_back(median(times[a]));
+            all[a].insert(all[a].end(), times[a].begin(), times[a].end());
+        }
+    }
+    for (std::size_t a = 0; a < arms.size(); ++a) {
+        r[a].medianMs = median(all[a]);
+        const auto [mn, mx] = std::minmax_element(all[a].begin(), all[a].end());
+        r[a].minMs = all[a].empty() ? 0.0 : *mn;
+        r[a].maxMs = all[a].empty() ? 0.0 : *mx;
+        r[a].frames = int(all[a].size());
+    }
+    return r;
+}
+
 DisplacementField userGrabs(const VolumeGeometry &geometry, int grabs, double radiusMm, double dragMm, QString *description)
 {
     DeformationEngine engine(geometry, 32);

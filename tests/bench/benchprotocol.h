@@ -47,6 +47,16 @@ struct FrameTiming
 FrameTiming timeFrames(OffscreenRenderer &off, const Volume &volume, const RenderSettings &s, const TimingOptions &o);
 double median(std::vector<double> v);
 
+// A/B on a shared, noisy machine: the arms take turns frame by frame along one camera path (each frame drawn
+// once per arm at the same camera), so a ratio between arms sees the same load. Warm-up and blocks as above.
+struct Arm
+{
+    RenderSettings settings;
+    const DisplacementField *field = nullptr;
+};
+std::vector<FrameTiming> timeFramesInterleaved(OffscreenRenderer &off, const Volume &volume, const std::vector<Arm> &arms,
+                                               const TimingOptions &o);
+
 // What a user makes: `grabs` DeformationEngine grabs (grid 32, default ChainMail limits) of dragMm, radius
 // radiusMm, at fixed material points on the side the protocol camera starts from. *description says which.
 DisplacementField userGrabs(const VolumeGeometry &geometry, int grabs, double radiusMm, double dragMm, QString *description);
