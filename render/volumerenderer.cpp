@@ -232,6 +232,8 @@ void VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &camera, 
         p.setUniformValue("u_fieldToTex", qv(glm::vec3(1.0 / g.boxSizeMm())));
         p.setUniformValue("u_corrB", int(CorrBUnit));
         p.setUniformValue("u_corrC", int(CorrCUnit));
+        p.setUniformValue("u_deformMin", qv(m_fieldTexture.cells().boxMin));
+        p.setUniformValue("u_deformMax", qv(m_fieldTexture.cells().boxMax));
     }
 }
 

@@ -71,8 +71,9 @@ DeformedCells deformedCells(const DisplacementField &f)
         return d;
     const glm::ivec3 n = f.nodes();
     d.count = glm::max(n - 1, glm::ivec3(1));
-    // A cell matters when any of its nodes or their neighbours moves: nodes within 1 of the cell's 2x2x2,
-    // then one more cell for rounding at faces: cell i is marked when a moving node lies in [i - 2, i + 3].
+    // A cell matters when any of its nodes or their neighbours moves: cell i (nodes i, i + 1, whose C takes
+    // nodes i - 1 .. i + 2) is marked when a moving node lies in [i - 1, i + 2]. A face shared with an unmarked
+    // cell has u = 0 and C = 0 on it, so which side rounding picks there does not matter.
     std::vector<std::uint8_t> moving(std::size_t(f.nodeCount()));
     for (std::size_t i = 0; i < moving.size(); ++i)
         moving[i] = f.values()[i] != glm::vec3(0.0f);
@@ -89,7 +90,7 @@ DeformedCells deformedCells(const DisplacementField &f)
                     glm::ivec3 p(x, y, z);
                     const int cell = p[axis];
                     std::uint8_t m = 0;
-                    for (int o = std::max(0, cell - 2); o <= std::min(dims[axis] - 1, cell + 3) && !m; ++o) {
+                    for (int o = std::max(0, cell - 1); o <= std::min(dims[axis] - 1, cell + 2) && !m; ++o) {
                         p[axis] = o;
                         m = cur[std::size_t(p.x + std::int64_t(dims.x) * (p.y + std::int64_t(dims.y) * p.z))];
                     }

@@ -19,8 +19,8 @@ namespace palpate {
 // sample in undeformed tissue gets exactly the undeformed gradient.
 //
 // Locality: where the nodes of a sample's cell and their neighbours are all zero, u = 0 and C = 0 there, so
-// X = y exactly and the sample equals the undeformed one. DeformedCells marks the other cells (and one cell
-// around them, so rounding at cell faces never matters), and the shader skips the inverse iterations elsewhere.
+// X = y exactly and the sample equals the undeformed one. DeformedCells marks the other cells; the shader takes
+// the inverse iterations only within the bounds of the marked cells (resources/shaders/raycast.frag).
 
 // C at node (a, b, c); zero where the node and its six neighbours do not move; zero too where J is (near)
 // singular, which ChainMail's limits keep from happening.
@@ -32,7 +32,7 @@ glm::mat3 sampleGradientCorrection(const DisplacementField &field, const std::ve
 struct DeformedCells
 {
     glm::ivec3 count{0};              // cells per axis: nodes - 1
-    std::vector<std::uint8_t> mask;   // 255 where a sample may be displaced (x fastest), else 0
+    std::vector<std::uint8_t> mask;   // 255 where a sample may be displaced or shaded differently (x fastest), else 0
     glm::vec3 boxMin{0.0f};           // texture-space bounds of the marked cells; +-1e30 where they reach
     glm::vec3 boxMax{-1.0f};          // the border (the clamped field continues outside the box)
     std::int64_t marked = 0;

@@ -11,16 +11,16 @@ BlendState blendBegin()
     return BlendState(vec4(0.0));
 }
 
-bool blendStep(inout BlendState s, Ray ray, float t, vec3 y, float valid)
+bool blendStep(inout BlendState s, Ray ray, float t, vec3 y, float valid, int iterations)
 {
     vec3 x;
     float inside;
 #ifdef SHADING
     vec3 g;
-    vec4 c = textureLod(u_tf, sampleValueGradient(y, x, inside, g), 0.0);
+    vec4 c = textureLod(u_tf, sampleValueGradient(y, iterations, x, inside, g), 0.0);
     c.rgb = shade(c.rgb, g);
 #else
-    vec4 c = textureLod(u_tf, sampleValue(y, x, inside), 0.0);
+    vec4 c = textureLod(u_tf, sampleValue(y, iterations, x, inside), 0.0);
 #endif
     float a = c.a * inside * valid;
     s.acc += vec4(c.rgb * a, a) * (1.0 - s.acc.a);

@@ -14,11 +14,11 @@ BlendState blendBegin()
     return BlendState(0.0, 0.0, 0.0, false);
 }
 
-bool blendStep(inout BlendState s, Ray ray, float t, vec3 y, float valid)
+bool blendStep(inout BlendState s, Ray ray, float t, vec3 y, float valid, int iterations)
 {
     vec3 x;
     float inside;
-    float v = sampleValue(y, x, inside);
+    float v = sampleValue(y, iterations, x, inside);
     float ok = inside * valid;
     if (ok > 0.0 && s.prevValid > 0.0 && ((s.prev < u_iso) != (v < u_iso))) {
         s.tHit = t - u_step + u_step * (u_iso - s.prev) / (v - s.prev);

@@ -18,11 +18,11 @@ BlendState blendBegin()
 #endif
 }
 
-bool blendStep(inout BlendState s, Ray ray, float t, vec3 y, float valid)
+bool blendStep(inout BlendState s, Ray ray, float t, vec3 y, float valid, int iterations)
 {
     vec3 x;
     float inside;
-    float v = sampleValue(y, x, inside);
+    float v = sampleValue(y, iterations, x, inside);
     bool use = inside * valid > 0.0;
 #if defined(BLEND_MIP)
     s.m = use ? max(s.m, v) : s.m;

@@ -9,9 +9,9 @@ float volumeValue(vec3 x)
 
 #ifdef DEFORM
 // V'(y) = V(phi^-1(y)); phi^-1 by the fixed-point iteration x <- y - u(x) from x = y (DESIGN.md).
-// Every sample takes the INVERSE_ITERATIONS fetches, even where the field is zero around it: llvmpipe runs a
-// loop body at least once and both sides of an if, so skipping them (core/raycast/deformedsampling.h says
-// where that would be exact) measured slower there, not faster.
+// `iterations` is always a literal (INVERSE_ITERATIONS, or 0 outside the deformed cells' bounds, where u = 0
+// and C = 0 make x = y and the rest gradient exact: core/raycast/deformedsampling.h). GLSL inlines every
+// call, so each literal compiles to its own loop without per-sample branching.
 uniform sampler3D u_corrB;
 uniform sampler3D u_corrC;
 #ifdef NEIGHBOURS
@@ -25,12 +25,12 @@ vec3 fieldCoord(vec3 x)
 }
 
 // x = phi^-1(y); lastArg: where the last iteration sampled the field; a: that sample (u in mm, C[0][0]).
-vec3 restPosition(vec3 y, out vec3 lastArg, out vec4 a)
+vec3 restPosition(vec3 y, int iterations, out vec3 lastArg, out vec4 a)
 {
     vec3 x = y;
     lastArg = y;
     a = vec4(0.0);
-    for (int i = 0; i < INVERSE_ITERATIONS; ++i) {
+    for (int i = 0; i < iterations; ++i) {
         lastArg = x;
         a = textureLod(u_field, fieldCoord(x), 0.0);
         x = y - a.xyz * u_fieldToTex;
@@ -42,7 +42,7 @@ vec3 restPosition(vec3 y)
 {
     vec3 lastArg;
     vec4 a;
-    return restPosition(y, lastArg, a);
+    return restPosition(y, INVERSE_ITERATIONS, lastArg, a);
 }
 
 float insideBox(vec3 x)
@@ -50,11 +50,11 @@ float insideBox(vec3 x)
     return float(all(greaterThanEqual(x, vec3(0.0))) && all(lessThanEqual(x, vec3(1.0))));
 }
 
-float sampleValue(vec3 y, out vec3 x, out float inside)
+float sampleValue(vec3 y, int iterations, out vec3 x, out float inside)
 {
     vec3 lastArg;
     vec4 a;
-    x = restPosition(y, lastArg, a);
+    x = restPosition(y, iterations, lastArg, a);
     inside = insideBox(x);
     return volumeValue(x);
 }
@@ -79,22 +79,24 @@ vec3 restGradient(vec3 x, out float value)
 }
 
 // In deformed space: g + C g with C = J^-T - I interpolated at lastArg (render/displacementtexture.h packs it).
-vec3 deformedGradient(vec3 g, vec3 lastArg, vec4 a)
+vec3 deformedGradient(vec3 g, int iterations, vec3 lastArg, vec4 a)
 {
+    if (iterations == 0)
+        return g;
     vec4 b = textureLod(u_corrB, fieldCoord(lastArg), 0.0);
     vec4 c = textureLod(u_corrC, fieldCoord(lastArg), 0.0);
     mat3 corr = mat3(vec3(a.w, b.z, c.y), vec3(b.x, b.w, c.z), vec3(b.y, c.x, c.w));
     return g + corr * g;
 }
 
-float sampleValueGradient(vec3 y, out vec3 x, out float inside, out vec3 gradient)
+float sampleValueGradient(vec3 y, int iterations, out vec3 x, out float inside, out vec3 gradient)
 {
     vec3 lastArg;
     vec4 a;
-    x = restPosition(y, lastArg, a);
+    x = restPosition(y, iterations, lastArg, a);
     inside = insideBox(x);
     float v;
-    gradient = deformedGradient(restGradient(x, v), lastArg, a);
+    gradient = deformedGradient(restGradient(x, v), iterations, lastArg, a);
     return v;
 }
 
@@ -103,7 +105,7 @@ vec3 gradientOf(vec3 y)
     vec3 x;
     float inside;
     vec3 g;
-    sampleValueGradient(y, x, inside, g);
+    sampleValueGradient(y, INVERSE_ITERATIONS, x, inside, g);
     return g;
 }
 #define HAVE_SAMPLE_VALUE_GRADIENT
@@ -117,14 +119,14 @@ vec3 restPosition(vec3 y)
     return y;
 }
 
-float sampleValue(vec3 y, out vec3 x, out float inside)
+float sampleValue(vec3 y, int iterations, out vec3 x, out float inside)
 {
     x = y;
     inside = 1.0;
     return volumeValue(y);
 }
 
-float sampleValueGradient(vec3 y, out vec3 x, out float inside, out vec3 gradient)
+float sampleValueGradient(vec3 y, int iterations, out vec3 x, out float inside, out vec3 gradient)
 {
     x = y;
     inside = 1.0;
@@ -145,7 +147,7 @@ vec3 restPosition(vec3 y)
     return y;
 }
 
-float sampleValue(vec3 y, out vec3 x, out float inside)
+float sampleValue(vec3 y, int iterations, out vec3 x, out float inside)
 {
     x = y;
     inside = 1.0;
@@ -164,9 +166,9 @@ vec3 gradientOf(vec3 x)
 #endif
 
 #ifndef HAVE_SAMPLE_VALUE_GRADIENT
-float sampleValueGradient(vec3 y, out vec3 x, out float inside, out vec3 gradient)
+float sampleValueGradient(vec3 y, int iterations, out vec3 x, out float inside, out vec3 gradient)
 {
-    float v = sampleValue(y, x, inside);
+    float v = sampleValue(y, iterations, x, inside);
     gradient = gradientOf(x);
     return v;
 }

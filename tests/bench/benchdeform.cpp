@@ -124,6 +124,10 @@ bool measureRender(const QString &raw, int grabs, int frames, bool quick, QJsonA
     outwardExtentMm(field, outLo, outHi);
     std::printf("tissue carried out of the box (mm, low/high faces): %.2f %.2f %.2f / %.2f %.2f %.2f\n", outLo.x, outLo.y, outLo.z, outHi.x,
                 outHi.y, outHi.z);
+    const DeformedCells cells = deformedCells(field);
+    std::printf("deformed cells %.1f%%, their bounds (texture space) %.3f %.3f %.3f - %.3f %.3f %.3f\n", 100.0 * cells.markedFraction(),
+                double(std::max(cells.boxMin.x, 0.0f)), double(std::max(cells.boxMin.y, 0.0f)), double(std::max(cells.boxMin.z, 0.0f)),
+                double(std::min(cells.boxMax.x, 1.0f)), double(std::min(cells.boxMax.y, 1.0f)), double(std::min(cells.boxMax.z, 1.0f)));
     std::printf("%-8s %-8s %10s %10s %10s\n", "shade", "deform", "median_ms", "ratio", "cells_%");
     bench::TimingOptions timing;
     timing.frames = frames;
