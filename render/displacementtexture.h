@@ -12,8 +12,9 @@ namespace palpate {
 // interpolate the same numbers:
 //   field  = (u.x, u.y, u.z, C[0][0])      corrB = (C[1][0], C[2][0], C[0][1], C[1][1])
 //   corrC  = (C[2][1], C[0][2], C[1][2], C[2][2])        (glm's C[column][row])
-// and which cells samples can move in at all (DeformedCells, reported, not sampled). After an operation only the
-// dirty node box goes up, with glTexSubImage3D, grown by one node because C takes central differences.
+// and which cells samples can move in at all (DeformedCells: the shader iterates only within their bounds).
+// After an operation only the dirty node box goes up, with glTexSubImage3D, grown by one node because C takes
+// central differences.
 class DisplacementTexture
 {
 public:
