@@ -60,9 +60,8 @@ void DisplacementTexture::uploadBox(GlFunctions &gl, const DisplacementField &fi
 bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
 {
     if (!field || field->isEmpty()) {
-        m_field = field;
-        m_active = false;
-        m_haveDirty = false;
+        // Keep the textures and what they hold: switching back to the same, unchanged field uploads nothing.
+        // Pending dirty boxes stay pending.
         return false;
     }
     const bool sameGrid = m_id && m_field == field && m_nodes == field->nodes();

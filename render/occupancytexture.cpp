@@ -36,18 +36,28 @@ void OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64
     const bool restChanged = m_dirty || m_tableBake != tableBake;
     if (!m_volume || (!restChanged && m_field == field && m_fieldRevision == fieldRevision))
         return;
-    if (restChanged)
+    if (restChanged) {
         m_rest = m_ranges.classify(table, glm::ivec3(0));
-    // Samples outside the box (the ray bounds grow by at most max|u| + a voxel) look up the edge bricks.
-    const double outside = field ? double(field->maxMagnitude()) + m_volume->geometry().minSpacing() : 0.0;
-    const std::vector<std::uint8_t> classified = field
-        ? gatherOccupancy(m_ranges, m_rest, brickReachMm(*field, m_ranges, brickSizeMm(), iterations, outside), brickSizeMm(),
-                          0.5 * m_volume->geometry().spacing, outside)
-        : m_rest;
+        m_restDistance = m_ranges.emptyDistance(m_rest);
+        m_deformedDistance.clear();
+    }
+    // Switching the deformation off and back on (the same field, unchanged) re-uploads the kept classification.
+    const bool deformedStale = m_deformedDistance.empty() || m_deformedField != field || m_deformedRevision != fieldRevision;
+    if (field && deformedStale) {
+        // Samples outside the box (the ray bounds grow by at most max|u| + a voxel) look up the edge bricks.
+        const double outside = double(field->maxMagnitude()) + m_volume->geometry().minSpacing();
+        const std::vector<std::uint8_t> classified = gatherOccupancy(m_ranges, m_rest, brickReachMm(*field, m_ranges, brickSizeMm(), iterations, outside),
+                                                                     brickSizeMm(), 0.5 * m_volume->geometry().spacing, outside);
+        m_deformedEmpty = classified.empty() ? 0.0 : double(std::count(classified.begin(), classified.end(), std::uint8_t(0))) / double(classified.size());
+        m_deformedDistance = m_ranges.emptyDistance(classified);
+        m_deformedField = field;
+        m_deformedRevision = fieldRevision;
+    }
     m_field = field;
     m_fieldRevision = fieldRevision;
-    m_emptyFraction = classified.empty() ? 0.0 : double(std::count(classified.begin(), classified.end(), std::uint8_t(0))) / double(classified.size());
-    const std::vector<std::uint8_t> occ = m_ranges.emptyDistance(classified);
+    m_emptyFraction = field ? m_deformedEmpty
+                            : (m_rest.empty() ? 0.0 : double(std::count(m_rest.begin(), m_rest.end(), std::uint8_t(0))) / double(m_rest.size()));
+    const std::vector<std::uint8_t> &occ = field ? m_deformedDistance : m_restDistance;
     if (!m_id) {
         gl.glGenTextures(1, &m_id);
         gl.glBindTexture(GL_TEXTURE_3D, m_id);

@@ -33,6 +33,11 @@ private:
     BrickRanges m_ranges;
     std::uint64_t m_tableBake = 0;
     std::vector<std::uint8_t> m_rest; // classified in rest space
+    std::vector<std::uint8_t> m_restDistance;     // emptyDistance of m_rest
+    std::vector<std::uint8_t> m_deformedDistance; // and of the last deformed classification, kept for toggling
+    const DisplacementField *m_deformedField = nullptr;
+    std::uint64_t m_deformedRevision = 0;
+    double m_deformedEmpty = 0.0;
     const DisplacementField *m_field = nullptr;
     std::uint64_t m_fieldRevision = 0;
     bool m_dirty = true;
