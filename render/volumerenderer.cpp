@@ -16,7 +16,7 @@ Q_LOGGING_CATEGORY(lcRenderer, "palpate.render.renderer")
 namespace palpate {
 
 namespace {
-enum TextureUnit { VolumeUnit = 0, TfUnit = 1, OccupancyUnit = 2, FieldUnit = 3, PlusUnit = 4, MinusUnit = 5 };
+enum TextureUnit { VolumeUnit = 0, TfUnit = 1, OccupancyUnit = 2, FieldUnit = 3, PlusUnit = 4, MinusUnit = 5, CorrBUnit = 6, CorrCUnit = 7 };
 
 QVector3D qv(const glm::vec3 &v)
 {
@@ -181,8 +181,12 @@ void VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &camera, 
 {
     const ConstVolumePtr &sv = m_volumeTexture.sampled();
     const VolumeGeometry &g = sv->geometry();
+    glm::dvec3 growLo(0.0), growHi(0.0);
+    if (deform)
+        rayGrowthMm(m_fieldTexture.outwardLo(), m_fieldTexture.outwardHi(), double(m_fieldTexture.maxMagnitude()),
+                    std::clamp(s.inverseIterations, 1, 16), m_volume->geometry().minSpacing(), growLo, growHi);
     const RayFrame f = makeRayFrame(g, m_volume->geometry().minSpacing(), camera, double(size.width()) / double(size.height()), s,
-                                    deform ? double(m_fieldTexture.maxMagnitude()) : 0.0);
+                                    growLo, growHi);
     p.setUniformValue("u_viewport", QVector2D(float(size.width()), float(size.height())));
     p.setUniformValue("u_eye", qv(f.eye));
     p.setUniformValue("u_forward", qv(f.forward));
@@ -226,6 +230,10 @@ void VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &camera, 
         p.setUniformValue("u_fieldScale", qv(glm::vec3((nodes - 1.0) / nodes)));
         p.setUniformValue("u_fieldOffset", qv(glm::vec3(0.5 / nodes)));
         p.setUniformValue("u_fieldToTex", qv(glm::vec3(1.0 / g.boxSizeMm())));
+        p.setUniformValue("u_corrB", int(CorrBUnit));
+        p.setUniformValue("u_corrC", int(CorrCUnit));
+        p.setUniformValue("u_deformMin", qv(m_fieldTexture.cells().boxMin));
+        p.setUniformValue("u_deformMax", qv(m_fieldTexture.cells().boxMax));
     }
 }
 
@@ -256,18 +264,18 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
     const bool skipping = composite && settings.emptySpaceSkipping;
     if (skipping)
         m_occupancy.update(gl, m_tfTexture.table(), m_tfTexture.classificationKey(), deform ? m_field : nullptr,
-                            m_fieldTexture.version());
+                            m_fieldTexture.version(), std::clamp(settings.inverseIterations, 1, 16));
 
     RaycastFeatures features;
     features.blend = settings.blendMode;
     features.shading = settings.shading;
     features.deform = deform;
     features.inverseIterations = std::clamp(settings.inverseIterations, 1, 16);
-    const bool shadedUndeformed = settings.shading && !deform
-        && (settings.blendMode == BlendMode::Composite || settings.blendMode == BlendMode::Isosurface);
-    if (shadedUndeformed && !m_neighbours.valid() && m_neighbourBudget > 0)
+    // Under deformation too: the gradient is taken at the rest position and corrected by C = J^-T - I.
+    const bool shaded = settings.shading && (settings.blendMode == BlendMode::Composite || settings.blendMode == BlendMode::Isosurface);
+    if (shaded && !m_neighbours.valid() && m_neighbourBudget > 0)
         m_neighbours.upload(gl, *m_volumeTexture.sampled(), m_neighbourBudget);
-    features.neighbours = shadedUndeformed && m_neighbours.valid();
+    features.neighbours = shaded && m_neighbours.valid();
     features.skipping = skipping;
     features.jitter = settings.jitter;
     features.clipPlane = settings.clip.enabled;
@@ -302,6 +310,10 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
     gl.glBindTexture(GL_TEXTURE_3D, features.neighbours ? m_neighbours.plus() : 0);
     gl.glActiveTexture(GL_TEXTURE0 + MinusUnit);
     gl.glBindTexture(GL_TEXTURE_3D, features.neighbours ? m_neighbours.minus() : 0);
+    gl.glActiveTexture(GL_TEXTURE0 + CorrBUnit);
+    gl.glBindTexture(GL_TEXTURE_3D, deform ? m_fieldTexture.correctionB() : 0);
+    gl.glActiveTexture(GL_TEXTURE0 + CorrCUnit);
+    gl.glBindTexture(GL_TEXTURE_3D, deform ? m_fieldTexture.correctionC() : 0);
     gl.glBindVertexArray(m_vao);
     gl.glDrawArrays(GL_TRIANGLES, 0, 3);
     gl.glBindVertexArray(0);
