@@ -154,6 +154,8 @@ void MainWindow::createStatusBar()
     statusBar()->addWidget(m_volumeLabel, 1);
     statusBar()->addPermanentWidget(m_noticeLabel);
     connect(m_view, &VolumeView::noticeChanged, m_noticeLabel, &QLabel::setText);
+    // A GL failure (out of GPU memory, a shader that does not build) is shown, and the app keeps running.
+    connect(m_view, &VolumeView::glError, m_noticeLabel, [this](const QString &why) { m_noticeLabel->setText(tr("3D view: %1").arg(why)); });
 }
 
 void MainWindow::showOpenFileDialog()

@@ -87,7 +87,10 @@ private Q_SLOTS:
             QSKIP(qPrintable(why));
         const LoadResult r = readDicom(dir.filePath(QStringLiteral("IM0000")));
         QVERIFY(!r.ok());
-        QVERIFY2(r.error.contains(QLatin1String("truncated")), qPrintable(r.error));
+        // Either refusal is right, whichever check comes first: the memory limit (the claimed size exceeds what
+        // this machine can give a volume) or the file being far shorter than the pixels it claims.
+        QVERIFY2(r.error.contains(QLatin1String("truncated")) || r.error.contains(QLatin1String("more than")),
+                 qPrintable(r.error));
     }
 
     void truncatedCopies_data()
