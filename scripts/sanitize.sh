@@ -3,12 +3,22 @@
 # The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer (gcc), run under xvfb-run.
 # Any ASan/UBSan/LSan report fails its test (abort_on_error, halt_on_error). Only third-party leaks are
 # suppressed, each with its reason, in tests/sanitizer/*.supp.
-# Usage: scripts/sanitize.sh [ctest args...]   Environment: PALPATE_ASAN_BUILD_DIR (default build-asan).
+# Usage: scripts/sanitize.sh [ctest args...]   Environment: PALPATE_ASAN_BUILD_DIR (default build-asan);
+# PALPATE_SANITIZE_LABELS (e.g. "unit|integration") builds and runs only the tests with those labels.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${PALPATE_ASAN_BUILD_DIR:-$here/build-asan}
 # Debug (assertions on) at -O1 with line tables only: ASan's recommended optimisation, file:line in reports, and
 # about half the compile time of RelWithDebInfo's -O2 -g.
+labels=${PALPATE_SANITIZE_LABELS:-}
+if [ -n "$labels" ]; then
+  targets=""
+  for dir in $(echo "$labels" | tr '|' ' '); do
+    for src in "$here"/tests/"$dir"/tst_*.cpp; do targets="$targets $(basename "$src" .cpp)"; done
+  done
+  export PALPATE_BUILD_TARGETS="$targets"
+  set -- -L "$labels" "$@"
+fi
 "$here/scripts/setup.sh" "$build" -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" "-DCMAKE_C_FLAGS_DEBUG=-O1 -g1" \
   -DPALPATE_SANITIZE=ON -DPALPATE_WARNINGS_AS_ERRORS=ON
 # Fast unwinding (the default): the slow unwinder deadlocks in libgcc when llvmpipe JIT-registers EH frames.

@@ -29,4 +29,6 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@"
-cmake --build "$build" --parallel "$(nproc)"
+# PALPATE_BUILD_TARGETS (space-separated) builds only those targets; default everything.
+# shellcheck disable=SC2086
+cmake --build "$build" --parallel "$(nproc)" ${PALPATE_BUILD_TARGETS:+--target $PALPATE_BUILD_TARGETS}

@@ -194,8 +194,10 @@ ChainMail::SweepResult ChainMail::sweepWave(DisplacementField &field, int k, con
     for (int a = 0; a < 3; ++a) {
         const double wHigh = (Raise ? m_base[k][a][0] : m_base[k][a][1]) * factor;
         const double wLow = (Raise ? m_base[k][a][1] : m_base[k][a][0]) * factor;
-        lo[a] = wLow > 0.0 ? std::max(0, slo[a] - int(std::ceil(maxMove / wLow)) - 1) : 0;
-        hi[a] = wHigh > 0.0 ? std::min(m_nodes[a] - 1, shi[a] + int(std::ceil(maxMove / wHigh)) + 1) : m_nodes[a] - 1;
+        // Reach in nodes, clamped before the int conversion (a near-zero slack would overflow it).
+        auto reach = [&](double w) { return int(std::min(std::ceil(maxMove / w), double(m_nodes[a]))); };
+        lo[a] = wLow > 0.0 ? std::max(0, slo[a] - reach(wLow) - 1) : 0;
+        hi[a] = wHigh > 0.0 ? std::min(m_nodes[a] - 1, shi[a] + reach(wHigh) + 1) : m_nodes[a] - 1;
     }
     glm::ivec3 B;
     std::int64_t bs[3];
@@ -273,7 +275,8 @@ ChainMail::SweepResult ChainMail::sweepWave(DisplacementField &field, int k, con
                 if (nv == u[g][k])
                     continue;
                 if (isPinned(std::int64_t(g))) {
-                    recorder.extendDirtyBox(dlo + lo, dhi + lo);
+                    if (dhi.x >= 0) // nothing written yet: dlo is still INT_MAX
+                        recorder.extendDirtyBox(dlo + lo, dhi + lo);
                     return SweepResult::PinnedHit;
                 }
                 recorder.note(std::int64_t(g), u[g]);
