@@ -164,6 +164,13 @@ void VolumeView::paintGL()
     RenderSettings s = m_settings;
     s.lodResolutionScale = m_lod.resolutionScale();
     s.lodSampleScale = m_lod.sampleScale();
+    // While the tissue is being dragged the field changes every frame, and rebuilding the deformed occupancy on
+    // the CPU each time costs more than it saves; skipping never changes the image (tested), so leave it out
+    // until the view refines.
+    if (m_lod.interacting() && m_field && m_field->revision() != m_lastFieldRevision)
+        s.emptySpaceSkipping = false;
+    if (m_field)
+        m_lastFieldRevision = m_field->revision();
     const QSize px = size() * devicePixelRatioF();
     if (!m_renderer.render(m_camera, s, px, defaultFramebufferObject()) && !m_renderer.lastError().isEmpty())
         Q_EMIT glError(m_renderer.lastError());

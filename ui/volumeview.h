@@ -103,6 +103,7 @@ private:
     QTimer m_briefTimer;
     QElapsedTimer m_frameClock; // paintGL start to frameSwapped: what the frame really cost
     double m_frameGpuMs = -1.0;
+    std::uint64_t m_lastFieldRevision = 0;
     QString m_notice;
     QString m_glFailure;
 };

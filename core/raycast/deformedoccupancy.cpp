@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "core/raycast/deformedoccupancy.h"
 
+#include <QtConcurrent/QtConcurrentMap>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <numeric>
 
 namespace palpate {
 
@@ -36,10 +40,27 @@ std::vector<float> brickReachMm(const DisplacementField &field, const BrickRange
         mag[i] = glm::length(field.values()[i]);
     if (*std::max_element(mag.begin(), mag.end()) <= 0.0f)
         return reach;
+    // A summed-volume table of the moved nodes: a brick whose node range holds none has reach 0 in O(1). A stroke
+    // moves a part of the grid, so most bricks end here instead of scanning their nodes.
+    const glm::ivec3 n1 = n + 1;
+    std::vector<std::int32_t> moved(std::size_t(n1.x) * std::size_t(n1.y) * std::size_t(n1.z), 0);
+    auto at = [&](int x, int y, int z) -> std::int32_t & { return moved[std::size_t(x + n1.x * (y + std::int64_t(n1.y) * z))]; };
+    for (int z = 1; z <= n.z; ++z)
+        for (int y = 1; y <= n.y; ++y)
+            for (int x = 1; x <= n.x; ++x)
+                at(x, y, z) = std::int32_t(mag[std::size_t(field.nodeIndex(x - 1, y - 1, z - 1))] > 0.0f) + at(x - 1, y, z) + at(x, y - 1, z)
+                              + at(x, y, z - 1) - at(x - 1, y - 1, z) - at(x - 1, y, z - 1) - at(x, y - 1, z - 1) + at(x - 1, y - 1, z - 1);
+    auto movedIn = [&](const glm::ivec3 &a, const glm::ivec3 &b) {
+        const glm::ivec3 c = b + 1;
+        return at(c.x, c.y, c.z) - at(a.x, c.y, c.z) - at(c.x, a.y, c.z) - at(c.x, c.y, a.z) + at(a.x, a.y, c.z) + at(a.x, c.y, a.z)
+               + at(c.x, a.y, a.z) - at(a.x, a.y, a.z);
+    };
     // The cells overlapping [lo, hi] (box mm) have their nodes in this range; max |u| over them.
     auto maxOver = [&](const glm::dvec3 &lo, const glm::dvec3 &hi) {
         const glm::ivec3 a = glm::clamp(glm::ivec3(glm::floor(lo / ns)), glm::ivec3(0), n - 1);
         const glm::ivec3 b = glm::clamp(glm::ivec3(glm::ceil(hi / ns)), glm::ivec3(0), n - 1);
+        if (movedIn(a, b) == 0)
+            return 0.0f;
         float m = 0.0f;
         for (int c = a.z; c <= b.z; ++c)
             for (int y = a.y; y <= b.y; ++y) {
@@ -49,7 +70,10 @@ std::vector<float> brickReachMm(const DisplacementField &field, const BrickRange
         return m;
     };
     const glm::ivec3 count = ranges.count;
-    for (int z = 0; z < count.z; ++z)
+    // Slices of bricks are independent (each writes its own entries): spread them over the cores.
+    std::vector<int> slices(std::size_t(count.z));
+    std::iota(slices.begin(), slices.end(), 0);
+    QtConcurrent::blockingMap(slices, [&](int z) {
         for (int y = 0; y < count.y; ++y)
             for (int x = 0; x < count.x; ++x) {
                 glm::dvec3 lo, hi;
@@ -63,6 +87,7 @@ std::vector<float> brickReachMm(const DisplacementField &field, const BrickRange
                 }
                 reach[std::size_t(ranges.index(x, y, z))] = rho;
             }
+    });
     return reach;
 }
 
