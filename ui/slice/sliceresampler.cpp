@@ -192,6 +192,9 @@ void SliceResampler::render(
     const std::optional<FieldSampler> sampler = m_field ? std::optional<FieldSampler>(*m_field) : std::nullopt;
 
     const int step = std::max(1, inverseStep);
+    // Detach the image here, once: scanLine() on a shared QImage detaches, and bands calling it from several threads
+    // at once would each write into their own copy (a race that dropped pixels whenever a caller held a copy).
+    (void)image.bits();
 
     dispatchVoxelType(m_volume.voxelType(), [&](auto tag) {
         using T = decltype(tag);
