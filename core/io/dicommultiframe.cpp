@@ -186,13 +186,7 @@ LoadResult readDicomMultiFrame(const QString &path, const DicomHeader &scanned, 
     vol->markModified();
     if (options.progress)
         options.progress(1.0);
-    LoadResult r;
-    r.path = path;
-    r.volume = vol;
-    r.warnings = warnings;
-    for (const QString &w : warnings)
-        qCWarning(lcDicomMf).noquote() << path << w;
-    return r;
+    return LoadResult::success(path, vol, warnings, lcDicomMf());
 }
 
 } // namespace palpate

@@ -3,6 +3,7 @@
 
 #include "core/volume.h"
 
+#include <QLoggingCategory>
 #include <QString>
 #include <QStringList>
 
@@ -20,6 +21,19 @@ struct LoadResult
 
     bool ok() const { return volume != nullptr && error.isEmpty(); }
     QString message() const { return path.isEmpty() ? error : QStringLiteral("%1: %2").arg(path, error); }
+
+    // A loaded volume; each warning is also logged under `category`, naming the file.
+    static LoadResult success(const QString &path, VolumePtr volume, QStringList warnings,
+                              const QLoggingCategory &category)
+    {
+        for (const QString &w : warnings)
+            qCWarning(category).noquote() << path << w;
+        LoadResult r;
+        r.path = path;
+        r.volume = std::move(volume);
+        r.warnings = std::move(warnings);
+        return r;
+    }
 
     static LoadResult failure(const QString &path, const QString &why)
     {

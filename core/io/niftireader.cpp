@@ -202,13 +202,7 @@ LoadResult readNifti(const QString &path, const LoadOptions &options)
     vol->markModified();
     if (options.progress)
         options.progress(1.0);
-    LoadResult r;
-    r.path = path;
-    r.volume = vol;
-    r.warnings = warnings;
-    for (const QString &w : warnings)
-        qCWarning(lcNifti).noquote() << path << w;
-    return r;
+    return LoadResult::success(path, vol, warnings, lcNifti());
 }
 
 } // namespace palpate
