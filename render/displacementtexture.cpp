@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "render/displacementtexture.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace palpate {
@@ -57,6 +58,20 @@ void DisplacementTexture::uploadBox(GlFunctions &gl, const DisplacementField &fi
     ++m_version;
 }
 
+void DisplacementTexture::uploadStartBox(GlFunctions &gl, const DisplacementField &field, const glm::ivec3 &lo, const glm::ivec3 &hi)
+{
+    const std::vector<glm::vec3> &start = field.inverseStart();
+    const glm::ivec3 size = hi - lo + 1;
+    std::vector<glm::vec4> d(std::size_t(size.x) * std::size_t(size.y) * std::size_t(size.z));
+    std::size_t o = 0;
+    for (int z = lo.z; z <= hi.z; ++z)
+        for (int y = lo.y; y <= hi.y; ++y)
+            for (int x = lo.x; x <= hi.x; ++x, ++o)
+                d[o] = glm::vec4(start[std::size_t(field.nodeIndex(x, y, z))], 0.0f);
+    gl.glBindTexture(GL_TEXTURE_3D, m_start);
+    gl.glTexSubImage3D(GL_TEXTURE_3D, 0, lo.x, lo.y, lo.z, size.x, size.y, size.z, GL_RGBA, GL_FLOAT, d.data());
+}
+
 bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
 {
     if (!field || field->isEmpty()) {
@@ -71,10 +86,14 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
         m_id = makeTexture(gl, GL_LINEAR);
         m_corrB = makeTexture(gl, GL_LINEAR);
         m_corrC = makeTexture(gl, GL_LINEAR);
+        m_start = makeTexture(gl, GL_LINEAR);
     }
     const glm::ivec3 n = field->nodes();
+    const float oldMaxMagnitude = sameGrid ? m_maxMagnitude : 0.0f;
+    const float newMaxMagnitude = field->maxMagnitude();
+    glm::ivec3 startLo(0), startHi(n - 1);
     if (!sameGrid) {
-        for (GLuint id : {m_id, m_corrB, m_corrC}) {
+        for (GLuint id : {m_id, m_corrB, m_corrC, m_start}) {
             gl.glBindTexture(GL_TEXTURE_3D, id);
             gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA32F, n.x, n.y, n.z, 0, GL_RGBA, GL_FLOAT, nullptr);
         }
@@ -83,18 +102,28 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
         // C at a node takes its neighbours' u: the nodes next to the changed box change too.
         const glm::ivec3 lo = glm::clamp(m_dirtyMin - 1, glm::ivec3(0), n - 1);
         const glm::ivec3 hi = glm::clamp(m_dirtyMax + 1, glm::ivec3(0), n - 1);
-        if (glm::all(glm::lessThanEqual(m_dirtyMin, m_dirtyMax)))
+        if (glm::all(glm::lessThanEqual(m_dirtyMin, m_dirtyMax))) {
             uploadBox(gl, *field, lo, hi);
+            // |s(y)| = |u(phi^-1(y))|: s changes only within the largest displacement (before or after) of the
+            // cells around the changed nodes.
+            const glm::ivec3 reach = glm::ivec3(glm::ceil(glm::dvec3(double(std::max(oldMaxMagnitude, newMaxMagnitude))) / field->nodeSpacingMm())) + 1;
+            startLo = glm::clamp(m_dirtyMin - reach, glm::ivec3(0), n - 1);
+            startHi = glm::clamp(m_dirtyMax + reach, glm::ivec3(0), n - 1);
+        } else {
+            startHi = glm::ivec3(-1);
+        }
     } else {
         uploadBox(gl, *field, glm::ivec3(0), n - 1); // values changed without a dirty box: send everything
     }
     m_cells = deformedCells(*field);
+    if (glm::all(glm::lessThanEqual(startLo, startHi))) // RGBA, w unused: llvmpipe's aligned four-channel loads
+        uploadStartBox(gl, *field, startLo, startHi);
     gl.glBindTexture(GL_TEXTURE_3D, 0);
     m_field = field;
     m_nodes = n;
     m_revision = field->revision();
     m_haveDirty = false;
-    m_maxMagnitude = field->maxMagnitude();
+    m_maxMagnitude = newMaxMagnitude;
     outwardExtentMm(*field, m_outwardLo, m_outwardHi);
     m_active = m_maxMagnitude > 0.0f; // a zero field takes the undeformed shader: identical images
     return m_active;
@@ -102,7 +131,7 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
 
 void DisplacementTexture::release(GlFunctions &gl)
 {
-    for (GLuint *id : {&m_id, &m_corrB, &m_corrC}) {
+    for (GLuint *id : {&m_id, &m_corrB, &m_corrC, &m_start}) {
         if (*id)
             gl.glDeleteTextures(1, id);
         *id = 0;

@@ -13,8 +13,11 @@ namespace palpate {
 //   field  = (u.x, u.y, u.z, C[0][0])      corrB = (C[1][0], C[2][0], C[0][1], C[1][1])
 //   corrC  = (C[2][1], C[0][2], C[1][2], C[2][2])        (glm's C[column][row])
 // and which cells samples can move in at all (DeformedCells: the shader iterates only within their bounds).
+// A fourth, start = (s.x, s.y, s.z, 0), holds the inverse start s (core/deform/inversestart.h), the first
+// iterate of phi^-1.
 // After an operation only the dirty node box goes up, with glTexSubImage3D, grown by one node because C takes
-// central differences.
+// central differences; the start's box grows by the largest displacement before or after (s moves with the
+// tissue).
 class DisplacementTexture
 {
 public:
@@ -27,6 +30,7 @@ public:
     GLuint id() const { return m_id; }
     GLuint correctionB() const { return m_corrB; }
     GLuint correctionC() const { return m_corrC; }
+    GLuint inverseStart() const { return m_start; }
     const DeformedCells &cells() const { return m_cells; }
     bool active() const { return m_active; }
     float maxMagnitude() const { return m_maxMagnitude; }
@@ -37,10 +41,12 @@ public:
 
 private:
     void uploadBox(GlFunctions &gl, const DisplacementField &field, const glm::ivec3 &lo, const glm::ivec3 &hi);
+    void uploadStartBox(GlFunctions &gl, const DisplacementField &field, const glm::ivec3 &lo, const glm::ivec3 &hi);
 
     GLuint m_id = 0;
     GLuint m_corrB = 0;
     GLuint m_corrC = 0;
+    GLuint m_start = 0;
     DeformedCells m_cells;
     const DisplacementField *m_field = nullptr;
     glm::ivec3 m_nodes{0};

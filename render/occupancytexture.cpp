@@ -46,7 +46,7 @@ void OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64
     if (field && deformedStale) {
         // Samples outside the box (the ray bounds grow by at most max|u| + a voxel) look up the edge bricks.
         const double outside = double(field->maxMagnitude()) + m_volume->geometry().minSpacing();
-        const std::vector<float> reach = brickReachMm(*field, m_ranges, brickSizeMm(), iterations, outside);
+        const std::vector<ReachBox> reach = brickReach(*field, m_ranges, brickSizeMm(), iterations, outside);
         const std::vector<std::uint8_t> classified = gatherOccupancy(m_ranges, m_rest, reach, brickSizeMm(), 0.5 * m_volume->geometry().spacing, outside);
         m_deformedEmpty = classified.empty() ? 0.0
                                              : double(std::count(classified.begin(), classified.end(), std::uint8_t(0))) / double(classified.size());

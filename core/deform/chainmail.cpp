@@ -69,7 +69,7 @@ bool ChainMail::solve(DisplacementField &field, const std::vector<Seed> &seeds, 
         r = sweepWave<false>(field, k, seeds, recorder);
         ok = r == SweepResult::NotConverged ? wave<false>(field, k, seeds, recorder) : r == SweepResult::Done;
     }
-    field.touch();
+    field.touch(recorder.dirtyMin(), recorder.dirtyMax());
     return ok;
 }
 
@@ -401,7 +401,7 @@ void ChainMail::relax(DisplacementField &field, const std::vector<std::int64_t> 
             }
         }
     }
-    field.touch();
+    field.touch(recorder.dirtyMin(), recorder.dirtyMax());
 }
 
 double ChainMail::maxViolationMm(const DisplacementField &field) const

@@ -303,7 +303,7 @@ DeformationDelta DeformationEngine::runOperation(const SeedMaker &makeSeeds, con
     delta.hasStroke = true;
     delta.appliedScale = scale;
     m_strokes.append(stroke);
-    m_field.touch();
+    m_field.touch(delta.dirtyMin, delta.dirtyMax);
     return delta;
 }
 
@@ -330,7 +330,7 @@ DeformationDelta DeformationEngine::reset()
     delta.stroke = Stroke{Stroke::Kind::Reset, glm::dvec3(0.0), glm::dvec3(0.0), 0.0};
     delta.hasStroke = true;
     m_strokes.append(delta.stroke);
-    m_field.touch();
+    m_field.touch(lo, hi);
     return delta;
 }
 
@@ -344,7 +344,7 @@ void DeformationEngine::apply(const DeformationDelta &delta)
     }
     if (delta.hasStroke)
         m_strokes.append(delta.stroke);
-    m_field.touch();
+    touchNodesOf(delta);
 }
 
 void DeformationEngine::revert(const DeformationDelta &delta)
@@ -357,7 +357,23 @@ void DeformationEngine::revert(const DeformationDelta &delta)
     }
     if (delta.hasStroke)
         m_strokes.removeLast(delta.stroke);
-    m_field.touch();
+    touchNodesOf(delta);
+}
+
+// The box of the delta's own nodes (not its recorded dirty box: a delta read back from elsewhere must not be
+// trusted to carry the right one).
+void DeformationEngine::touchNodesOf(const DeformationDelta &delta)
+{
+    const glm::ivec3 n = m_field.nodes();
+    glm::ivec3 lo(n), hi(-1);
+    for (const NodeDelta &d : delta.nodes) {
+        if (d.node < 0 || d.node >= m_field.nodeCount())
+            continue;
+        const glm::ivec3 c(int(d.node % n.x), int((d.node / n.x) % n.y), int(d.node / (std::int64_t(n.x) * n.y)));
+        lo = glm::min(lo, c);
+        hi = glm::max(hi, c);
+    }
+    m_field.touch(lo, hi);
 }
 
 DeformationState DeformationEngine::state() const

@@ -71,6 +71,7 @@ public:
 private:
     using SeedMaker = std::function<std::vector<ChainMail::Seed>(double scale)>;
     using FollowUp = std::function<std::vector<ChainMail::Seed>()>;
+    void touchNodesOf(const DeformationDelta &delta);
     // Seeds the field (scaled down when pinned nodes stop the full operation), propagates, then asks followUp
     // (when given) for seeds that still need moving, a few times, and relaxes.
     DeformationDelta runOperation(const SeedMaker &makeSeeds, const Stroke &stroke, const FollowUp &followUp = {});

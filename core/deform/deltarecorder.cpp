@@ -26,6 +26,7 @@ void DeltaRecorder::restore(DisplacementField &field) const
     std::vector<glm::vec3> &u = field.mutableValues();
     for (const NodeDelta &d : m_nodes)
         u[std::size_t(d.node)] = d.before;
+    field.touch(m_lo, m_hi);
 }
 
 DeformationDelta DeltaRecorder::finish(const DisplacementField &field)

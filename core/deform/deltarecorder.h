@@ -30,6 +30,8 @@ public:
         m_hi = glm::max(m_hi, hi);
     }
     const std::vector<NodeDelta> &touched() const { return m_nodes; }
+    const glm::ivec3 &dirtyMin() const { return m_lo; }
+    const glm::ivec3 &dirtyMax() const { return m_hi; }
     // Puts every touched node back to its value before the operation.
     void restore(DisplacementField &field) const;
     // The nodes that really changed, with their new values, and the dirty box the callers reported.

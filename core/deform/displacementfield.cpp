@@ -37,14 +37,14 @@ void DisplacementField::set(std::int64_t node, const glm::vec3 &u)
     m_u[std::size_t(node)] = u;
 }
 
-glm::dvec3 DisplacementField::sample(const glm::dvec3 &boxMm) const
+glm::dvec3 DisplacementField::sampleNodes(const std::vector<glm::vec3> &values, const glm::dvec3 &boxMm) const
 {
-    if (isEmpty())
+    if (isEmpty() || values.size() != m_u.size())
         return glm::dvec3(0.0);
     const glm::dvec3 g = glm::clamp(boxMm / nodeSpacingMm(), glm::dvec3(0.0), glm::dvec3(m_nodes - 1));
     const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(g)), m_nodes - 2);
     const glm::dvec3 f = g - glm::dvec3(i0);
-    auto u = [&](int dx, int dy, int dz) { return glm::dvec3(m_u[std::size_t(nodeIndex(i0.x + dx, i0.y + dy, i0.z + dz))]); };
+    auto u = [&](int dx, int dy, int dz) { return glm::dvec3(values[std::size_t(nodeIndex(i0.x + dx, i0.y + dy, i0.z + dz))]); };
     const glm::dvec3 c00 = glm::mix(u(0, 0, 0), u(1, 0, 0), f.x);
     const glm::dvec3 c10 = glm::mix(u(0, 1, 0), u(1, 1, 0), f.x);
     const glm::dvec3 c01 = glm::mix(u(0, 0, 1), u(1, 0, 1), f.x);
@@ -52,11 +52,19 @@ glm::dvec3 DisplacementField::sample(const glm::dvec3 &boxMm) const
     return glm::mix(glm::mix(c00, c10, f.y), glm::mix(c01, c11, f.y), f.z);
 }
 
-glm::dvec3 DisplacementField::inverse(const glm::dvec3 &deformedBoxMm, int iterations) const
+glm::dvec3 DisplacementField::inverse(const glm::dvec3 &deformedBoxMm, int iterations, glm::dvec3 *lastArg) const
 {
-    glm::dvec3 x = deformedBoxMm;
-    for (int i = 0; i < iterations; ++i)
-        x = deformedBoxMm - sample(x);
+    const glm::dvec3 &y = deformedBoxMm;
+    glm::dvec3 x = y;
+    glm::dvec3 arg = y;
+    if (iterations >= 1 && !isEmpty())
+        x = y + sampleNodes(inverseStart(), y);
+    for (int i = 1; i < iterations; ++i) {
+        arg = x;
+        x = y - sample(x);
+    }
+    if (lastArg)
+        *lastArg = arg;
     return x;
 }
 
@@ -86,6 +94,13 @@ DisplacementField DisplacementField::resampled(const glm::ivec3 &nodes) const
 void DisplacementField::touch()
 {
     m_revision = nextRevision();
+    m_start.invalidateAll();
+}
+
+void DisplacementField::touch(const glm::ivec3 &lo, const glm::ivec3 &hi)
+{
+    m_revision = nextRevision();
+    m_start.invalidate(lo, hi);
 }
 
 } // namespace palpate

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "core/deform/inversestart.h"
 #include "core/volumegeometry.h"
 
 #include <glm/glm.hpp>
@@ -39,10 +40,19 @@ public:
     std::vector<glm::vec3> &mutableValues() { return m_u; }      // caller must call touch() after writing
 
     // u at a rest position (box mm), trilinear between nodes, clamped to the border nodes.
-    glm::dvec3 sample(const glm::dvec3 &boxMm) const;
+    glm::dvec3 sample(const glm::dvec3 &boxMm) const { return sampleNodes(m_u, boxMm); }
+    // Any per-node vector of this grid (u, the inverse start s), sampled like u.
+    glm::dvec3 sampleNodes(const std::vector<glm::vec3> &values, const glm::dvec3 &boxMm) const;
     glm::dvec3 forward(const glm::dvec3 &restBoxMm) const { return restBoxMm + sample(restBoxMm); }
-    // X = φ⁻¹(y) by the fixed-point iteration X ← y − u(X), starting at X = y; what the shader does.
-    glm::dvec3 inverse(const glm::dvec3 &deformedBoxMm, int iterations) const;
+
+    // X = φ⁻¹(y), what the shader does (resources/shaders/raycast_sample.glsl): iteration 1 adds the inverse
+    // offset s read at y (InverseStart), iterations 2..k are the fixed-point step X ← y − u(X); 0 gives y.
+    // lastArg, if given: where the last iteration read its field (y for iteration 1, else the previous
+    // iterate), where the renderers take the gradient correction.
+    glm::dvec3 inverse(const glm::dvec3 &deformedBoxMm, int iterations, glm::dvec3 *lastArg = nullptr) const;
+    // s at every node, solved on first use after a change (thread-safe; see InverseStart).
+    const std::vector<glm::vec3> &inverseStart() const { return m_start.offsets(*this); }
+    std::int64_t inverseStartLastSolvedNodes() const { return m_start.lastSolvedNodes(); }
 
     bool isZero() const;
     float maxMagnitude() const; // largest |u| in mm: the renderer grows its ray bounds by this
@@ -52,6 +62,8 @@ public:
 
     std::uint64_t revision() const { return m_revision; }
     void touch(); // bump the revision after writing values
+    // The same when only the nodes in [lo, hi] changed: the inverse start is then solved again only near them.
+    void touch(const glm::ivec3 &lo, const glm::ivec3 &hi);
 
     bool operator==(const DisplacementField &o) const { return m_nodes == o.m_nodes && m_box == o.m_box && m_u == o.m_u; }
 
@@ -60,6 +72,7 @@ private:
     glm::dvec3 m_box{1.0};
     std::vector<glm::vec3> m_u;
     std::uint64_t m_revision = 1;
+    InverseStart m_start;
 };
 
 } // namespace palpate

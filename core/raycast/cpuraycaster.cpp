@@ -23,6 +23,7 @@ CpuRayCaster::CpuRayCaster(ConstVolumePtr volume, const TransferFunction &tf, co
     if (field && !field->isEmpty() && !field->isZero()) {
         m_field = field;
         m_corrections = gradientCorrections(*field);
+        m_start = &field->inverseStart(); // solved here, before the rays fan out over threads
     }
     if (!m_volume)
         return;
@@ -79,13 +80,16 @@ glm::vec3 CpuRayCaster::displacementTex(const glm::vec3 &x) const
 
 glm::vec3 CpuRayCaster::restPosition(const glm::vec3 &y, glm::vec3 *lastArg) const
 {
+    // DisplacementField::inverse in texture units: the inverse start s at y, then X <- y - u(X).
     glm::vec3 x = y;
     glm::vec3 arg = y;
-    if (m_field)
-        for (int i = 0; i < m_settings.inverseIterations; ++i) {
+    if (m_field && m_settings.inverseIterations >= 1) {
+        x = y + glm::vec3(m_field->sampleNodes(*m_start, glm::dvec3(y * m_box))) / m_box;
+        for (int i = 1; i < m_settings.inverseIterations; ++i) {
             arg = x;
             x = y - displacementTex(x);
         }
+    }
     if (lastArg)
         *lastArg = arg;
     return x;

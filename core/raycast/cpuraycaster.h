@@ -67,6 +67,7 @@ private:
     RenderSettings m_settings;
     const DisplacementField *m_field = nullptr;
     std::vector<glm::mat3> m_corrections; // core/raycast/deformedsampling.h
+    const std::vector<glm::vec3> *m_start = nullptr; // the field's inverse start (DisplacementField::inverse)
     TfTable m_table;
     int m_tableSize = defaultTableSize;
     TransferFunction m_tf;

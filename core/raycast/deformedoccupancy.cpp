@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 
 namespace palpate {
@@ -27,47 +28,56 @@ void brickExtent(const glm::ivec3 &b, const glm::ivec3 &count, const glm::dvec3 
 
 } // namespace
 
-std::vector<float> brickReachMm(const DisplacementField &field, const BrickRanges &ranges, const glm::dvec3 &brickMm, int iterations,
-                                double outsideMm)
+std::vector<ReachBox> brickReach(const DisplacementField &field, const BrickRanges &ranges, const glm::dvec3 &brickMm, int iterations,
+                                 double outsideMm)
 {
-    std::vector<float> reach(std::size_t(ranges.brickCount()), 0.0f);
-    if (field.isEmpty())
+    std::vector<ReachBox> reach(std::size_t(ranges.brickCount()));
+    if (field.isEmpty() || iterations < 1)
         return reach;
     const glm::ivec3 n = field.nodes();
     const glm::dvec3 ns = field.nodeSpacingMm();
-    std::vector<float> mag(std::size_t(field.nodeCount()));
-    for (std::size_t i = 0; i < mag.size(); ++i)
-        mag[i] = glm::length(field.values()[i]);
-    if (*std::max_element(mag.begin(), mag.end()) <= 0.0f)
-        return reach;
-    // A summed-volume table of the moved nodes: a brick whose node range holds none has reach 0 in O(1). A stroke
-    // moves a part of the grid, so most bricks end here instead of scanning their nodes.
+    const std::vector<glm::vec3> &u = field.values();
+    const std::vector<glm::vec3> &start = field.inverseStart();
+    // A summed-volume table of the nodes where u or s is non-zero: a brick whose node range holds none has reach 0
+    // in O(1). A stroke moves a part of the grid, so most bricks end here instead of scanning their nodes.
     const glm::ivec3 n1 = n + 1;
     std::vector<std::int32_t> moved(std::size_t(n1.x) * std::size_t(n1.y) * std::size_t(n1.z), 0);
     auto at = [&](int x, int y, int z) -> std::int32_t & { return moved[std::size_t(x + n1.x * (y + std::int64_t(n1.y) * z))]; };
+    bool any = false;
     for (int z = 1; z <= n.z; ++z)
         for (int y = 1; y <= n.y; ++y)
-            for (int x = 1; x <= n.x; ++x)
-                at(x, y, z) = std::int32_t(mag[std::size_t(field.nodeIndex(x - 1, y - 1, z - 1))] > 0.0f) + at(x - 1, y, z) + at(x, y - 1, z)
-                              + at(x, y, z - 1) - at(x - 1, y - 1, z) - at(x - 1, y, z - 1) - at(x, y - 1, z - 1) + at(x - 1, y - 1, z - 1);
+            for (int x = 1; x <= n.x; ++x) {
+                const std::size_t i = std::size_t(field.nodeIndex(x - 1, y - 1, z - 1));
+                const bool m = u[i] != glm::vec3(0.0f) || start[i] != glm::vec3(0.0f);
+                any = any || m;
+                at(x, y, z) = std::int32_t(m) + at(x - 1, y, z) + at(x, y - 1, z) + at(x, y, z - 1) - at(x - 1, y - 1, z) - at(x - 1, y, z - 1)
+                              - at(x, y - 1, z - 1) + at(x - 1, y - 1, z - 1);
+            }
+    if (!any)
+        return reach;
     auto movedIn = [&](const glm::ivec3 &a, const glm::ivec3 &b) {
         const glm::ivec3 c = b + 1;
         return at(c.x, c.y, c.z) - at(a.x, c.y, c.z) - at(c.x, a.y, c.z) - at(c.x, c.y, a.z) + at(a.x, a.y, c.z) + at(a.x, c.y, a.z)
                + at(c.x, a.y, a.z) - at(a.x, a.y, a.z);
     };
-    // The cells overlapping [lo, hi] (box mm) have their nodes in this range; max |u| over them.
-    auto maxOver = [&](const glm::dvec3 &lo, const glm::dvec3 &hi) {
+    // The per-component range of `sign * v` over the nodes of the cells overlapping [lo, hi] (box mm): trilinear
+    // interpolation stays within it (positions beyond the grid clamp to its border nodes, which are in range).
+    auto rangeOver = [&](const std::vector<glm::vec3> &v, float sign, const glm::dvec3 &lo, const glm::dvec3 &hi) {
         const glm::ivec3 a = glm::clamp(glm::ivec3(glm::floor(lo / ns)), glm::ivec3(0), n - 1);
         const glm::ivec3 b = glm::clamp(glm::ivec3(glm::ceil(hi / ns)), glm::ivec3(0), n - 1);
+        ReachBox r;
         if (movedIn(a, b) == 0)
-            return 0.0f;
-        float m = 0.0f;
+            return r;
+        r.lo = glm::vec3(std::numeric_limits<float>::max());
+        r.hi = glm::vec3(-std::numeric_limits<float>::max());
         for (int c = a.z; c <= b.z; ++c)
-            for (int y = a.y; y <= b.y; ++y) {
-                const float *row = mag.data() + field.nodeIndex(0, y, c);
-                m = std::max(m, *std::max_element(row + a.x, row + b.x + 1));
-            }
-        return m;
+            for (int y = a.y; y <= b.y; ++y)
+                for (std::int64_t i = field.nodeIndex(a.x, y, c), e = field.nodeIndex(b.x, y, c); i <= e; ++i) {
+                    const glm::vec3 w = sign * v[std::size_t(i)];
+                    r.lo = glm::min(r.lo, w);
+                    r.hi = glm::max(r.hi, w);
+                }
+        return r;
     };
     const glm::ivec3 count = ranges.count;
     // Slices of bricks are independent (each writes its own entries): spread them over the cores.
@@ -78,20 +88,21 @@ std::vector<float> brickReachMm(const DisplacementField &field, const BrickRange
             for (int x = 0; x < count.x; ++x) {
                 glm::dvec3 lo, hi;
                 brickExtent(glm::ivec3(x, y, z), count, brickMm, outsideMm, lo, hi);
-                float rho = maxOver(lo, hi);
-                for (int i = 1; i < iterations && rho > 0.0f; ++i) {
-                    const float next = maxOver(lo - double(rho), hi + double(rho));
-                    if (next == rho)
+                // X_1 - y = s(y) with y in D; X_i - y = -u(X_{i-1}) with X_{i-1} in D + R_{i-1}.
+                ReachBox r = rangeOver(start, 1.0f, lo, hi);
+                for (int i = 1; i < iterations && !r.isZero(); ++i) {
+                    const ReachBox next = rangeOver(u, -1.0f, lo + glm::dvec3(r.lo), hi + glm::dvec3(r.hi));
+                    if (next.lo == r.lo && next.hi == r.hi)
                         break; // a fixed point: later iterates stay within it
-                    rho = next;
+                    r = next;
                 }
-                reach[std::size_t(ranges.index(x, y, z))] = rho;
+                reach[std::size_t(ranges.index(x, y, z))] = r;
             }
     });
     return reach;
 }
 
-std::vector<std::uint8_t> gatherOccupancy(const BrickRanges &ranges, const std::vector<std::uint8_t> &rest, const std::vector<float> &reachMm,
+std::vector<std::uint8_t> gatherOccupancy(const BrickRanges &ranges, const std::vector<std::uint8_t> &rest, const std::vector<ReachBox> &reach,
                                           const glm::dvec3 &brickMm, const glm::dvec3 &slackMm, double outsideMm)
 {
     const glm::ivec3 n = ranges.count;
@@ -114,15 +125,18 @@ std::vector<std::uint8_t> gatherOccupancy(const BrickRanges &ranges, const std::
         for (int y = 0; y < n.y; ++y)
             for (int x = 0; x < n.x; ++x) {
                 const std::size_t i = std::size_t(ranges.index(x, y, z));
-                const glm::dvec3 r = glm::max(glm::dvec3(reachMm[i]) - slackMm, 0.0);
-                if (r == glm::dvec3(0.0)) {
+                // The samples of D read the volume within D + [lo, hi]. A brick's range covers up to slack beyond
+                // it, so the box shrinks by the slack on each side: motion under half a voxel marks nothing new.
+                const glm::dvec3 rLo = glm::dvec3(reach[i].lo) + slackMm;
+                const glm::dvec3 rHi = glm::dvec3(reach[i].hi) - slackMm;
+                if (glm::all(glm::greaterThanEqual(rLo, glm::dvec3(0.0))) && glm::all(glm::lessThanEqual(rHi, glm::dvec3(0.0)))) {
                     out[i] = rest[i];
                     continue;
                 }
                 glm::dvec3 lo, hi;
                 brickExtent(glm::ivec3(x, y, z), n, brickMm, outsideMm, lo, hi);
-                const glm::ivec3 a = glm::clamp(glm::ivec3(glm::floor((lo - r) / brickMm)), glm::ivec3(0), n - 1);
-                const glm::ivec3 b = glm::clamp(glm::ivec3(glm::ceil((hi + r) / brickMm)) - 1, glm::ivec3(0), n - 1);
+                const glm::ivec3 a = glm::clamp(glm::ivec3(glm::floor((lo + rLo) / brickMm)), glm::ivec3(0), n - 1);
+                const glm::ivec3 b = glm::clamp(glm::ivec3(glm::ceil((hi + rHi) / brickMm)) - 1, glm::ivec3(0), n - 1);
                 out[i] = visibleIn(a, b) ? 255 : 0;
             }
     return out;

@@ -9,18 +9,26 @@
 
 namespace palpate {
 
-// Empty-space skipping under deformation, as tight as the deformation is local. A sample y in a deformed-space
-// brick D reads the volume at X_k = y - u(X_{k-1}); every iterate stays within rho_{k-1}(D) of y, where
-// rho_0 = max |u| over the cells touching D and rho_i = max |u| over the cells within rho_{i-1} of D. So D can
-// show something only if a visible rest brick lies within rho_{k-1}(D) (less the slack its border covers).
-// Where the field is zero rho is zero and D is exactly its rest classification. Bricks on the grid's faces
-// also answer for samples up to outsideMm beyond them (the occupancy lookup clamps to the edge bricks).
-std::vector<float> brickReachMm(const DisplacementField &field, const BrickRanges &ranges, const glm::dvec3 &brickMm, int iterations,
-                                double outsideMm);
+// Empty-space skipping under deformation, as tight as the deformation is local and directed. A sample y in a
+// deformed-space brick D reads the volume at X_k (DisplacementField::inverse): X_1 = y + s(y), X_i = y - u(X_{i-1}).
+// So X_1 - y lies in R_1 = the per-component range of s over the cells touching D, and X_i - y in R_i = the range
+// of -u over the cells touching D + R_{i-1}: D can show something only if a visible rest brick meets D + R_k
+// (less the slack its border covers). Ranges, not a ball: a drag to +x makes D read from -x only. Where the field
+// is zero R is zero and D is exactly its rest classification. Bricks on the grid's faces also answer for samples
+// up to outsideMm beyond them (the occupancy lookup clamps to the edge bricks).
+struct ReachBox
+{
+    glm::vec3 lo{0.0f}; // mm, per component
+    glm::vec3 hi{0.0f};
+    bool isZero() const { return lo == glm::vec3(0.0f) && hi == glm::vec3(0.0f); }
+};
+
+std::vector<ReachBox> brickReach(const DisplacementField &field, const BrickRanges &ranges, const glm::dvec3 &brickMm, int iterations,
+                                 double outsideMm);
 // slackMm: how far outside its brick a sample may fall and still be covered by the brick's range (its
 // one-voxel border covers half a voxel), so sub-half-voxel motion marks nothing new.
 std::vector<std::uint8_t> gatherOccupancy(const BrickRanges &ranges, const std::vector<std::uint8_t> &restOccupancy,
-                                          const std::vector<float> &reachMm, const glm::dvec3 &brickMm, const glm::dvec3 &slackMm,
+                                          const std::vector<ReachBox> &reach, const glm::dvec3 &brickMm, const glm::dvec3 &slackMm,
                                           double outsideMm);
 
 } // namespace palpate

@@ -8,12 +8,15 @@ float volumeValue(vec3 x)
 }
 
 #ifdef DEFORM
-// V'(y) = V(phi^-1(y)); phi^-1 by the fixed-point iteration x <- y - u(x) from x = y (DESIGN.md).
-// `iterations` is always a literal (INVERSE_ITERATIONS, or 0 outside the deformed cells' bounds, where u = 0
-// and C = 0 make x = y and the rest gradient exact: core/raycast/deformedsampling.h). GLSL inlines every
-// call, so each literal compiles to its own loop without per-sample branching.
+// V'(y) = V(phi^-1(y)); phi^-1 as DisplacementField::inverse (DESIGN.md, core/deform/inversestart.h): iteration 1
+// adds the inverse start s read at y, iterations 2..k are x <- y - u(x). `iterations` is always a literal
+// (INVERSE_ITERATIONS, or 0 outside the deformed cells' bounds, where u = 0, s = 0 and C = 0 make x = y and the
+// rest gradient exact: core/raycast/deformedsampling.h). GLSL inlines every call, so each literal compiles to its
+// own unrolled code without per-sample branching. (Loops with a per-pixel trip count, zero where the cell does not
+// move, measured slower on llvmpipe than these fixed ones: 3.4x against 2.3x the undeformed frame.)
 uniform sampler3D u_corrB;
 uniform sampler3D u_corrC;
+uniform sampler3D u_start;
 #ifdef NEIGHBOURS
 uniform sampler3D u_neighPlus;
 uniform sampler3D u_neighMinus;
@@ -24,13 +27,16 @@ vec3 fieldCoord(vec3 x)
     return x * u_fieldScale + u_fieldOffset;
 }
 
-// x = phi^-1(y); lastArg: where the last iteration sampled the field; a: that sample (u in mm, C[0][0]).
+// x = phi^-1(y); lastArg: where the last iteration read its field (y after the start alone); a: the last u
+// sample (u in mm, C[0][0]).
 vec3 restPosition(vec3 y, int iterations, out vec3 lastArg, out vec4 a)
 {
     vec3 x = y;
     lastArg = y;
     a = vec4(0.0);
-    for (int i = 0; i < iterations; ++i) {
+    if (iterations > 0)
+        x = y + textureLod(u_start, fieldCoord(y), 0.0).xyz * u_fieldToTex;
+    for (int i = 1; i < iterations; ++i) {
         lastArg = x;
         a = textureLod(u_field, fieldCoord(x), 0.0);
         x = y - a.xyz * u_fieldToTex;
@@ -83,8 +89,11 @@ vec3 deformedGradient(vec3 g, int iterations, vec3 lastArg, vec4 a)
 {
     if (iterations == 0)
         return g;
-    vec4 b = textureLod(u_corrB, fieldCoord(lastArg), 0.0);
-    vec4 c = textureLod(u_corrC, fieldCoord(lastArg), 0.0);
+    vec3 p = fieldCoord(lastArg);
+    if (iterations == 1)
+        a = textureLod(u_field, p, 0.0); // no iteration read u: C[0][0] lives with it
+    vec4 b = textureLod(u_corrB, p, 0.0);
+    vec4 c = textureLod(u_corrC, p, 0.0);
     mat3 corr = mat3(vec3(a.w, b.z, c.y), vec3(b.x, b.w, c.z), vec3(b.y, c.x, c.w));
     return g + corr * g;
 }

@@ -128,7 +128,7 @@ bool measureRender(const QString &raw, int grabs, int frames, bool quick, QJsonA
     std::printf("deformed cells %.1f%%, their bounds (texture space) %.3f %.3f %.3f - %.3f %.3f %.3f\n", 100.0 * cells.markedFraction(),
                 double(std::max(cells.boxMin.x, 0.0f)), double(std::max(cells.boxMin.y, 0.0f)), double(std::max(cells.boxMin.z, 0.0f)),
                 double(std::min(cells.boxMax.x, 1.0f)), double(std::min(cells.boxMax.y, 1.0f)), double(std::min(cells.boxMax.z, 1.0f)));
-    std::printf("%-8s %-8s %10s %10s %10s\n", "shade", "deform", "median_ms", "ratio", "cells_%");
+    std::printf("%-8s %-8s %10s %10s %10s %10s\n", "shade", "deform", "median_ms", "ratio", "cells_%", "empty_%");
     bench::TimingOptions timing;
     timing.frames = frames;
     if (quick) {
@@ -144,7 +144,8 @@ bool measureRender(const QString &raw, int grabs, int frames, bool quick, QJsonA
         for (int deform = 0; deform < 2; ++deform) {
             const bench::FrameTiming &ft = t[std::size_t(deform)];
             const double ratio = ft.medianMs / t[0].medianMs;
-            std::printf("%-8s %-8s %10.1f %10.3f %10.1f\n", shade ? "on" : "off", deform ? "on" : "off", ft.medianMs, ratio, deform ? cells : 0.0);
+            std::printf("%-8s %-8s %10.1f %10.3f %10.1f %10.1f\n", shade ? "on" : "off", deform ? "on" : "off", ft.medianMs, ratio,
+                        deform ? cells : 0.0, 100.0 * ft.emptyBricks);
             std::fflush(stdout);
             QJsonArray blocks;
             for (double b : ft.blockMedians)
@@ -156,7 +157,8 @@ bool measureRender(const QString &raw, int grabs, int frames, bool quick, QJsonA
                                     {QStringLiteral("median_ms"), ft.medianMs},
                                     {QStringLiteral("block_medians_ms"), blocks},
                                     {QStringLiteral("ratio_to_off"), ratio},
-                                    {QStringLiteral("deformed_cells"), deform ? cells / 100.0 : 0.0}});
+                                    {QStringLiteral("deformed_cells"), deform ? cells / 100.0 : 0.0},
+                                    {QStringLiteral("empty_bricks"), ft.emptyBricks}});
         }
     }
     return true;

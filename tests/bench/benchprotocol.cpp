@@ -130,7 +130,9 @@ std::vector<FrameTiming> timeFramesInterleaved(OffscreenRenderer &off, const Vol
         t.start();
         if (!off.draw(cam, arms[a].settings, &error))
             std::fprintf(stderr, "draw failed: %s\n", qPrintable(error));
-        return double(t.nsecsElapsed()) * 1e-6;
+        const double ms = double(t.nsecsElapsed()) * 1e-6;
+        r[a].emptyBricks = off.renderer().emptyBrickFraction();
+        return ms;
     };
     for (std::size_t a = 0; a < arms.size(); ++a)
         r[a].firstMs = draw(a);

@@ -41,6 +41,7 @@ struct FrameTiming
     double maxMs = 0.0;
     std::vector<double> blockMedians;
     int frames = 0;
+    double emptyBricks = 0.0; // the skipping's empty-brick fraction at the last frame (interleaved timing)
 };
 
 // First frame, warm-up, then `repeats` blocks along the protocol's camera path, each frame until glFinish.
