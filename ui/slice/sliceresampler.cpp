@@ -39,40 +39,43 @@ template<typename T> inline std::optional<double> sampleBox(const T *d, const gl
     return c0 + (c1 - c0) * f.z;
 }
 
-// DisplacementField::sample with its operations in the same order (so the result is bit-identical), with the
-// per-call set-up (node spacing, bounds) hoisted out of the pixel loop.
+// DisplacementField::sample and ::inverse with their operations in the same order (so the result is
+// bit-identical), with the per-call set-up (node spacing, bounds) hoisted out of the pixel loop.
 class FieldSampler
 {
 public:
     explicit FieldSampler(const DisplacementField &f)
-        : m_u(f.values().data()), m_n(f.nodes()), m_spacing(f.nodeSpacingMm()), m_hi(glm::dvec3(f.nodes() - 1)),
-          m_sy(f.nodes().x), m_sz(std::int64_t(f.nodes().x) * f.nodes().y)
+        : m_u(f.values().data()), m_s(f.inverseStart().data()), m_n(f.nodes()), m_spacing(f.nodeSpacingMm()),
+          m_hi(glm::dvec3(f.nodes() - 1)), m_sy(f.nodes().x), m_sz(std::int64_t(f.nodes().x) * f.nodes().y)
     {
     }
-    glm::dvec3 sample(const glm::dvec3 &boxMm) const
+    glm::dvec3 sample(const glm::dvec3 &boxMm) const { return sampleNodes(m_u, boxMm); }
+    glm::dvec3 sampleNodes(const glm::vec3 *values, const glm::dvec3 &boxMm) const
     {
         const glm::dvec3 g = glm::clamp(boxMm / m_spacing, glm::dvec3(0.0), m_hi);
         const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(g)), m_n - 2);
         const glm::dvec3 f = g - glm::dvec3(i0);
-        const glm::vec3 *c = m_u + (i0.x + m_sy * i0.y + m_sz * i0.z);
+        const glm::vec3 *c = values + (i0.x + m_sy * i0.y + m_sz * i0.z);
         const std::int64_t y = m_sy, z = m_sz;
-        auto mix = [](const glm::dvec3 &a, const glm::dvec3 &b, double t) { return a * (1.0 - t) + b * t; };
-        const glm::dvec3 c00 = mix(glm::dvec3(c[0]), glm::dvec3(c[1]), f.x);
-        const glm::dvec3 c10 = mix(glm::dvec3(c[y]), glm::dvec3(c[y + 1]), f.x);
-        const glm::dvec3 c01 = mix(glm::dvec3(c[z]), glm::dvec3(c[z + 1]), f.x);
-        const glm::dvec3 c11 = mix(glm::dvec3(c[z + y]), glm::dvec3(c[z + y + 1]), f.x);
-        return mix(mix(c00, c10, f.y), mix(c01, c11, f.y), f.z);
+        const glm::dvec3 c00 = glm::mix(glm::dvec3(c[0]), glm::dvec3(c[1]), f.x);
+        const glm::dvec3 c10 = glm::mix(glm::dvec3(c[y]), glm::dvec3(c[y + 1]), f.x);
+        const glm::dvec3 c01 = glm::mix(glm::dvec3(c[z]), glm::dvec3(c[z + 1]), f.x);
+        const glm::dvec3 c11 = glm::mix(glm::dvec3(c[z + y]), glm::dvec3(c[z + y + 1]), f.x);
+        return glm::mix(glm::mix(c00, c10, f.y), glm::mix(c01, c11, f.y), f.z);
     }
     glm::dvec3 inverse(const glm::dvec3 &y, int iterations) const
     {
-        glm::dvec3 x = y;
-        for (int i = 0; i < iterations; ++i)
+        if (iterations < 1)
+            return y;
+        glm::dvec3 x = y + sampleNodes(m_s, y);
+        for (int i = 1; i < iterations; ++i)
             x = y - sample(x);
         return x;
     }
 
 private:
     const glm::vec3 *m_u;
+    const glm::vec3 *m_s;
     glm::ivec3 m_n;
     glm::dvec3 m_spacing, m_hi;
     std::int64_t m_sy, m_sz;
