@@ -6,14 +6,14 @@
 #include <QtConcurrent/QtConcurrentMap>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace palpate {
 
 namespace {
-// The iteration contracts by |du/dX| (~0.26 at most within ChainMail's default limits): from max |u| of a few
-// centimetres it reaches 1e-7 mm in about 15 steps. Fields outside the limits may converge slowly or not at all;
-// the cap keeps the cost bounded and the result is then the last iterate.
+// |X + u(X) - y| below which a node counts as solved. Fields outside ChainMail's limits (a fold) may not
+// converge; the cap keeps the cost bounded and the result is then the last iterate.
 constexpr double toleranceMm = 1e-7;
 constexpr int maxIterations = 100;
 } // namespace
@@ -64,15 +64,70 @@ void InverseStart::invalidate(const glm::ivec3 &lo, const glm::ivec3 &hi)
     }
 }
 
+namespace {
+// u and its Jacobian du/dX at a rest position, trilinear like DisplacementField::sample (clamped to the border
+// nodes, where the clamped axis has no slope).
+void sampleWithJacobian(const DisplacementField &field, const glm::dvec3 &boxMm, glm::dvec3 &u, glm::dmat3 &jac)
+{
+    const glm::ivec3 n = field.nodes();
+    const glm::dvec3 h = field.nodeSpacingMm();
+    const glm::dvec3 raw = boxMm / h;
+    const glm::dvec3 g = glm::clamp(raw, glm::dvec3(0.0), glm::dvec3(n - 1));
+    const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(g)), n - 2);
+    const glm::dvec3 f = g - glm::dvec3(i0);
+    const std::vector<glm::vec3> &v = field.values();
+    glm::dvec3 c[2][2][2];
+    for (int dz = 0; dz < 2; ++dz)
+        for (int dy = 0; dy < 2; ++dy)
+            for (int dx = 0; dx < 2; ++dx)
+                c[dz][dy][dx] = glm::dvec3(v[std::size_t(field.nodeIndex(i0.x + dx, i0.y + dy, i0.z + dz))]);
+    auto lerp = [](const glm::dvec3 &a, const glm::dvec3 &b, double t) { return glm::mix(a, b, t); };
+    const glm::dvec3 c00 = lerp(c[0][0][0], c[0][0][1], f.x), c10 = lerp(c[0][1][0], c[0][1][1], f.x);
+    const glm::dvec3 c01 = lerp(c[1][0][0], c[1][0][1], f.x), c11 = lerp(c[1][1][0], c[1][1][1], f.x);
+    const glm::dvec3 c0 = lerp(c00, c10, f.y), c1 = lerp(c01, c11, f.y);
+    u = lerp(c0, c1, f.z);
+    const glm::dvec3 dx0 = lerp(c[0][0][1] - c[0][0][0], c[0][1][1] - c[0][1][0], f.y);
+    const glm::dvec3 dx1 = lerp(c[1][0][1] - c[1][0][0], c[1][1][1] - c[1][1][0], f.y);
+    const glm::dvec3 ddx = lerp(dx0, dx1, f.z);
+    const glm::dvec3 ddy = lerp(c10 - c00, c11 - c01, f.z);
+    const glm::dvec3 ddz = c1 - c0;
+    const glm::dvec3 d[3] = {ddx, ddy, ddz};
+    for (int a = 0; a < 3; ++a) {
+        const bool clamped = raw[a] < 0.0 || raw[a] > double(n[a] - 1);
+        jac[a] = clamped ? glm::dvec3(0.0) : d[a] / h[a]; // column a: du/dX_a
+    }
+}
+} // namespace
+
 glm::dvec3 InverseStart::solve(const DisplacementField &field, const glm::dvec3 &y)
 {
+    // Newton on r(X) = X + u(X) - y with the cell's exact trilinear Jacobian, so a node converges in a few steps
+    // instead of the fixed-point iteration's ~15; where a Newton step does not shrink the residual (a kink between
+    // cells, a near-singular J) the plain step X <- y - u(X) is taken instead.
     glm::dvec3 x = y;
-    for (int i = 0; i < maxIterations; ++i) {
-        const glm::dvec3 next = y - field.sample(x);
-        const glm::dvec3 step = next - x;
+    glm::dvec3 u;
+    glm::dmat3 jac;
+    sampleWithJacobian(field, x, u, jac);
+    glm::dvec3 r = x + u - y;
+    for (int i = 0; i < maxIterations && glm::dot(r, r) >= toleranceMm * toleranceMm; ++i) {
+        const glm::dmat3 j = glm::dmat3(1.0) + jac;
+        const double det = glm::determinant(j);
+        glm::dvec3 next = y - u; // the fixed-point step
+        if (std::abs(det) > 1e-6)
+            next = x - glm::inverse(j) * r;
+        glm::dvec3 un;
+        glm::dmat3 jn;
+        sampleWithJacobian(field, next, un, jn);
+        glm::dvec3 rn = next + un - y;
+        if (glm::dot(rn, rn) >= glm::dot(r, r)) {
+            next = y - u;
+            sampleWithJacobian(field, next, un, jn);
+            rn = next + un - y;
+        }
         x = next;
-        if (glm::dot(step, step) < toleranceMm * toleranceMm)
-            break;
+        u = un;
+        jac = jn;
+        r = rn;
     }
     return x;
 }
@@ -117,8 +172,15 @@ void InverseStart::update(const DisplacementField &field) const
     QtConcurrent::blockingMap(slices, [&](int c) {
         for (int b = lo.y; b <= hi.y; ++b)
             for (int a = lo.x; a <= hi.x; ++a) {
+                const std::size_t i = std::size_t(field.nodeIndex(a, b, c));
+                // A node that does not move is its own image, and phi is one-to-one: s = 0, which is also what
+                // solve() returns there at once (u at a node is that node's value).
+                if (field.values()[i] == glm::vec3(0.0f)) {
+                    m_s[i] = glm::vec3(0.0f);
+                    continue;
+                }
                 const glm::dvec3 y = field.nodeRestPosition(a, b, c);
-                m_s[std::size_t(field.nodeIndex(a, b, c))] = glm::vec3(solve(field, y) - y);
+                m_s[i] = glm::vec3(solve(field, y) - y);
             }
     });
     float maxOffset = 0.0f;

@@ -41,7 +41,7 @@ public:
     // How many nodes the last update solved (for the benchmark and tests).
     std::int64_t lastSolvedNodes() const;
 
-    // phi^-1(y) by the fixed-point iteration to convergence, from X = y: what every node holds.
+    // phi^-1(y) solved to |X + u(X) - y| < 1e-7 mm from X = y (Newton, with the fixed-point step as fallback).
     static glm::dvec3 solve(const DisplacementField &field, const glm::dvec3 &y);
 
 private:

@@ -56,6 +56,7 @@ VolumePtr phantom(int n)
 struct Stats
 {
     double median = 0.0, p95 = 0.0;
+    double startMedian = 0.0; // the inverse start solved again after the stroke (the renderer's next upload does it)
     std::size_t moved = 0;
     int samples = 0;
 };
@@ -64,7 +65,7 @@ struct Stats
 std::vector<Stats> measureGrab(const std::vector<DeformationEngine *> &engines, double dragMm, bool quick)
 {
     const glm::dvec3 drag = dragMm * glm::dvec3(0.8, 0.6, 0.0); // a drag in the view plane, two components
-    std::vector<std::vector<double>> ms(engines.size());
+    std::vector<std::vector<double>> ms(engines.size()), startMs(engines.size());
     std::vector<Stats> stats(engines.size());
     QElapsedTimer budget;
     budget.start();
@@ -74,14 +75,20 @@ std::vector<Stats> measureGrab(const std::vector<DeformationEngine *> &engines, 
         for (std::size_t e = 0; e < engines.size(); ++e) {
             DeformationEngine &engine = *engines[e];
             const glm::dvec3 centre = 0.5 * engine.volumeGeometry().boxSizeMm();
+            (void)engine.field().inverseStart(); // current before the stroke, untimed
             QElapsedTimer t;
             t.start();
             const DeformationDelta d = engine.grab(centre, 15.0, drag);
             const double elapsed = double(t.nsecsElapsed()) * 1e-6;
+            t.start();
+            (void)engine.field().inverseStart();
+            const double start = double(t.nsecsElapsed()) * 1e-6;
             engine.revert(d); // back to the undeformed grid, untimed: every sample is the same first step
             stats[e].moved = d.nodes.size();
-            if (i >= 0)
+            if (i >= 0) {
                 ms[e].push_back(elapsed);
+                startMs[e].push_back(start);
+            }
         }
         if (int(ms[0].size()) >= minSamples && budget.elapsed() > budgetMs)
             break;
@@ -92,6 +99,9 @@ std::vector<Stats> measureGrab(const std::vector<DeformationEngine *> &engines, 
         stats[e].samples = int(v.size());
         stats[e].median = v[v.size() / 2];
         stats[e].p95 = v[std::min(v.size() - 1, std::size_t(std::ceil(0.95 * double(v.size())) - 1))];
+        std::vector<double> &sv = startMs[e];
+        std::sort(sv.begin(), sv.end());
+        stats[e].startMedian = sv[sv.size() / 2];
     }
     return stats;
 }
@@ -196,8 +206,8 @@ int runDeform(const QStringList &args)
     TransferFunction tf;
     tf.setStiffnessCurve({{0.0, 0.0}, {255.0, 0.0}});
     QJsonArray rows;
-    std::printf("%-12s %-12s %8s %10s %10s %10s %8s %12s\n", "grid", "volume", "drag_mm", "median_ms", "p95_ms", "moved", "samples",
-                "stiffness_ms");
+    std::printf("%-12s %-12s %8s %10s %10s %10s %8s %12s %10s\n", "grid", "volume", "drag_mm", "median_ms", "p95_ms", "moved", "samples",
+                "stiffness_ms", "start_ms");
     const int volumeSizes[2] = {64, 512};
     VolumePtr volumes[2];
     for (int v = 0; v < 2; ++v)
@@ -220,14 +230,15 @@ int runDeform(const QStringList &args)
                 const glm::ivec3 n = engines[std::size_t(v)]->nodes();
                 const QString grid = QStringLiteral("%1x%2x%3").arg(n.x).arg(n.y).arg(n.z);
                 const QString vol = QStringLiteral("%1x%1x%1").arg(volumeSizes[v]);
-                std::printf("%-12s %-12s %8.0f %10.3f %10.3f %10zu %8d %12.1f\n", qPrintable(grid), qPrintable(vol), drag, s.median, s.p95,
-                            s.moved, s.samples, stiffMs[v]);
+                std::printf("%-12s %-12s %8.0f %10.3f %10.3f %10zu %8d %12.1f %10.3f\n", qPrintable(grid), qPrintable(vol), drag, s.median,
+                            s.p95, s.moved, s.samples, stiffMs[v], s.startMedian);
                 std::fflush(stdout);
                 rows.append(QJsonObject{{QStringLiteral("grid"), grid},
                                         {QStringLiteral("volume"), vol},
                                         {QStringLiteral("drag_mm"), drag},
                                         {QStringLiteral("median_ms"), s.median},
-                                        {QStringLiteral("p95_ms"), s.p95}});
+                                        {QStringLiteral("p95_ms"), s.p95},
+                                        {QStringLiteral("inverse_start_median_ms"), s.startMedian}});
             }
         }
     }
