@@ -5,10 +5,10 @@
 #include "core/raycast/rayframe.h"
 
 #include <QMouseEvent>
-
-#include <algorithm>
 #include <QOpenGLContext>
 #include <QWheelEvent>
+
+#include <algorithm>
 
 namespace palpate {
 
@@ -166,9 +166,12 @@ void VolumeView::paintGL()
     s.lodSampleScale = m_lod.sampleScale();
     // While the tissue is being dragged the field changes every frame, and rebuilding the deformed occupancy on
     // the CPU each time costs more than it saves; skipping never changes the image (tested), so leave it out
-    // until the view refines.
-    if (m_lod.interacting() && m_field && m_field->revision() != m_lastFieldRevision)
+    // until the view refines. The inverse takes its first iterate alone meanwhile (the inverse start: within
+    // about a voxel of phi^-1, a third of the texture reads), like the slice views' pass while dragging.
+    if (m_lod.interacting() && m_field && m_field->revision() != m_lastFieldRevision) {
         s.emptySpaceSkipping = false;
+        s.inverseIterations = std::min(s.inverseIterations, 1);
+    }
     if (m_field)
         m_lastFieldRevision = m_field->revision();
     const QSize px = size() * devicePixelRatioF();
