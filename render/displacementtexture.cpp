@@ -1,25 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "render/displacementtexture.h"
 
+#include "render/texture3d.h"
+
 #include <algorithm>
 #include <vector>
 
 namespace palpate {
-
-namespace {
-GLuint makeTexture(GlFunctions &gl, GLint filter)
-{
-    GLuint id = 0;
-    gl.glGenTextures(1, &id);
-    gl.glBindTexture(GL_TEXTURE_3D, id);
-    gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, filter);
-    gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, filter);
-    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-        gl.glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
-    gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, 0);
-    return id;
-}
-} // namespace
 
 void DisplacementTexture::markDirty(const glm::ivec3 &nodeMin, const glm::ivec3 &nodeMax)
 {
@@ -83,10 +70,10 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
     if (sameGrid && m_revision == field->revision() && !m_haveDirty)
         return m_active;
     if (!m_id) {
-        m_id = makeTexture(gl, GL_LINEAR);
-        m_corrB = makeTexture(gl, GL_LINEAR);
-        m_corrC = makeTexture(gl, GL_LINEAR);
-        m_start = makeTexture(gl, GL_LINEAR);
+        m_id = createTexture3D(gl, GL_LINEAR);
+        m_corrB = createTexture3D(gl, GL_LINEAR);
+        m_corrC = createTexture3D(gl, GL_LINEAR);
+        m_start = createTexture3D(gl, GL_LINEAR);
     }
     const glm::ivec3 n = field->nodes();
     const float oldMaxMagnitude = sameGrid ? m_maxMagnitude : 0.0f;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "render/neighbourtextures.h"
 
+#include "render/texture3d.h"
+
 #include <QtConcurrent/QtConcurrentMap>
 
 #include <algorithm>
@@ -36,18 +38,6 @@ std::size_t storageSize(VoxelType t)
     }
 }
 
-GLuint makeTexture(GlFunctions &gl)
-{
-    GLuint id = 0;
-    gl.glGenTextures(1, &id);
-    gl.glBindTexture(GL_TEXTURE_3D, id);
-    gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-        gl.glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
-    gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, 0);
-    return id;
-}
 
 } // namespace
 
@@ -75,9 +65,9 @@ bool NeighbourTextures::upload(GlFunctions &gl, const Volume &v, std::int64_t bu
         std::vector<S> plus, minus;
         const GLenum type = sizeof(S) == 1 ? GL_UNSIGNED_BYTE : (sizeof(S) == 2 ? GL_UNSIGNED_SHORT : GL_FLOAT);
         const GLint internal = sizeof(S) == 1 ? GL_RGBA8 : (sizeof(S) == 2 ? GL_RGBA16 : GL_RGBA32F);
-        m_plus = makeTexture(gl);
+        m_plus = createTexture3D(gl, GL_LINEAR);
         gl.glTexImage3D(GL_TEXTURE_3D, 0, internal, n.x, n.y, n.z, 0, GL_RGBA, type, nullptr);
-        m_minus = makeTexture(gl);
+        m_minus = createTexture3D(gl, GL_LINEAR);
         gl.glTexImage3D(GL_TEXTURE_3D, 0, internal, n.x, n.y, n.z, 0, GL_RGBA, type, nullptr);
         gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
         for (int z0 = 0; z0 < n.z; z0 += slab) {

@@ -2,6 +2,7 @@
 #include "render/occupancytexture.h"
 
 #include "core/raycast/deformedoccupancy.h"
+#include "render/texture3d.h"
 
 #include <algorithm>
 
@@ -60,13 +61,7 @@ void OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64
                             : (m_rest.empty() ? 0.0 : double(std::count(m_rest.begin(), m_rest.end(), std::uint8_t(0))) / double(m_rest.size()));
     const std::vector<std::uint8_t> &occ = field ? m_deformedDistance : m_restDistance;
     if (!m_id) {
-        gl.glGenTextures(1, &m_id);
-        gl.glBindTexture(GL_TEXTURE_3D, m_id);
-        gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-            gl.glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
-        gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, 0);
+        m_id = createTexture3D(gl, GL_NEAREST);
     } else {
         gl.glBindTexture(GL_TEXTURE_3D, m_id);
     }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "render/volumetexture.h"
 
+#include "render/texture3d.h"
 #include "render/volumedownsampler.h"
 
 #include <QLoggingCategory>
@@ -83,14 +84,7 @@ bool VolumeTexture::upload(GlFunctions &gl, const ConstVolumePtr &volume, std::i
     const glm::ivec3 n = m_sampled->dims();
     while (gl.glGetError() != GL_NO_ERROR) {
     }
-    gl.glGenTextures(1, &m_id);
-    gl.glBindTexture(GL_TEXTURE_3D, m_id);
-    gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-        gl.glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
-    gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_BASE_LEVEL, 0);
-    gl.glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, 0);
+    m_id = createTexture3D(gl, GL_LINEAR);
     gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     const VoxelType vt = m_sampled->voxelType();
     const bool direct = vt == VoxelType::UInt8 || vt == VoxelType::UInt16 || vt == VoxelType::Float32;
