@@ -15,6 +15,18 @@ QString writeTestFile(const QString &dir, const QString &name, const QByteArray 
     return path;
 }
 
+QByteArray readFileBytes(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+bool writeFileBytes(const QString &path, const QByteArray &bytes)
+{
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(bytes) == bytes.size();
+}
+
 QByteArray levoyHeader(int nx, int ny, int nz, std::int32_t mapLength, bool bigEndian)
 {
     QByteArray h;

@@ -13,6 +13,9 @@ namespace palpate::test {
 // Writes `bytes` to dir/name and returns the path; QFAIL-free so it can be used in helpers: an empty return
 // means the write failed.
 QString writeTestFile(const QString &dir, const QString &name, const QByteArray &bytes);
+// The whole file, or empty when it cannot be read; and a whole-file write that says whether every byte went out.
+QByteArray readFileBytes(const QString &path);
+bool writeFileBytes(const QString &path, const QByteArray &bytes);
 
 // Appends values in the given byte order, for building headers and voxel blocks byte by byte.
 template <typename T>

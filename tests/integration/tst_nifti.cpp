@@ -4,6 +4,7 @@
 #include "core/io/niftireader.h"
 
 #include "common/ioclinicalreference.h"
+#include "common/iofixtures.h"
 
 #include <QJsonArray>
 #include <QJsonObject>
@@ -26,18 +27,6 @@ void compareAffine(const VolumeGeometry &g, const QJsonArray &affine, double tol
             if (std::abs(ras[c][r] - want) > tol)
                 QFAIL(qPrintable(QStringLiteral("affine[%1][%2] = %3, nibabel says %4").arg(r).arg(c).arg(ras[c][r]).arg(want)));
         }
-}
-
-QByteArray readAll(const QString &path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
-bool writeAll(const QString &path, const QByteArray &bytes)
-{
-    QFile f(path);
-    return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
 }
 
 } // namespace
@@ -126,8 +115,8 @@ private Q_SLOTS:
         if (!m_made)
             QSKIP("nibabel is not available to make the files");
         QFETCH(QString, what);
-        QByteArray nii = readAll(m_dir.filePath(QStringLiteral("nifti2.nii")));
-        QByteArray n1 = readAll(m_dir.filePath(QStringLiteral("scaled.nii")));
+        QByteArray nii = test::readFileBytes(m_dir.filePath(QStringLiteral("nifti2.nii")));
+        QByteArray n1 = test::readFileBytes(m_dir.filePath(QStringLiteral("scaled.nii")));
         QVERIFY(n1.size() > 352);
         QTemporaryDir dir;
         QString path = dir.filePath(QStringLiteral("bad.nii"));
@@ -139,7 +128,7 @@ private Q_SLOTS:
         else if (what == u"one byte short")
             n1.chop(1);
         else if (what == u"gzip cut") {
-            n1 = readAll(m_dir.filePath(QStringLiteral("qform_only.nii.gz")));
+            n1 = test::readFileBytes(m_dir.filePath(QStringLiteral("qform_only.nii.gz")));
             n1 = n1.left(n1.size() / 2);
             path = dir.filePath(QStringLiteral("bad.nii.gz"));
         } else if (what == u"dim0 zero")
@@ -157,12 +146,12 @@ private Q_SLOTS:
         else if (what == u"empty")
             n1.clear();
         else if (what == u"img missing") {
-            QVERIFY(writeAll(dir.filePath(QStringLiteral("lonely.hdr")), readAll(m_dir.filePath(QStringLiteral("pair.hdr")))));
+            QVERIFY(test::writeFileBytes(dir.filePath(QStringLiteral("lonely.hdr")), test::readFileBytes(m_dir.filePath(QStringLiteral("pair.hdr")))));
             path = dir.filePath(QStringLiteral("lonely.hdr"));
         }
         Q_UNUSED(nii);
         if (what != u"img missing")
-            QVERIFY(writeAll(path, n1));
+            QVERIFY(test::writeFileBytes(path, n1));
         const LoadResult r = readNifti(path);
         QVERIFY2(!r.ok(), "a damaged file must not load");
         QVERIFY(!r.error.isEmpty());

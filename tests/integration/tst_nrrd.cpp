@@ -5,6 +5,7 @@
 #include "core/io/nrrdreader.h"
 
 #include "common/ioclinicalreference.h"
+#include "common/iofixtures.h"
 
 #include <QJsonArray>
 #include <QJsonObject>
@@ -16,18 +17,6 @@ using namespace palpate;
 namespace {
 
 const QString kMake = QStringLiteral(PALPATE_SOURCE_DIR "/tests/integration/scripts/make_nrrd.py");
-
-QByteArray readAll(const QString &path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
-bool writeAll(const QString &path, const QByteArray &bytes)
-{
-    QFile f(path);
-    return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
-}
 
 } // namespace
 
@@ -96,8 +85,8 @@ private Q_SLOTS:
         QFETCH(QString, what);
         QTemporaryDir dir;
         QString path = dir.filePath(QStringLiteral("bad.nrrd"));
-        QByteArray raw = readAll(m_dir.filePath(QStringLiteral("lps_raw.nrrd")));
-        const QByteArray gz = readAll(m_dir.filePath(QStringLiteral("ras_gzip.nrrd")));
+        QByteArray raw = test::readFileBytes(m_dir.filePath(QStringLiteral("lps_raw.nrrd")));
+        const QByteArray gz = test::readFileBytes(m_dir.filePath(QStringLiteral("ras_gzip.nrrd")));
         const qsizetype headerEnd = raw.indexOf("\n\n") + 2;
         QByteArray bytes;
         auto header = [&](const char *lines) { return QByteArray("NRRD0004\n") + lines + "\n\n"; };
@@ -112,7 +101,7 @@ private Q_SLOTS:
             path = dir.filePath(QStringLiteral("bad.nhdr"));
         } else if (what == u"detached data short") {
             bytes = header("type: short\ndimension: 3\nsizes: 4 4 4\nendian: little\nencoding: raw\ndata file: short.raw");
-            QVERIFY(writeAll(dir.filePath(QStringLiteral("short.raw")), QByteArray(100, 'x')));
+            QVERIFY(test::writeFileBytes(dir.filePath(QStringLiteral("short.raw")), QByteArray(100, 'x')));
             path = dir.filePath(QStringLiteral("bad.nhdr"));
         } else if (what == u"sizes mismatch dimension")
             bytes = header("type: uchar\ndimension: 3\nsizes: 4 4\nencoding: raw") + QByteArray(16, 'a');
@@ -130,7 +119,7 @@ private Q_SLOTS:
             bytes = QByteArray("NRRD0004\n\x01\x02\x03 nonsense ::: \n\n") + QByteArray(10, 'a');
         else if (what == u"bad space directions")
             bytes = header("type: uchar\ndimension: 3\nspace: LPS\nsizes: 2 2 2\nspace directions: (1,0,0) (0,0,0) (0,0,1)\nencoding: raw") + QByteArray(8, 'a');
-        QVERIFY(writeAll(path, bytes));
+        QVERIFY(test::writeFileBytes(path, bytes));
         const LoadResult r = readNrrd(path);
         QVERIFY2(!r.ok(), "a damaged file must not load");
         QVERIFY(!r.error.isEmpty());
