@@ -46,6 +46,9 @@ for harness in "$build"/fuzz/fuzz_*; do
   [ -d "$seeds/$name" ] && seed_args+=("$seeds/$name")
   # Inputs that once crashed or leaked (committed): each run starts by replaying them.
   [ -d "$here/fuzz/regressions/$name" ] && seed_args+=("$here/fuzz/regressions/$name")
+  # A harness whose input is structured text (the session JSON) has a dictionary of its keys: fuzz/<harness>.dict.
+  dict_args=()
+  [ -f "$here/fuzz/$name.dict" ] && dict_args+=("-dict=$here/fuzz/$name.dict")
   log="$build/$name.log"
   # The harnesses cap volumes at PALPATE_MAX_VOLUME_MB=512 (fuzz/fuzzinput.cpp), below -malloc_limit_mb, so a
   # header that asks for more is refused by the reader's own check; a bigger malloc is a missing check.
@@ -57,7 +60,7 @@ for harness in "$build"/fuzz/fuzz_*; do
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions="$here/tests/sanitizer/ubsan.supp" \
   QT_LOGGING_RULES="*=false" \
     "$harness" -max_total_time="$seconds" -rss_limit_mb=3072 -malloc_limit_mb=2048 -timeout=20 \
-      -artifact_prefix="$build/artifacts/$name-" -print_final_stats=1 "$corpus" "${seed_args[@]}" >"$log" 2>&1 || rc=$?
+      -artifact_prefix="$build/artifacts/$name-" -print_final_stats=1 "${dict_args[@]}" "$corpus" "${seed_args[@]}" >"$log" 2>&1 || rc=$?
   if [ $rc -ne 0 ]; then
     echo "FAILED: $name (exit $rc, see $log)"; grep -E "^==[0-9]+==|SUMMARY|runtime error|Test unit written" "$log" | head -20; status=1
   fi

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "ui/screenshotaction.h"
 
+#include "core/io/savefilecommit.h"
 #include "render/offscreenrenderer.h"
 #include "ui/slice/sliceview.h"
 #include "ui/viewlayout.h"
@@ -59,8 +60,10 @@ QImage ScreenshotAction::renderView(
 
 bool ScreenshotAction::savePng(const QImage &image, const QString &path, QString *error)
 {
+    // commitSaveFile, not commit(): on a full disk Qt 6.4's commit() drops the failing flush of a small PNG and
+    // reports success with an empty file in place of the old one (tests/gui/tst_screenshotfault.cpp).
     QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || !image.save(&file, "PNG") || !file.commit()) {
+    if (!file.open(QIODevice::WriteOnly) || !image.save(&file, "PNG") || !commitSaveFile(file)) {
         if (error)
             *error = tr("%1: cannot write the PNG: %2").arg(path, file.errorString());
         return false;

@@ -6,6 +6,8 @@
 #include <QJsonObject>
 
 #include <cmath>
+#include <limits>
+#include <type_traits>
 
 namespace palpate {
 
@@ -16,6 +18,16 @@ constexpr const char *kFormat = "palpate-session";
 QJsonArray vec(const glm::dvec3 &v)
 {
     return QJsonArray { v.x, v.y, v.z };
+}
+
+// A float field holds what a float can: a larger double would become infinity, which JSON cannot store, so the
+// session would load but not save (found by fuzz/fuzz_session.cpp).
+template<typename T> bool fitsValueType(double d)
+{
+    if constexpr (std::is_same_v<T, float>)
+        return std::abs(d) <= double(std::numeric_limits<float>::max());
+    else
+        return true;
 }
 
 // Reads one session; the first problem wins and names the field, so a malformed file says where it is wrong.
@@ -67,7 +79,7 @@ public:
         if (!v.isArray() || a.size() != n)
             return fail(QStringLiteral("%1 must be an array of %2 numbers").arg(where).arg(n));
         for (int i = 0; i < n; ++i) {
-            if (!a[i].isDouble() || !std::isfinite(a[i].toDouble()))
+            if (!a[i].isDouble() || !std::isfinite(a[i].toDouble()) || !fitsValueType<typename V::value_type>(a[i].toDouble()))
                 return fail(QStringLiteral("%1 must be an array of %2 numbers").arg(where).arg(n));
             (*out)[i] = typename V::value_type(a[i].toDouble());
         }
@@ -180,9 +192,21 @@ QJsonObject cameraToJson(const Camera &c)
 bool cameraFromJson(Reader &r, const QJsonObject &o, Camera *c)
 {
     const QString w = QStringLiteral("camera");
-    return r.vector(o, "position", &c->position, w) && r.vector(o, "focalPoint", &c->focalPoint, w)
-        && r.vector(o, "viewUp", &c->viewUp, w) && r.number(o, "viewAngleDeg", &c->viewAngleDeg, w)
-        && r.boolean(o, "orthographic", &c->orthographic, w) && r.number(o, "parallelScale", &c->parallelScale, w);
+    if (!(r.vector(o, "position", &c->position, w) && r.vector(o, "focalPoint", &c->focalPoint, w)
+            && r.vector(o, "viewUp", &c->viewUp, w) && r.number(o, "viewAngleDeg", &c->viewAngleDeg, w)
+            && r.boolean(o, "orthographic", &c->orthographic, w)
+            && r.number(o, "parallelScale", &c->parallelScale, w)))
+        return false;
+    // A camera without a view direction or an up that is not across it has no view matrix: every ray and pick
+    // would be NaN (and a NaN pick converted to a voxel index is undefined behaviour).
+    const glm::dvec3 d = c->focalPoint - c->position;
+    const double along = glm::length(d), up = glm::length(c->viewUp);
+    if (!(along > 1e-9) || !std::isfinite(along) || !(up > 1e-9) || !std::isfinite(up)
+        || !(glm::length(glm::cross(d / along, c->viewUp / up)) > 1e-6))
+        return r.fail(QStringLiteral("camera: position and focalPoint must differ and viewUp must cross the view"));
+    if (!(c->viewAngleDeg > 0.0 && c->viewAngleDeg < 180.0) || !(c->parallelScale > 0.0))
+        return r.fail(QStringLiteral("camera: viewAngleDeg must be in (0, 180) and parallelScale positive"));
+    return true;
 }
 
 const char *const kBlendNames[] = { "composite", "maximum", "minimum", "average", "isosurface" };
@@ -218,6 +242,8 @@ bool floatField(Reader &r, const QJsonObject &o, const char *key, float *out, co
     double d = *out;
     if (!r.number(o, key, &d, where))
         return false;
+    if (!fitsValueType<float>(d))
+        return r.fail(QStringLiteral("%1.%2 is out of range").arg(where, QLatin1String(key)));
     *out = float(d);
     return true;
 }
@@ -255,9 +281,14 @@ bool settingsFromJson(Reader &r, const QJsonObject &o, RenderSettings *s)
         && r.integer(o, "inverseIterations", &s->inverseIterations, w) && r.vector(o, "background", &s->background, w);
     if (!ok)
         return false;
-    if (!(s->sampleDistance > 0.0) || !(s->opacityUnitDistance > 0.0) || s->inverseIterations < 0
+    // Both distances are fractions of the smallest voxel spacing. A tiny sample distance is a frame that never
+    // ends (1e-9 would take billions of samples per ray and hang the GPU), so a session is held to what a person
+    // could mean: 1/100 to 100 voxels per sample.
+    if (!(s->sampleDistance >= 0.01 && s->sampleDistance <= 100.0)
+        || !(s->opacityUnitDistance >= 0.01 && s->opacityUnitDistance <= 100.0) || s->inverseIterations < 0
         || s->inverseIterations > 64)
-        return r.fail(QStringLiteral("renderSettings: sample distances must be positive and inverseIterations 0..64"));
+        return r.fail(QStringLiteral(
+            "renderSettings: sampleDistance and opacityUnitDistance must be in 0.01..100 and inverseIterations 0..64"));
     return true;
 }
 

@@ -2,6 +2,7 @@
 #include "core/session/sessionfile.h"
 
 #include "core/deform/deformationstatefile.h"
+#include "core/io/savefilecommit.h"
 #include "core/io/volumeloader.h"
 
 #include <QDir>
@@ -45,24 +46,27 @@ bool SessionFile::save(const QString &path, const Session &session, const Deform
     Session out = session;
     out.volumeSource = relativePath(path, session.volumeSource);
     out.deformationFile.clear();
-    if (deformation) {
-        const QString statePath = deformationPathFor(path);
-        if (!DeformationStateFile::save(statePath, *deformation, error))
-            return false;
+    const QString statePath = deformationPathFor(path);
+    if (deformation)
         out.deformationFile = relativePath(path, statePath);
-    }
+    auto fail = [&](const QString &why) {
+        if (error)
+            *error = why;
+        return false;
+    };
+    // The session is written and flushed to its temporary file before the state file is replaced, so a folder
+    // that cannot take it (full, read-only, missing) fails before either old file is touched. commitSaveFile, not
+    // commit(): Qt 6.4's commit() drops a failing flush and would commit an empty session over the old one.
     QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
-        if (error)
-            *error = QStringLiteral("%1: cannot write: %2").arg(path, file.errorString());
-        return false;
-    }
+    if (!file.open(QIODevice::WriteOnly))
+        return fail(QStringLiteral("%1: cannot write: %2").arg(path, file.errorString()));
     const QByteArray json = out.toJson();
-    if (file.write(json) != json.size() || !file.commit()) {
-        if (error)
-            *error = QStringLiteral("%1: cannot write: %2").arg(path, file.errorString());
+    if (file.write(json) != json.size() || !file.flush())
+        return fail(QStringLiteral("%1: cannot write: %2").arg(path, file.errorString()));
+    if (deformation && !DeformationStateFile::save(statePath, *deformation, error))
         return false;
-    }
+    if (!commitSaveFile(file))
+        return fail(QStringLiteral("%1: cannot write: %2").arg(path, file.errorString()));
     return true;
 }
 

@@ -10,7 +10,9 @@
 #include "core/deform/deformationstatefile.h"
 #include "core/io/rawwriter.h"
 #include "core/io/volumewriter.h"
+#include "core/session/sessionfile.h"
 #include "core/tf/transferfunction.h"
+#include "common/savefaultfixtures.h"
 
 #include <QDir>
 #include <QFile>
@@ -18,14 +20,11 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include <sys/mount.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 #include <functional>
 
 using namespace palpate;
+using palpate::test::fillUp;
+using palpate::test::TinyTmpfs;
 
 namespace {
 
@@ -68,6 +67,13 @@ std::vector<SaveCase> saveCases()
     }();
     static const InverseDisplacement inverse = InverseDisplacement::compute(state.field, state.volume, glm::ivec3(12, 10, 8));
     static const TransferFunction tf = TransferFunction::defaultRamp(volume->histogram());
+    static const Session session = [] {
+        Session s;
+        s.volumeSource = QStringLiteral("phantom:shepp-logan");
+        s.transferFunction = tf;
+        s.windowState = QByteArray(300, '\x5a');
+        return s;
+    }();
     auto exporter = [](const QString &path, QString *e) { return DeformationExport::write(path, inverse, e); };
     auto volumeSaver = [](const QString &path, QString *e) { return saveVolume(*volume, path, e); };
     auto rawSaver = [](RawHeaderKind kind) {
@@ -82,6 +88,8 @@ std::vector<SaveCase> saveCases()
         {"export .nrrd", QStringLiteral("field.nrrd"), exporter},
         {"export .mha", QStringLiteral("field.mha"), exporter},
         {"export .nii.gz", QStringLiteral("field.nii.gz"), exporter},
+        {"session", QStringLiteral("work.palpate"), [](const QString &p, QString *e) { return SessionFile::save(p, session, &state, e); }},
+        {"session without deformation", QStringLiteral("work.palpate"), [](const QString &p, QString *e) { return SessionFile::save(p, session, nullptr, e); }},
         {"transfer function", QStringLiteral("tf.json"), [](const QString &p, QString *e) { return tf.saveToFile(p, e); }},
         {"volume .nrrd", QStringLiteral("volume.nrrd"), volumeSaver},
         {"volume .nii.gz", QStringLiteral("volume.nii.gz"), volumeSaver},
@@ -90,61 +98,17 @@ std::vector<SaveCase> saveCases()
     };
 }
 
-QByteArray readAll(const QString &path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
-// The existing files a save may replace: the target, and for RAW the header beside it.
+// The existing files a save may replace: the target, for RAW the header beside it, for a session its state file.
 QStringList targetsOf(const QString &dir, const QString &fileName)
 {
     QStringList out{QDir(dir).filePath(fileName)};
+    if (fileName.endsWith(u".palpate"))
+        out << SessionFile::deformationPathFor(out.front());
     if (fileName.endsWith(u".raw")) {
         const QString base = QDir(dir).filePath(fileName.chopped(4));
         out << base + QStringLiteral(".nhdr") << base + QStringLiteral(".dat");
     }
     return out;
-}
-
-// A tmpfs mounted for one test (root only); unmounted when it goes out of scope.
-class TinyTmpfs
-{
-public:
-    explicit TinyTmpfs(const QString &dir, const char *options) : m_dir(QFile::encodeName(dir))
-    {
-        if (::mount("tmpfs", m_dir.constData(), "tmpfs", 0, options) == 0)
-            m_mounted = true;
-        else
-            m_error = QString::fromLocal8Bit(std::strerror(errno));
-    }
-    ~TinyTmpfs()
-    {
-        if (m_mounted)
-            ::umount2(m_dir.constData(), MNT_DETACH);
-    }
-    bool mounted() const { return m_mounted; }
-    QString error() const { return m_error; }
-    bool remountReadOnly() { return ::mount("tmpfs", m_dir.constData(), "tmpfs", MS_REMOUNT | MS_RDONLY, nullptr) == 0; }
-
-private:
-    QByteArray m_dir;
-    bool m_mounted = false;
-    QString m_error;
-};
-
-// Writes until the file system refuses another byte.
-bool fillUp(const QString &dir)
-{
-    QFile filler(QDir(dir).filePath(QStringLiteral("filler")));
-    if (!filler.open(QIODevice::WriteOnly | QIODevice::Unbuffered))
-        return false;
-    const QByteArray page(4096, 'x');
-    while (filler.write(page) == page.size()) {
-    }
-    while (filler.write("x", 1) == 1) {
-    }
-    return true;
 }
 
 } // namespace
@@ -153,7 +117,7 @@ class TestSaveFault : public QObject
 {
     Q_OBJECT
 
-    static bool isRoot() { return ::geteuid() == 0; }
+    static bool isRoot() { return test::runningAsRoot(); }
 
     // Puts an old version of every target in place (before the fault is armed).
     static QMap<QString, QByteArray> plantOldFiles(const QString &dir, const QString &fileName)
@@ -182,7 +146,7 @@ class TestSaveFault : public QObject
         QVERIFY2(error.contains(reason), qPrintable(QStringLiteral("%1: '%2' does not say why (expected /%3/)")
                                                          .arg(QLatin1String(c.name), error, reason.pattern())));
         for (auto it = old.begin(); it != old.end(); ++it)
-            QVERIFY2(readAll(it.key()) == it.value(), qPrintable(QStringLiteral("%1: %2 was changed").arg(QLatin1String(c.name), it.key())));
+            QVERIFY2(test::readFileBytes(it.key()) == it.value(), qPrintable(QStringLiteral("%1: %2 was changed").arg(QLatin1String(c.name), it.key())));
         const QStringList after = QDir(dir).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot);
         QVERIFY2(after == before, qPrintable(QStringLiteral("%1: left %2").arg(QLatin1String(c.name), after.join(u' '))));
     }
@@ -206,7 +170,7 @@ private Q_SLOTS:
         const QMap<QString, QByteArray> old = plantOldFiles(dir.path(), c.fileName);
         QString error;
         QVERIFY2(c.save(dir.filePath(c.fileName), &error), qPrintable(error));
-        QVERIFY(readAll(dir.filePath(c.fileName)) != old.value(dir.filePath(c.fileName)));
+        QVERIFY(test::readFileBytes(dir.filePath(c.fileName)) != old.value(dir.filePath(c.fileName)));
     }
 
     void fullDisk_data() { addRows(); }

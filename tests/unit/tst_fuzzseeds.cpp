@@ -9,6 +9,7 @@
 #include "core/io/rawwriter.h"
 #include "core/io/volumeloader.h"
 #include "core/io/volumewriter.h"
+#include "core/session/sessionfile.h"
 #include "core/tf/tfpresets.h"
 #include "core/tf/transferfunction.h"
 #include "fuzz/rawfuzzinput.h"
@@ -220,6 +221,52 @@ private Q_SLOTS:
             const QString path = dir + QLatin1Char('/') + QLatin1String(name);
             QVERIFY2(DeformationStateFile::save(path, state, &error), qPrintable(error));
             QVERIFY2(DeformationStateFile::load(path, &error), qPrintable(error));
+        }
+    }
+
+    void session()
+    {
+        // A minimal phantom session and one with every field set (RAW import parameters, DICOM series, crop,
+        // clip, crosshair, window state, a deformation file beside it), as File ▸ Save Session writes them.
+        const QString dir = harnessDir("fuzz_session");
+        Session minimal;
+        minimal.volumeSource = QStringLiteral("phantom:shepp-logan");
+        Session rich;
+        rich.volumeSource = QStringLiteral("head_64x64x32_int16.raw");
+        rich.loadOptions.raw.dims = glm::ivec3(64, 64, 32);
+        rich.loadOptions.raw.type = VoxelType::Int16;
+        rich.loadOptions.raw.bigEndian = true;
+        rich.loadOptions.raw.headerSkip = 512;
+        rich.loadOptions.raw.spacing = glm::dvec3(0.9, 0.9, 2.5);
+        rich.loadOptions.seriesId = QStringLiteral("1.2.840.99.1|ct");
+        Histogram h;
+        h.lo = -1000;
+        h.hi = 2000;
+        h.counts.assign(256, 1);
+        rich.transferFunction = TransferFunction::defaultRamp(h);
+        rich.transferFunction.setStiffnessCurve({ { -100.0, 0.1 }, { 300.0, 1.0 } });
+        rich.camera.position = { 10.0, -250.0, 17.0 };
+        rich.camera.orthographic = true;
+        rich.camera.parallelScale = 80.0;
+        RenderSettings &r = rich.renderSettings;
+        r.blendMode = BlendMode::Isosurface;
+        r.isoValue = 300.0;
+        r.shading = true;
+        r.material = { 0.1f, 0.6f, 0.45f, 33.0f };
+        r.crop = { true, { 0.1, 0.2, 0.3 }, { 0.9, 0.8, 0.7 } };
+        r.clip = { true, { 10.0, -20.0, 30.0 }, { 0.0, 0.6, 0.8 } };
+        r.inverseIterations = 5;
+        r.background = { 0.1f, 0.2f, 0.3f };
+        rich.deformationFile = QStringLiteral("head.deformation.nrrd");
+        rich.crosshair = glm::dvec3(-12.25, 40.5, 99.0);
+        rich.windowGeometry = QByteArray("\x01\xd9\xd0\xcb\x00\x03", 6);
+        rich.windowState = QByteArray(40, '\x7f');
+        rich.maximisedView = 2;
+        for (const auto &[name, s] : { std::pair { "minimal.palpate", minimal }, std::pair { "rich.palpate", rich } }) {
+            const QString path = test::writeTestFile(dir, QLatin1String(name), s.toJson());
+            QVERIFY(!path.isEmpty());
+            QString error;
+            QVERIFY2(SessionFile::load(path, &error), qPrintable(error));
         }
     }
 

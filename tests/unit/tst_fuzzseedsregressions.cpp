@@ -7,7 +7,9 @@
 #include "core/io/allocationlimit.h"
 #include "core/io/volumeloader.h"
 #include "core/io/volumewriter.h"
+#include "core/session/sessionfile.h"
 
+#include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
@@ -167,6 +169,29 @@ private Q_SLOTS:
             QVERIFY(!DeformationStateFile::load(bad, &error));
             QVERIFY2(error.contains(u"out of range"), qPrintable(error));
         }
+    }
+
+    void sessionThatWouldNotSaveAgainIsRefused()
+    {
+        // fuzz/regressions/fuzz_session/crash-*: material.ambient and background[0] of 1e300 loaded (as float
+        // infinity), and File ▸ Save Session then wrote JSON that no longer loaded. Refused now, naming the field.
+        const QDir regressions(QStringLiteral(PALPATE_SOURCE_DIR "/fuzz/regressions/fuzz_session"));
+        const QStringList files = regressions.entryList(QDir::Files);
+        QVERIFY(!files.isEmpty());
+        for (const QString &f : files) {
+            QString error;
+            const std::optional<Session> s = SessionFile::load(regressions.filePath(f), &error);
+            if (s) {
+                // Anything the fuzzer kept that does load must round-trip, as the harness demands.
+                const std::optional<Session> again = Session::fromJson(s->toJson(), &error);
+                QVERIFY2(again && *again == *s, qPrintable(f + QStringLiteral(": ") + error));
+                continue;
+            }
+            QVERIFY2(error.contains(f), qPrintable(error));
+        }
+        QString error;
+        QVERIFY(!SessionFile::load(regressions.filePath(files.filter(QStringLiteral("crash-")).value(0)), &error));
+        QVERIFY2(error.contains(u"out of range") || error.contains(u"renderSettings.background"), qPrintable(error));
     }
 };
 
