@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: MIT
 # The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer (gcc), run under xvfb-run.
 # Any ASan/UBSan/LSan report fails its test (abort_on_error, halt_on_error). Only third-party leaks are
-# suppressed, each with its reason, in tests/sanitizer/*.supp.
+# suppressed, each with its reason, in tests/sanitizer/*.supp. The gl/gui tests and the app of this build keep Mesa's
+# driver mapped until LeakSanitizer has scanned it (tests/sanitizer/keepmodulesloaded.cpp).
 # Usage: scripts/sanitize.sh [ctest args...]   Environment: PALPATE_ASAN_BUILD_DIR (default build-asan);
 # PALPATE_SANITIZE_LABELS (e.g. "unit|integration") builds and runs only the tests with those labels.
 set -euo pipefail
@@ -16,6 +17,8 @@ if [ -n "$labels" ]; then
   for dir in $(echo "$labels" | tr '|' ' '); do
     for src in "$here"/tests/"$dir"/tst_*.cpp; do targets="$targets $(basename "$src" .cpp)"; done
   done
+  # The GUI tests start the app itself (tst_recovery kills it mid-session and restores), so it is built too.
+  case "|$labels|" in *"|gui|"*) targets="$targets palpate" ;; esac
   export PALPATE_BUILD_TARGETS="$targets"
   set -- -L "$labels" "$@"
 fi

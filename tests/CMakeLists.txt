@@ -33,6 +33,10 @@ foreach(label unit integration gl gui)
     else()
       target_link_libraries(${name} PRIVATE palpate_core palpate_testcommon Qt6::Test)
     endif()
+    if(PALPATE_SANITIZE AND label MATCHES "^(gl|gui)$")
+      # Keeps Mesa's DRI driver mapped until LeakSanitizer has scanned it (see the file).
+      target_sources(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/keepmodulesloaded.cpp)
+    endif()
     target_compile_definitions(${name} PRIVATE
       PALPATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PALPATE_BINARY_DIR="${PROJECT_BINARY_DIR}")
     palpate_set_warnings(${name})
