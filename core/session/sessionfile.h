@@ -21,7 +21,9 @@ public:
 
     // Writes the deformation state (when given) and then the session, both through QSaveFile. `session` holds
     // absolute paths (or a "phantom:" source); they are written relative to the session's folder.
-    // False with the path and reason in *error; a failed save leaves any earlier files whole.
+    // False with the path and reason in *error; a failed save leaves any earlier files whole: the session is
+    // written and flushed to its temporary file before the state file is replaced, so only a failure of the final
+    // rename could leave a new state file beside the old session (tests/integration/tst_savefault.cpp).
     static bool save(const QString &path, const Session &session, const DeformationState *deformation, QString *error);
 
     // Reads a session and resolves its paths against the session's folder (absolute in the result).
