@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "render/displacementtexture.h"
 
+#include "render/glallocationcheck.h"
 #include "render/texture3d.h"
 
 #include <algorithm>
@@ -70,6 +71,8 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
     if (sameGrid && m_revision == field->revision() && !m_haveDirty)
         return m_active;
     if (!m_id) {
+        while (gl.glGetError() != GL_NO_ERROR) {
+        }
         m_id = createTexture3D(gl, GL_LINEAR);
         m_corrB = createTexture3D(gl, GL_LINEAR);
         m_corrC = createTexture3D(gl, GL_LINEAR);
@@ -84,6 +87,17 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
             gl.glBindTexture(GL_TEXTURE_3D, id);
             gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA32F, n.x, n.y, n.z, 0, GL_RGBA, GL_FLOAT, nullptr);
         }
+        const QString failure = textureAllocationError(gl);
+        if (!failure.isEmpty()) {
+            // Drawn undeformed meanwhile (the renderer says so); the next sync tries again.
+            m_allocationError = QStringLiteral("the %1×%2×%3 deformation grid's textures could not be allocated (%4)")
+                                    .arg(n.x).arg(n.y).arg(n.z).arg(failure);
+            gl.glBindTexture(GL_TEXTURE_3D, 0);
+            release(gl);
+            m_active = false;
+            return false;
+        }
+        m_allocationError.clear();
         uploadBox(gl, *field, glm::ivec3(0), n - 1);
     } else if (m_haveDirty) {
         // C at a node takes its neighbours' u: the nodes next to the changed box change too.

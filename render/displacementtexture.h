@@ -5,6 +5,8 @@
 #include "core/raycast/deformedsampling.h"
 #include "render/glfunctions.h"
 
+#include <QString>
+
 namespace palpate {
 
 // The displacement grid as three RGBA32F 3D textures holding exactly the field's values (mm) and the shading
@@ -37,7 +39,9 @@ public:
     const glm::dvec3 &outwardLo() const { return m_outwardLo; } // outwardExtentMm() of the field
     const glm::dvec3 &outwardHi() const { return m_outwardHi; }
     std::int64_t uploadedNodes() const { return m_uploadedNodes; } // total nodes sent, for tests
-    std::uint64_t version() const { return m_version; } // bumps on every upload: what depends on the values re-derives
+    std::uint64_t version() const { return m_version; }
+    // Why the last sync could not allocate the textures (GPU memory), or empty; the field is then inactive.
+    const QString &allocationError() const { return m_allocationError; } // bumps on every upload: what depends on the values re-derives
 
 private:
     void uploadBox(GlFunctions &gl, const DisplacementField &field, const glm::ivec3 &lo, const glm::ivec3 &hi);
@@ -60,6 +64,7 @@ private:
     glm::dvec3 m_outwardHi{0.0};
     std::int64_t m_uploadedNodes = 0;
     std::uint64_t m_version = 0;
+    QString m_allocationError;
 };
 
 } // namespace palpate

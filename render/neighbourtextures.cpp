@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "render/neighbourtextures.h"
 
+#include "render/glallocationcheck.h"
 #include "render/texture3d.h"
 
 #include <QtConcurrent/QtConcurrentMap>
@@ -103,7 +104,7 @@ bool NeighbourTextures::upload(GlFunctions &gl, const Volume &v, std::int64_t bu
             gl.glBindTexture(GL_TEXTURE_3D, m_minus);
             gl.glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, z0, n.x, n.y, depth, GL_RGBA, type, minus.data());
         }
-        ok = gl.glGetError() == GL_NO_ERROR;
+        ok = textureAllocationError(gl).isEmpty();
     });
     gl.glBindTexture(GL_TEXTURE_3D, 0);
     if (!ok) {

@@ -2,6 +2,7 @@
 #include "render/occupancytexture.h"
 
 #include "core/raycast/deformedoccupancy.h"
+#include "render/glallocationcheck.h"
 #include "render/texture3d.h"
 
 #include <algorithm>
@@ -30,13 +31,15 @@ glm::dvec3 OccupancyTexture::brickSizeMm() const
     return m_volume ? glm::dvec3(m_ranges.brickSize) * m_volume->geometry().spacing : glm::dvec3(1.0);
 }
 
-void OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64_t tableBake, const DisplacementField *field,
+bool OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64_t tableBake, const DisplacementField *field,
                               std::uint64_t fieldVersion, int iterations)
 {
     const std::uint64_t fieldRevision = field ? fieldVersion * 64 + std::uint64_t(std::clamp(iterations, 1, 63)) : 0;
     const bool restChanged = m_dirty || m_tableBake != tableBake;
-    if (!m_volume || (!restChanged && m_field == field && m_fieldRevision == fieldRevision))
-        return;
+    if (!m_volume)
+        return false;
+    if (!restChanged && m_field == field && m_fieldRevision == fieldRevision)
+        return m_id != 0;
     if (restChanged) {
         m_rest = m_ranges.classify(table, glm::ivec3(0));
         m_restDistance = m_ranges.emptyDistance(m_rest);
@@ -60,6 +63,8 @@ void OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64
     m_emptyFraction = field ? m_deformedEmpty
                             : (m_rest.empty() ? 0.0 : double(std::count(m_rest.begin(), m_rest.end(), std::uint8_t(0))) / double(m_rest.size()));
     const std::vector<std::uint8_t> &occ = field ? m_deformedDistance : m_restDistance;
+    while (gl.glGetError() != GL_NO_ERROR) {
+    }
     if (!m_id) {
         m_id = createTexture3D(gl, GL_NEAREST);
     } else {
@@ -69,8 +74,16 @@ void OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64
     const glm::ivec3 c = m_ranges.count;
     gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, c.x, c.y, c.z, 0, GL_RED, GL_UNSIGNED_BYTE, occ.data());
     gl.glBindTexture(GL_TEXTURE_3D, 0);
+    m_allocationError = textureAllocationError(gl);
+    if (!m_allocationError.isEmpty()) {
+        release(gl); // the frame goes without skipping (the same image) and the next update tries again
+        m_field = nullptr;
+        m_fieldRevision = ~std::uint64_t(0);
+        return false;
+    }
     m_tableBake = tableBake;
     m_dirty = false;
+    return true;
 }
 
 void OccupancyTexture::release(GlFunctions &gl)

@@ -5,6 +5,8 @@
 #include "core/raycast/brickranges.h"
 #include "render/glfunctions.h"
 
+#include <QString>
+
 namespace palpate {
 
 // TF-aware empty-space skipping: brick min/max ranges computed once per volume, classified against the baked
@@ -15,8 +17,9 @@ class OccupancyTexture
 public:
     void setVolume(const ConstVolumePtr &sampled);
     // field: null when undeformed; fieldVersion (DisplacementTexture::version) and the inverse iterations say
-    // when to recompute.
-    void update(GlFunctions &gl, const TfTable &table, std::uint64_t classificationKey, const DisplacementField *field,
+    // when to recompute. False when the texture could not be allocated (allocationError() says why): draw
+    // without skipping then.
+    bool update(GlFunctions &gl, const TfTable &table, std::uint64_t classificationKey, const DisplacementField *field,
                 std::uint64_t fieldVersion, int iterations);
     void release(GlFunctions &gl);
 
@@ -26,6 +29,7 @@ public:
     glm::vec3 occScale() const;   // brick coordinates -> occupancy texture coordinates
     glm::dvec3 brickSizeMm() const;
     double emptyFraction() const { return m_emptyFraction; }
+    const QString &allocationError() const { return m_allocationError; }
 
 private:
     GLuint m_id = 0;
@@ -42,6 +46,7 @@ private:
     std::uint64_t m_fieldRevision = 0;
     bool m_dirty = true;
     double m_emptyFraction = 0.0;
+    QString m_allocationError;
 };
 
 } // namespace palpate

@@ -153,8 +153,27 @@ bool VolumeRenderer::syncVolume()
         qCWarning(lcRenderer).noquote() << error;
     }
     if (m_volumeTexture.notice() != before)
-        Q_EMIT noticeChanged(m_volumeTexture.notice());
+        Q_EMIT noticeChanged(notice());
     return ok;
+}
+
+QString VolumeRenderer::notice() const
+{
+    QStringList parts;
+    for (const QString &p : {m_volumeTexture.notice(), m_gpuNotice})
+        if (!p.isEmpty())
+            parts << p;
+    return parts.join(QLatin1Char(' '));
+}
+
+void VolumeRenderer::setGpuNotice(const QString &notice)
+{
+    if (notice == m_gpuNotice)
+        return;
+    m_gpuNotice = notice;
+    if (!notice.isEmpty())
+        qCWarning(lcRenderer).noquote() << notice;
+    Q_EMIT noticeChanged(this->notice());
 }
 
 GLuint VolumeRenderer::lodFramebuffer(const QSize &size)
@@ -262,10 +281,16 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
                                             composite ? double(probe.opacityExponent) : 1.0, m_tableSize);
     Q_UNUSED(rebaked);
     const bool deform = m_fieldTexture.sync(gl, m_field);
-    const bool skipping = composite && settings.emptySpaceSkipping;
+    bool skipping = composite && settings.emptySpaceSkipping;
     if (skipping)
-        m_occupancy.update(gl, m_tfTexture.table(), m_tfTexture.classificationKey(), deform ? m_field : nullptr,
-                            m_fieldTexture.version(), std::clamp(settings.inverseIterations, 1, 16));
+        skipping = m_occupancy.update(gl, m_tfTexture.table(), m_tfTexture.classificationKey(), deform ? m_field : nullptr,
+                                      m_fieldTexture.version(), std::clamp(settings.inverseIterations, 1, 16));
+    QStringList gpu;
+    if (m_field && !m_fieldTexture.allocationError().isEmpty())
+        gpu << QStringLiteral("Deformation not shown: %1.").arg(m_fieldTexture.allocationError());
+    if (composite && settings.emptySpaceSkipping && !skipping && !m_occupancy.allocationError().isEmpty())
+        gpu << QStringLiteral("Empty-space skipping off: its texture could not be allocated (%1).").arg(m_occupancy.allocationError());
+    setGpuNotice(gpu.join(QLatin1Char(' ')));
 
     RaycastFeatures features;
     features.blend = settings.blendMode;

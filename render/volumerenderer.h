@@ -53,7 +53,9 @@ public:
     bool render(const Camera &camera, const RenderSettings &settings, const QSize &viewport, GLuint fbo);
 
     double lastGpuMs() const { return m_timer.lastMs(); } // the previous frame's GPU time, -1 when unknown
-    QString notice() const { return m_volumeTexture.notice(); }
+    // What the view should say about what it cannot show as asked: a downsampled volume, a deformation or the
+    // skipping left out for want of GPU memory. Empty when all is shown.
+    QString notice() const;
     QString lastError() const { return m_error; }
     ConstVolumePtr volume() const { return m_volume; }
     ConstVolumePtr sampledVolume() const { return m_volumeTexture.sampled(); }
@@ -82,6 +84,8 @@ private:
     std::int64_t m_budget = defaultTextureBudget;
     bool m_volumeDirty = true;
     QString m_error;
+    QString m_gpuNotice;
+    void setGpuNotice(const QString &notice);
 
     VolumeTexture m_volumeTexture;
     TfTexture m_tfTexture;

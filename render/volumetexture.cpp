@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "render/volumetexture.h"
 
+#include "render/glallocationcheck.h"
 #include "render/texture3d.h"
 #include "render/volumedownsampler.h"
 
@@ -103,13 +104,11 @@ bool VolumeTexture::upload(GlFunctions &gl, const ConstVolumePtr &volume, std::i
             gl.glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, z, n.x, n.y, depth, GL_RED, fmt.type, buf.data());
         }
     }
-    const GLenum err = gl.glGetError();
+    const QString failure = textureAllocationError(gl);
     gl.glBindTexture(GL_TEXTURE_3D, 0);
-    if (err != GL_NO_ERROR) {
+    if (!failure.isEmpty()) {
         if (error)
-            *error = QStringLiteral("could not upload a %1×%2×%3 volume texture (%4)")
-                         .arg(n.x).arg(n.y).arg(n.z)
-                         .arg(err == GL_OUT_OF_MEMORY ? QStringLiteral("out of GPU memory") : QStringLiteral("GL error 0x%1").arg(err, 0, 16));
+            *error = QStringLiteral("could not upload a %1×%2×%3 volume texture (%4)").arg(n.x).arg(n.y).arg(n.z).arg(failure);
         release(gl);
         return false;
     }

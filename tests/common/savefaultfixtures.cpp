@@ -49,10 +49,4 @@ bool fillUp(const QString &dir)
     return true;
 }
 
-QByteArray readFileBytes(const QString &path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
 } // namespace palpate::test

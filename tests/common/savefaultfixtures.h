@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "common/iofixtures.h" // readFileBytes
+
 #include <QByteArray>
 #include <QString>
 
@@ -31,8 +33,5 @@ private:
 
 // Writes into dir/filler until the file system refuses another byte.
 bool fillUp(const QString &dir);
-
-// The file's bytes; empty when it cannot be read.
-QByteArray readFileBytes(const QString &path);
 
 } // namespace palpate::test

@@ -3,6 +3,7 @@
 // dilated occupancy) against the CPU reference.
 #include "common/renderfixtures.h"
 #include "core/raycast/cpuraycaster.h"
+#include "render/glallocationcheck.h"
 #include "render/offscreenrenderer.h"
 
 #include <QtTest>
@@ -154,6 +155,44 @@ private Q_SLOTS:
             const QImage withZero = renderGl(rs, &zero);
             QCOMPARE(withZero, none);
         }
+    }
+
+    void gpuAllocationFailureIsReportedAndRecovered()
+    {
+        // A GPU out of memory for the deformation's textures: the frame is drawn undeformed with a notice in
+        // words, nothing is lost, and the next frame that can allocate shows the deformation again.
+        DisplacementField field(glm::ivec3(11, 10, 12), m_volume->geometry().boxSizeMm());
+        bulge(field, 3.0);
+        RenderSettings rs;
+        const QImage undeformed = renderGl(rs, nullptr);
+        QVERIFY(m_gl.renderer().notice().isEmpty());
+        simulateTextureAllocationFailures(1);
+        const QImage failed = renderGl(rs, &field);
+        const QString notice = m_gl.renderer().notice();
+        QVERIFY2(notice.contains(QStringLiteral("Deformation not shown")) && notice.contains(QStringLiteral("out of GPU memory")),
+                 qPrintable(notice));
+        QCOMPARE(failed, undeformed);
+        const QImage recovered = renderGl(rs, &field);
+        QVERIFY2(m_gl.renderer().notice().isEmpty(), qPrintable(m_gl.renderer().notice()));
+        DisplacementField same = field; // a fresh field object: uploads from scratch, as if nothing had failed
+        const QImage deformed = renderGl(rs, &same);
+        QVERIFY(psnr(deformed, undeformed) < 60.0);
+        QCOMPARE(recovered, deformed); // the bulge is back
+        // The occupancy texture: the frame goes without skipping, which gives the same image.
+        renderGl(rs, nullptr);
+        m_gl.renderer().setTransferFunction(makeTestTf(0.0, 250.0)); // a new classification uploads the occupancy
+        const QImage reference = renderGl(rs, nullptr);
+        m_gl.renderer().setTransferFunction(m_tf);
+        renderGl(rs, nullptr);
+        m_gl.renderer().setTransferFunction(makeTestTf(0.0, 250.0));
+        simulateTextureAllocationFailures(1);
+        const QImage noSkipping = renderGl(rs, nullptr);
+        QVERIFY2(m_gl.renderer().notice().contains(QStringLiteral("skipping off")), qPrintable(m_gl.renderer().notice()));
+        QCOMPARE(noSkipping, reference);
+        renderGl(rs, nullptr);
+        QVERIFY(m_gl.renderer().notice().isEmpty());
+        m_gl.renderer().setTransferFunction(m_tf);
+        simulateTextureAllocationFailures(0);
     }
 
     void dirtyBoxUploadsOnlyThatBox()
