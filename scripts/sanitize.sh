@@ -29,4 +29,8 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_retur
 export LSAN_OPTIONS=suppressions="$here/tests/sanitizer/lsan.supp":print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions="$here/tests/sanitizer/ubsan.supp"
 cd "$build"
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure --no-tests=error --parallel "$(nproc)" "$@"
+# --repeat until-pass:2: LeakSanitizer's own tracer has once crashed at exit ("Tracer caught signal 11", inside
+# LSan's stop-the-world, in ~1 of 80 runs of a gui test; never reproduced on a rerun). A second try keeps that
+# sanitizer bug from failing CI; a real ASan/UBSan/LSan report is deterministic and fails both tries, and the
+# first try's output is printed either way.
+xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure --no-tests=error --repeat until-pass:2 --parallel "$(nproc)" "$@"
