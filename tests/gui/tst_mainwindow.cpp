@@ -3,12 +3,14 @@
 // the current volume when an open fails.
 #include "core/io/rawwriter.h"
 #include "core/phantom/sphericalshell.h"
+#include "core/tf/tfpresets.h"
 #include "ui/mainwindow.h"
 #include "ui/volumeview.h"
 #include "ui/workspace.h"
 
 #include "common/guitestmain.h"
 
+#include <QComboBox>
 #include <QLabel>
 #include <QMessageBox>
 #include <QTemporaryDir>
@@ -70,6 +72,19 @@ private Q_SLOTS:
         const QImage frame = window.volumeView()->grabFramebuffer();
         QVERIFY(!frame.isNull());
         QVERIFY2(hasContent(frame), "the rendered frame is black");
+    }
+
+    void presetComboNamesTheOpeningPreset()
+    {
+        // The Shepp-Logan phantom opens with its own preset (initialTransferFunction), and the TF dock says which.
+        MainWindow window;
+        QVERIFY(window.openVolumeQuietly(QStringLiteral("phantom:shepp-logan:32")).ok());
+        auto *combo = window.findChild<QComboBox *>(QStringLiteral("tfPresetCombo"));
+        QVERIFY(combo);
+        QCOMPARE(combo->currentData().toString(), QStringLiteral("phantom-shepp-logan"));
+        // A volume without one opens with the automatic ramp.
+        QVERIFY(window.openVolumeQuietly(QStringLiteral("phantom:shell:24")).ok());
+        QCOMPARE(combo->currentData().toString(), QLatin1String(TfPresets::kAutomaticId));
     }
 
     void failedOpenKeepsCurrentVolume()

@@ -342,22 +342,31 @@ private Q_SLOTS:
         auto *combo = m_dock->findChild<QComboBox *>(QStringLiteral("tfPresetCombo"));
         QVERIFY(combo);
         QVERIFY(combo->count() >= 7);
+        // The test curve is no preset's: the combo shows its placeholder.
+        QCOMPARE(combo->currentIndex(), -1);
+        QCOMPARE(combo->placeholderText(), QStringLiteral("Custom"));
         QSignalSpy spy(m_dock.get(), &TransferFunctionDock::transferFunctionChanged);
         combo->setFocus();
-        QTest::keyClick(combo, Qt::Key_Down);
+        QTest::keyClick(combo, Qt::Key_Down); // the first preset (Automatic)
+        QTest::keyClick(combo, Qt::Key_Down); // the second
         const QString id = combo->currentData().toString();
+        QVERIFY(id != QLatin1String(TfPresets::kAutomaticId));
         const auto expected = TfPresets::load(id, testHistogram());
         QVERIFY(expected.has_value());
         QVERIFY(m_dock->transferFunction() == *expected);
-        QCOMPARE(spy.count(), 1);
+        QCOMPARE(spy.count(), 2);
         QVERIFY(spy.last().at(0).value<TransferFunction>() == *expected);
 
         QVERIFY(m_dock->applyPreset(QLatin1String(TfPresets::kAutomaticId)));
         QVERIFY(m_dock->transferFunction() == TransferFunction::defaultRamp(testHistogram()));
-        QCOMPARE(m_stack->count(), 2);
+        QCOMPARE(m_stack->count(), 3);
+        QCOMPARE(combo->currentData().toString(), QLatin1String(TfPresets::kAutomaticId));
+        m_stack->undo();
+        QCOMPARE(combo->currentData().toString(), id); // the combo follows the curve through undo
         m_stack->undo();
         m_stack->undo();
         QVERIFY(m_dock->transferFunction() == testTf());
+        QCOMPARE(combo->currentIndex(), -1);
     }
 
     void loadAndSaveFiles()

@@ -60,6 +60,7 @@ QWidget *TransferFunctionDock::buildControls()
     m_presets = new QComboBox(content);
     m_presets->setObjectName(QStringLiteral("tfPresetCombo"));
     m_presets->setToolTip(tr("Transfer-function preset"));
+    m_presets->setPlaceholderText(tr("Custom")); // shown when the curve is no preset's (showMatchingPreset)
     for (const TfPresetInfo &p : TfPresets::list()) {
         m_presets->addItem(p.name, p.id);
         m_presets->setItemData(m_presets->count() - 1, p.description, Qt::ToolTipRole);
@@ -160,6 +161,20 @@ void TransferFunctionDock::setVolumeHistogram(const Histogram &histogram, double
 {
     m_histogram = histogram;
     m_editor->setHistogram(histogram, lo, hi);
+    showMatchingPreset();
+}
+
+// The combo names the preset whose curve the TF has (a volume opens with its own, a DICOM window, CT soft tissue
+// or the automatic ramp: initialTransferFunction), else says "Custom". Presets that follow the histogram are
+// compared as made for this volume's.
+void TransferFunctionDock::showMatchingPreset()
+{
+    const std::vector<TfPoint> &points = m_model->transferFunction().points();
+    int match = -1;
+    for (int i = 0; i < m_presets->count() && match < 0; ++i)
+        if (const auto tf = TfPresets::load(m_presets->itemData(i).toString(), m_histogram); tf && tf->points() == points)
+            match = i;
+    m_presets->setCurrentIndex(match);
 }
 
 bool TransferFunctionDock::applyPreset(const QString &id, QString *error)
@@ -227,6 +242,8 @@ void TransferFunctionDock::emitNow()
 {
     m_throttle.stop();
     m_sinceEmit.start();
+    if (!m_model->isInteracting())
+        showMatchingPreset();
     Q_EMIT transferFunctionChanged(m_model->transferFunction());
 }
 

@@ -65,6 +65,7 @@ private:
     void chooseLoadFile();
     void chooseSaveFile();
     void onPresetActivated(int index);
+    void showMatchingPreset();
     void onEditorSelection(int index);
     void onTableCurrentRow(const QModelIndex &current);
     void removeTableSelection();
