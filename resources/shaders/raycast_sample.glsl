@@ -7,6 +7,17 @@ float volumeValue(vec3 x)
     return textureLod(u_volume, x, 0.0).r * u_valueScale + u_valueOffset;
 }
 
+// Central differences of V at x from six volume fetches, per mm along the box axes (without neighbour textures).
+vec3 centralDifferences(vec3 x)
+{
+    vec3 dx = vec3(u_gradDelta.x, 0.0, 0.0);
+    vec3 dy = vec3(0.0, u_gradDelta.y, 0.0);
+    vec3 dz = vec3(0.0, 0.0, u_gradDelta.z);
+    return vec3(volumeValue(x + dx) - volumeValue(x - dx),
+                volumeValue(x + dy) - volumeValue(x - dy),
+                volumeValue(x + dz) - volumeValue(x - dz)) * u_gradScale;
+}
+
 #ifdef DEFORM
 // V'(y) = V(phi^-1(y)); phi^-1 as DisplacementField::inverse (DESIGN.md, core/deform/inversestart.h): iteration 1
 // adds the inverse start s read at y, iterations 2..k are x <- y - u(x). `iterations` is always a literal
@@ -74,13 +85,8 @@ vec3 restGradient(vec3 x, out float value)
     value = plus.r * u_valueScale + u_valueOffset;
     return (plus.gba - minus) * (u_valueScale * u_gradScale);
 #else
-    vec3 dx = vec3(u_gradDelta.x, 0.0, 0.0);
-    vec3 dy = vec3(0.0, u_gradDelta.y, 0.0);
-    vec3 dz = vec3(0.0, 0.0, u_gradDelta.z);
     value = volumeValue(x);
-    return vec3(volumeValue(x + dx) - volumeValue(x - dx),
-                volumeValue(x + dy) - volumeValue(x - dy),
-                volumeValue(x + dz) - volumeValue(x - dz)) * u_gradScale;
+    return centralDifferences(x);
 #endif
 }
 
@@ -165,12 +171,7 @@ float sampleValue(vec3 y, int iterations, out vec3 x, out float inside)
 
 vec3 gradientOf(vec3 x)
 {
-    vec3 dx = vec3(u_gradDelta.x, 0.0, 0.0);
-    vec3 dy = vec3(0.0, u_gradDelta.y, 0.0);
-    vec3 dz = vec3(0.0, 0.0, u_gradDelta.z);
-    return vec3(volumeValue(x + dx) - volumeValue(x - dx),
-                volumeValue(x + dy) - volumeValue(x - dy),
-                volumeValue(x + dz) - volumeValue(x - dz)) * u_gradScale;
+    return centralDifferences(x);
 }
 #endif
 
