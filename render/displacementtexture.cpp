@@ -71,8 +71,7 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
     if (sameGrid && m_revision == field->revision() && !m_haveDirty)
         return m_active;
     if (!m_id) {
-        while (gl.glGetError() != GL_NO_ERROR) {
-        }
+        clearGlErrors(gl);
         m_id = createTexture3D(gl, GL_LINEAR);
         m_corrB = createTexture3D(gl, GL_LINEAR);
         m_corrC = createTexture3D(gl, GL_LINEAR);

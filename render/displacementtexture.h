@@ -39,9 +39,9 @@ public:
     const glm::dvec3 &outwardLo() const { return m_outwardLo; } // outwardExtentMm() of the field
     const glm::dvec3 &outwardHi() const { return m_outwardHi; }
     std::int64_t uploadedNodes() const { return m_uploadedNodes; } // total nodes sent, for tests
-    std::uint64_t version() const { return m_version; }
+    std::uint64_t version() const { return m_version; } // bumps on every upload: what depends on the values re-derives
     // Why the last sync could not allocate the textures (GPU memory), or empty; the field is then inactive.
-    const QString &allocationError() const { return m_allocationError; } // bumps on every upload: what depends on the values re-derives
+    const QString &allocationError() const { return m_allocationError; }
 
 private:
     void uploadBox(GlFunctions &gl, const DisplacementField &field, const glm::ivec3 &lo, const glm::ivec3 &hi);

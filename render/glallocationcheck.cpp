@@ -9,11 +9,16 @@ namespace {
 std::atomic<int> simulatedFailures{0};
 }
 
+void clearGlErrors(GlFunctions &gl)
+{
+    while (gl.glGetError() != GL_NO_ERROR) {
+    }
+}
+
 QString textureAllocationError(GlFunctions &gl)
 {
     GLenum err = gl.glGetError();
-    while (gl.glGetError() != GL_NO_ERROR) {
-    }
+    clearGlErrors(gl);
     int pending = simulatedFailures.load();
     while (pending > 0 && !simulatedFailures.compare_exchange_weak(pending, pending - 1)) {
     }

@@ -7,6 +7,9 @@
 
 namespace palpate {
 
+// Drops any pending GL errors, so that the next textureAllocationError() sees only what follows.
+void clearGlErrors(GlFunctions &gl);
+
 // Whether the texture allocations since the last check took: empty when they did, else the failure in words
 // ("out of GPU memory", or the GL error). Callers drain glGetError before allocating, release what they made on
 // failure and carry on without it, so a GPU that runs out of memory costs a feature (with a message), never the app.

@@ -53,8 +53,7 @@ bool NeighbourTextures::upload(GlFunctions &gl, const Volume &v, std::int64_t bu
     if (bytesNeeded(v) > budgetBytes)
         return false;
     const glm::ivec3 n = v.dims();
-    while (gl.glGetError() != GL_NO_ERROR) {
-    }
+    clearGlErrors(gl);
     bool ok = true;
     dispatchVoxelType(v.voxelType(), [&](auto tag) {
         using T = decltype(tag);

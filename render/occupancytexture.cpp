@@ -63,8 +63,7 @@ bool OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64
     m_emptyFraction = field ? m_deformedEmpty
                             : (m_rest.empty() ? 0.0 : double(std::count(m_rest.begin(), m_rest.end(), std::uint8_t(0))) / double(m_rest.size()));
     const std::vector<std::uint8_t> &occ = field ? m_deformedDistance : m_restDistance;
-    while (gl.glGetError() != GL_NO_ERROR) {
-    }
+    clearGlErrors(gl);
     if (!m_id) {
         m_id = createTexture3D(gl, GL_NEAREST);
     } else {

@@ -83,8 +83,7 @@ bool VolumeTexture::upload(GlFunctions &gl, const ConstVolumePtr &volume, std::i
         qCInfo(lcVolumeTexture) << m_notice;
 
     const glm::ivec3 n = m_sampled->dims();
-    while (gl.glGetError() != GL_NO_ERROR) {
-    }
+    clearGlErrors(gl);
     m_id = createTexture3D(gl, GL_LINEAR);
     gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     const VoxelType vt = m_sampled->voxelType();

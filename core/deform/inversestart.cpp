@@ -2,6 +2,7 @@
 #include "core/deform/inversestart.h"
 
 #include "core/deform/displacementfield.h"
+#include "core/deform/jacobian.h"
 
 #include <QtConcurrent/QtConcurrentMap>
 
@@ -64,41 +65,6 @@ void InverseStart::invalidate(const glm::ivec3 &lo, const glm::ivec3 &hi)
     }
 }
 
-namespace {
-// u and its Jacobian du/dX at a rest position, trilinear like DisplacementField::sample (clamped to the border
-// nodes, where the clamped axis has no slope).
-void sampleWithJacobian(const DisplacementField &field, const glm::dvec3 &boxMm, glm::dvec3 &u, glm::dmat3 &jac)
-{
-    const glm::ivec3 n = field.nodes();
-    const glm::dvec3 h = field.nodeSpacingMm();
-    const glm::dvec3 raw = boxMm / h;
-    const glm::dvec3 g = glm::clamp(raw, glm::dvec3(0.0), glm::dvec3(n - 1));
-    const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(g)), n - 2);
-    const glm::dvec3 f = g - glm::dvec3(i0);
-    const std::vector<glm::vec3> &v = field.values();
-    glm::dvec3 c[2][2][2];
-    for (int dz = 0; dz < 2; ++dz)
-        for (int dy = 0; dy < 2; ++dy)
-            for (int dx = 0; dx < 2; ++dx)
-                c[dz][dy][dx] = glm::dvec3(v[std::size_t(field.nodeIndex(i0.x + dx, i0.y + dy, i0.z + dz))]);
-    auto lerp = [](const glm::dvec3 &a, const glm::dvec3 &b, double t) { return glm::mix(a, b, t); };
-    const glm::dvec3 c00 = lerp(c[0][0][0], c[0][0][1], f.x), c10 = lerp(c[0][1][0], c[0][1][1], f.x);
-    const glm::dvec3 c01 = lerp(c[1][0][0], c[1][0][1], f.x), c11 = lerp(c[1][1][0], c[1][1][1], f.x);
-    const glm::dvec3 c0 = lerp(c00, c10, f.y), c1 = lerp(c01, c11, f.y);
-    u = lerp(c0, c1, f.z);
-    const glm::dvec3 dx0 = lerp(c[0][0][1] - c[0][0][0], c[0][1][1] - c[0][1][0], f.y);
-    const glm::dvec3 dx1 = lerp(c[1][0][1] - c[1][0][0], c[1][1][1] - c[1][1][0], f.y);
-    const glm::dvec3 ddx = lerp(dx0, dx1, f.z);
-    const glm::dvec3 ddy = lerp(c10 - c00, c11 - c01, f.z);
-    const glm::dvec3 ddz = c1 - c0;
-    const glm::dvec3 d[3] = {ddx, ddy, ddz};
-    for (int a = 0; a < 3; ++a) {
-        const bool clamped = raw[a] < 0.0 || raw[a] > double(n[a] - 1);
-        jac[a] = clamped ? glm::dvec3(0.0) : d[a] / h[a]; // column a: du/dX_a
-    }
-}
-} // namespace
-
 glm::dvec3 InverseStart::solve(const DisplacementField &field, const glm::dvec3 &y)
 {
     // Newton on r(X) = X + u(X) - y with the cell's exact trilinear Jacobian, so a node converges in a few steps
@@ -106,27 +72,23 @@ glm::dvec3 InverseStart::solve(const DisplacementField &field, const glm::dvec3 
     // cells, a near-singular J) the plain step X <- y - u(X) is taken instead.
     glm::dvec3 x = y;
     glm::dvec3 u;
-    glm::dmat3 jac;
-    sampleWithJacobian(field, x, u, jac);
+    glm::dmat3 j = Jacobian::at(field, x, &u);
     glm::dvec3 r = x + u - y;
     for (int i = 0; i < maxIterations && glm::dot(r, r) >= toleranceMm * toleranceMm; ++i) {
-        const glm::dmat3 j = glm::dmat3(1.0) + jac;
-        const double det = glm::determinant(j);
         glm::dvec3 next = y - u; // the fixed-point step
-        if (std::abs(det) > 1e-6)
+        if (std::abs(glm::determinant(j)) > 1e-6)
             next = x - glm::inverse(j) * r;
         glm::dvec3 un;
-        glm::dmat3 jn;
-        sampleWithJacobian(field, next, un, jn);
+        glm::dmat3 jn = Jacobian::at(field, next, &un);
         glm::dvec3 rn = next + un - y;
         if (glm::dot(rn, rn) >= glm::dot(r, r)) {
             next = y - u;
-            sampleWithJacobian(field, next, un, jn);
+            jn = Jacobian::at(field, next, &un);
             rn = next + un - y;
         }
         x = next;
         u = un;
-        jac = jn;
+        j = jn;
         r = rn;
     }
     return x;
@@ -159,9 +121,7 @@ void InverseStart::update(const DisplacementField &field) const
             return; // nothing changed
         // Node y's inverse X lies in a cell of a changed node (nodes lo - 1 .. hi + 1) only if y lies within
         // |u(X)| (the new field) or |s_old(y)| (the old one) of that region.
-        float grow = m_maxOffsetMm;
-        for (const glm::vec3 &u : field.values())
-            grow = std::max(grow, glm::length(u));
+        const float grow = std::max(m_maxOffsetMm, field.maxMagnitude());
         const glm::dvec3 h = field.nodeSpacingMm();
         const glm::dvec3 reach = glm::ceil(glm::dvec3(double(grow)) / h);
         lo = glm::max(m_lo - 1 - glm::ivec3(reach), glm::ivec3(0));

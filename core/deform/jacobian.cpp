@@ -7,8 +7,9 @@ namespace palpate {
 
 namespace {
 
-// The derivative of the trilinear field of cell i0 at local coordinates f ∈ [0,1]³ (node units / spacing).
-glm::dmat3 cellJacobian(const DisplacementField &field, const glm::ivec3 &i0, const glm::dvec3 &f)
+// The derivative of the trilinear field of cell i0 at local coordinates f ∈ [0,1]³ (node units / spacing);
+// `value`, when given, gets u there from the same corners.
+glm::dmat3 cellJacobian(const DisplacementField &field, const glm::ivec3 &i0, const glm::dvec3 &f, glm::dvec3 *value = nullptr)
 {
     const glm::dvec3 h = field.nodeSpacingMm();
     auto u = [&](int dx, int dy, int dz) {
@@ -26,6 +27,13 @@ glm::dmat3 cellJacobian(const DisplacementField &field, const glm::ivec3 &i0, co
             du[2] += wxy * (u(b, c, 1) - u(b, c, 0));
         }
     }
+    if (value) {
+        *value = glm::dvec3(0.0);
+        for (int c = 0; c < 2; ++c)
+            for (int b = 0; b < 2; ++b)
+                for (int a = 0; a < 2; ++a)
+                    *value += (a ? f.x : 1.0 - f.x) * (b ? f.y : 1.0 - f.y) * (c ? f.z : 1.0 - f.z) * u(a, b, c);
+    }
     glm::dmat3 j(1.0);
     for (int axis = 0; axis < 3; ++axis)
         j[axis] += du[axis] / h[axis]; // column `axis` is ∂φ/∂X_axis
@@ -34,14 +42,17 @@ glm::dmat3 cellJacobian(const DisplacementField &field, const glm::ivec3 &i0, co
 
 } // namespace
 
-glm::dmat3 Jacobian::at(const DisplacementField &field, const glm::dvec3 &restBoxMm)
+glm::dmat3 Jacobian::at(const DisplacementField &field, const glm::dvec3 &restBoxMm, glm::dvec3 *u)
 {
-    if (field.isEmpty())
+    if (field.isEmpty()) {
+        if (u)
+            *u = glm::dvec3(0.0);
         return glm::dmat3(1.0);
+    }
     const glm::ivec3 n = field.nodes();
     const glm::dvec3 g = glm::clamp(restBoxMm / field.nodeSpacingMm(), glm::dvec3(0.0), glm::dvec3(n - 1));
     const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(g)), n - 2);
-    return cellJacobian(field, i0, g - glm::dvec3(i0));
+    return cellJacobian(field, i0, g - glm::dvec3(i0), u);
 }
 
 double Jacobian::minimumDeterminant(const DisplacementField &field)

@@ -14,8 +14,9 @@ class Jacobian
 {
 public:
     // J = I + ∂u/∂X at a rest position (box mm), the exact derivative of the trilinear field in the cell that
-    // holds X (one-sided at cell faces, clamped to the box like DisplacementField::sample).
-    static glm::dmat3 at(const DisplacementField &field, const glm::dvec3 &restBoxMm);
+    // holds X (one-sided at cell faces, clamped to the box like DisplacementField::sample). `u`, when given, gets
+    // the displacement there from the same cell (for Newton steps: core/deform/inversestart.cpp).
+    static glm::dmat3 at(const DisplacementField &field, const glm::dvec3 &restBoxMm, glm::dvec3 *u = nullptr);
     static double determinantAt(const DisplacementField &field, const glm::dvec3 &restBoxMm)
     {
         return glm::determinant(at(field, restBoxMm));
