@@ -33,4 +33,5 @@ cd "$build"
 # LSan's stop-the-world, in ~1 of 80 runs of a gui test; never reproduced on a rerun). A second try keeps that
 # sanitizer bug from failing CI; a real ASan/UBSan/LSan report is deterministic and fails both tries, and the
 # first try's output is printed either way.
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure --no-tests=error --repeat until-pass:2 --parallel "$(nproc)" "$@"
+# -noreset: see test.sh (a test connecting while Xvfb resets after its last client left is refused).
+xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --output-on-failure --no-tests=error --repeat until-pass:2 --parallel "$(nproc)" "$@"
