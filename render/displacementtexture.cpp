@@ -60,6 +60,17 @@ void DisplacementTexture::uploadStartBox(GlFunctions &gl, const DisplacementFiel
     gl.glTexSubImage3D(GL_TEXTURE_3D, 0, lo.x, lo.y, lo.z, size.x, size.y, size.z, GL_RGBA, GL_FLOAT, d.data());
 }
 
+void DisplacementTexture::uploadCellDistance(GlFunctions &gl)
+{
+    const glm::ivec3 c = m_cells.count;
+    gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (bool shading : {false, true}) {
+        gl.glBindTexture(GL_TEXTURE_3D, cellDistance(shading));
+        gl.glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, c.x, c.y, c.z, GL_RED, GL_UNSIGNED_BYTE, m_cells.marks(shading).distance.data());
+    }
+    gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+}
+
 bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
 {
     if (!field || field->isEmpty()) {
@@ -76,6 +87,8 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
         m_corrB = createTexture3D(gl, GL_LINEAR);
         m_corrC = createTexture3D(gl, GL_LINEAR);
         m_start = createTexture3D(gl, GL_LINEAR);
+        m_cellDistanceShaded = createTexture3D(gl, GL_NEAREST);
+        m_cellDistanceUnshaded = createTexture3D(gl, GL_NEAREST);
     }
     const glm::ivec3 n = field->nodes();
     const float oldMaxMagnitude = sameGrid ? m_maxMagnitude : 0.0f;
@@ -85,6 +98,11 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
         for (GLuint id : {m_id, m_corrB, m_corrC, m_start}) {
             gl.glBindTexture(GL_TEXTURE_3D, id);
             gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA32F, n.x, n.y, n.z, 0, GL_RGBA, GL_FLOAT, nullptr);
+        }
+        const glm::ivec3 cells = glm::max(n - 1, glm::ivec3(1)); // DeformedCells::count
+        for (GLuint id : {m_cellDistanceShaded, m_cellDistanceUnshaded}) {
+            gl.glBindTexture(GL_TEXTURE_3D, id);
+            gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, cells.x, cells.y, cells.z, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
         }
         const QString failure = textureAllocationError(gl);
         if (!failure.isEmpty()) {
@@ -116,6 +134,7 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
         uploadBox(gl, *field, glm::ivec3(0), n - 1); // values changed without a dirty box: send everything
     }
     m_cells = deformedCells(*field);
+    uploadCellDistance(gl);
     if (glm::all(glm::lessThanEqual(startLo, startHi))) // RGBA, w unused: llvmpipe's aligned four-channel loads
         uploadStartBox(gl, *field, startLo, startHi);
     gl.glBindTexture(GL_TEXTURE_3D, 0);
@@ -131,7 +150,7 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
 
 void DisplacementTexture::release(GlFunctions &gl)
 {
-    for (GLuint *id : {&m_id, &m_corrB, &m_corrC, &m_start}) {
+    for (GLuint *id : {&m_id, &m_corrB, &m_corrC, &m_start, &m_cellDistanceShaded, &m_cellDistanceUnshaded}) {
         if (*id)
             gl.glDeleteTextures(1, id);
         *id = 0;

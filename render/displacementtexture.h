@@ -14,9 +14,11 @@ namespace palpate {
 // interpolate the same numbers:
 //   field  = (u.x, u.y, u.z, C[0][0])      corrB = (C[1][0], C[2][0], C[0][1], C[1][1])
 //   corrC  = (C[2][1], C[0][2], C[1][2], C[2][2])        (glm's C[column][row])
-// and which cells samples can move in at all (DeformedCells: the shader iterates only within their bounds).
+// and which cells samples can move in at all (DeformedCells: the shader iterates only where a ray crosses them).
 // A fourth, start = (s.x, s.y, s.z, 0), holds the inverse start s (core/deform/inversestart.h), the first
-// iterate of phi^-1.
+// iterate of phi^-1. Two more, R8 on the cell grid (nearest), hold each cell's Chebyshev distance to the nearest
+// cell marked deformed (CellMarks::distance, with shading and without): the shader marches the one it needs to
+// find where on a ray the iterations are.
 // After an operation only the dirty node box goes up, with glTexSubImage3D, grown by one node because C takes
 // central differences; the start's box grows by the largest displacement before or after (s moves with the
 // tissue).
@@ -33,6 +35,7 @@ public:
     GLuint correctionB() const { return m_corrB; }
     GLuint correctionC() const { return m_corrC; }
     GLuint inverseStart() const { return m_start; }
+    GLuint cellDistance(bool shading) const { return shading ? m_cellDistanceShaded : m_cellDistanceUnshaded; }
     const DeformedCells &cells() const { return m_cells; }
     bool active() const { return m_active; }
     float maxMagnitude() const { return m_maxMagnitude; }
@@ -46,11 +49,14 @@ public:
 private:
     void uploadBox(GlFunctions &gl, const DisplacementField &field, const glm::ivec3 &lo, const glm::ivec3 &hi);
     void uploadStartBox(GlFunctions &gl, const DisplacementField &field, const glm::ivec3 &lo, const glm::ivec3 &hi);
+    void uploadCellDistance(GlFunctions &gl);
 
     GLuint m_id = 0;
     GLuint m_corrB = 0;
     GLuint m_corrC = 0;
     GLuint m_start = 0;
+    GLuint m_cellDistanceShaded = 0;
+    GLuint m_cellDistanceUnshaded = 0;
     DeformedCells m_cells;
     const DisplacementField *m_field = nullptr;
     glm::ivec3 m_nodes{0};

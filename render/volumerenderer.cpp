@@ -16,7 +16,7 @@ Q_LOGGING_CATEGORY(lcRenderer, "palpate.render.renderer")
 namespace palpate {
 
 namespace {
-enum TextureUnit { VolumeUnit = 0, TfUnit = 1, OccupancyUnit = 2, FieldUnit = 3, PlusUnit = 4, MinusUnit = 5, CorrBUnit = 6, CorrCUnit = 7, StartUnit = 8 };
+enum TextureUnit { VolumeUnit = 0, TfUnit = 1, OccupancyUnit = 2, FieldUnit = 3, PlusUnit = 4, MinusUnit = 5, CorrBUnit = 6, CorrCUnit = 7, StartUnit = 8, CellDistanceUnit = 9 };
 
 QVector3D qv(const glm::vec3 &v)
 {
@@ -252,8 +252,11 @@ void VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &camera, 
         p.setUniformValue("u_corrB", int(CorrBUnit));
         p.setUniformValue("u_corrC", int(CorrCUnit));
         p.setUniformValue("u_start", int(StartUnit));
-        p.setUniformValue("u_deformMin", qv(m_fieldTexture.cells().boxMin));
-        p.setUniformValue("u_deformMax", qv(m_fieldTexture.cells().boxMax));
+        p.setUniformValue("u_cellDistance", int(CellDistanceUnit));
+        p.setUniformValue("u_cellScale", qv(glm::vec3(m_fieldTexture.cells().count)));
+        const CellMarks &marks = m_fieldTexture.cells().marks(s.shading);
+        p.setUniformValue("u_deformMin", qv(marks.boxMin));
+        p.setUniformValue("u_deformMax", qv(marks.boxMax));
     }
 }
 
@@ -342,6 +345,8 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
     gl.glBindTexture(GL_TEXTURE_3D, deform ? m_fieldTexture.correctionC() : 0);
     gl.glActiveTexture(GL_TEXTURE0 + StartUnit);
     gl.glBindTexture(GL_TEXTURE_3D, deform ? m_fieldTexture.inverseStart() : 0);
+    gl.glActiveTexture(GL_TEXTURE0 + CellDistanceUnit);
+    gl.glBindTexture(GL_TEXTURE_3D, deform ? m_fieldTexture.cellDistance(settings.shading) : 0);
     gl.glBindVertexArray(m_vao);
     gl.glDrawArrays(GL_TRIANGLES, 0, 3);
     gl.glBindVertexArray(0);

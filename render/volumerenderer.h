@@ -65,7 +65,7 @@ public:
     std::int64_t uploadedDisplacementNodes() const { return m_fieldTexture.uploadedNodes(); }
     double emptyBrickFraction() const { return m_occupancy.emptyFraction(); }
     // Share of the field's cells where samples can move at all (DeformedCells; the rest are provably undeformed).
-    double deformedCellFraction() const { return m_fieldTexture.cells().markedFraction(); }
+    double deformedCellFraction(bool shading = true) const { return m_fieldTexture.cells().marks(shading).markedFraction(); }
 
 Q_SIGNALS:
     void noticeChanged(const QString &notice);

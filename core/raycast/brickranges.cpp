@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/raycast/brickranges.h"
 
+#include "core/raycast/chebyshevdistance.h"
+
 #include <QtConcurrent/QtConcurrentMap>
 #include <QtGlobal>
 
@@ -96,36 +98,7 @@ std::vector<std::uint8_t> BrickRanges::classify(const TfTable &table, const glm:
 
 std::vector<std::uint8_t> BrickRanges::emptyDistance(const std::vector<std::uint8_t> &occ) const
 {
-    // Two raster passes over the 26-neighbourhood: exact for the chessboard metric.
-    std::vector<std::uint8_t> d(occ.size());
-    for (std::size_t i = 0; i < occ.size(); ++i)
-        d[i] = occ[i] ? 0 : 255;
-    auto pass = [&](int sign) {
-        const int z0 = sign > 0 ? 0 : count.z - 1, y0 = sign > 0 ? 0 : count.y - 1, x0 = sign > 0 ? 0 : count.x - 1;
-        for (int z = z0; z >= 0 && z < count.z; z += sign)
-            for (int y = y0; y >= 0 && y < count.y; y += sign)
-                for (int x = x0; x >= 0 && x < count.x; x += sign) {
-                    std::uint8_t &v = d[std::size_t(index(x, y, z))];
-                    if (v == 0)
-                        continue;
-                    int best = v;
-                    for (int dz = -1; dz <= 0; ++dz)
-                        for (int dy = -1; dy <= 1; ++dy)
-                            for (int dx = -1; dx <= 1; ++dx) {
-                                // The 13 neighbours already visited in this pass's raster order.
-                                if (dz == 0 && (dy > 0 || (dy == 0 && dx >= 0)))
-                                    continue;
-                                const int nx = x + sign * dx, ny = y + sign * dy, nz = z + sign * dz;
-                                if (nx < 0 || ny < 0 || nz < 0 || nx >= count.x || ny >= count.y || nz >= count.z)
-                                    continue;
-                                best = std::min(best, int(d[std::size_t(index(nx, ny, nz))]) + 1);
-                            }
-                    v = std::uint8_t(std::min(best, 255));
-                }
-    };
-    pass(1);
-    pass(-1);
-    return d;
+    return chebyshevDistance(occ, count);
 }
 
 } // namespace palpate

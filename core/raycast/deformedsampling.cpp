@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/raycast/deformedsampling.h"
 
+#include "core/raycast/chebyshevdistance.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -64,6 +66,41 @@ glm::mat3 sampleGradientCorrection(const DisplacementField &f, const std::vector
     return glm::mat3(m);
 }
 
+namespace {
+// Cells with a flagged corner node, their distance field and bounds.
+CellMarks marksFromNodes(const DisplacementField &f, const std::vector<std::uint8_t> &node, const glm::ivec3 &count)
+{
+    const glm::ivec3 n = f.nodes();
+    CellMarks m;
+    m.mask.assign(std::size_t(count.x) * std::size_t(count.y) * std::size_t(count.z), 0);
+    glm::ivec3 lo(count), hi(-1);
+    for (int z = 0; z < count.z; ++z)
+        for (int y = 0; y < count.y; ++y)
+            for (int x = 0; x < count.x; ++x) {
+                bool any = false;
+                for (int c = 0; c < 2 && !any; ++c)
+                    for (int b = 0; b < 2 && !any; ++b)
+                        for (int a = 0; a < 2 && !any; ++a)
+                            any = node[std::size_t(f.nodeIndex(std::min(x + a, n.x - 1), std::min(y + b, n.y - 1), std::min(z + c, n.z - 1)))] != 0;
+                if (!any)
+                    continue;
+                m.mask[std::size_t(x + std::int64_t(count.x) * (y + std::int64_t(count.y) * z))] = 255;
+                ++m.marked;
+                lo = glm::min(lo, glm::ivec3(x, y, z));
+                hi = glm::max(hi, glm::ivec3(x, y, z));
+            }
+    m.distance = chebyshevDistance(m.mask, count);
+    if (m.marked == 0)
+        return m;
+    const glm::vec3 c(count);
+    for (int a = 0; a < 3; ++a) {
+        m.boxMin[a] = lo[a] == 0 ? -1e30f : float(lo[a]) / c[a];
+        m.boxMax[a] = hi[a] == count[a] - 1 ? 1e30f : float(hi[a] + 1) / c[a];
+    }
+    return m;
+}
+} // namespace
+
 DeformedCells deformedCells(const DisplacementField &f)
 {
     DeformedCells d;
@@ -71,54 +108,24 @@ DeformedCells deformedCells(const DisplacementField &f)
         return d;
     const glm::ivec3 n = f.nodes();
     d.count = glm::max(n - 1, glm::ivec3(1));
-    // A cell matters when any of its nodes or their neighbours moves: cell i (nodes i, i + 1, whose C takes
-    // nodes i - 1 .. i + 2) is marked when a moving node lies in [i - 1, i + 2]. A face shared with an unmarked
-    // cell has u = 0 and C = 0 on it, so which side rounding picks there does not matter.
-    std::vector<std::uint8_t> moving(std::size_t(f.nodeCount()));
-    for (std::size_t i = 0; i < moving.size(); ++i)
-        moving[i] = f.values()[i] != glm::vec3(0.0f);
-    // Separable max filter from nodes onto cells, one axis at a time.
-    std::vector<std::uint8_t> cur = moving;
-    glm::ivec3 dims = n;
-    for (int axis = 0; axis < 3; ++axis) {
-        glm::ivec3 outDims = dims;
-        outDims[axis] = d.count[axis];
-        std::vector<std::uint8_t> next(std::size_t(outDims.x) * std::size_t(outDims.y) * std::size_t(outDims.z), 0);
-        for (int z = 0; z < outDims.z; ++z)
-            for (int y = 0; y < outDims.y; ++y)
-                for (int x = 0; x < outDims.x; ++x) {
-                    glm::ivec3 p(x, y, z);
-                    const int cell = p[axis];
-                    std::uint8_t m = 0;
-                    for (int o = std::max(0, cell - 1); o <= std::min(dims[axis] - 1, cell + 2) && !m; ++o) {
-                        p[axis] = o;
-                        m = cur[std::size_t(p.x + std::int64_t(dims.x) * (p.y + std::int64_t(dims.y) * p.z))];
-                    }
-                    next[std::size_t(x + std::int64_t(outDims.x) * (y + std::int64_t(outDims.y) * z))] = m;
-                }
-        cur.swap(next);
-        dims = outDims;
-    }
-    d.mask.resize(cur.size());
-    glm::ivec3 lo(d.count), hi(-1);
-    for (int z = 0; z < d.count.z; ++z)
-        for (int y = 0; y < d.count.y; ++y)
-            for (int x = 0; x < d.count.x; ++x) {
-                const std::size_t i = std::size_t(d.index(x, y, z));
-                d.mask[i] = cur[i] ? 255 : 0;
-                if (cur[i]) {
-                    ++d.marked;
-                    lo = glm::min(lo, glm::ivec3(x, y, z));
-                    hi = glm::max(hi, glm::ivec3(x, y, z));
-                }
+    std::vector<std::uint8_t> moving(std::size_t(f.nodeCount()), 0);
+    for (int c = 0; c < n.z; ++c)
+        for (int b = 0; b < n.y; ++b)
+            for (int a = 0; a < n.x; ++a)
+                moving[std::size_t(f.nodeIndex(a, b, c))] = nodeMoves(f, a, b, c);
+    // C at a node takes central differences over its six neighbours (gradientCorrectionAt).
+    std::vector<std::uint8_t> shades(moving.size(), 0);
+    for (int c = 0; c < n.z; ++c)
+        for (int b = 0; b < n.y; ++b)
+            for (int a = 0; a < n.x; ++a) {
+                auto at = [&](int x, int y, int z) {
+                    return moving[std::size_t(f.nodeIndex(std::clamp(x, 0, n.x - 1), std::clamp(y, 0, n.y - 1), std::clamp(z, 0, n.z - 1)))] != 0;
+                };
+                shades[std::size_t(f.nodeIndex(a, b, c))] = at(a, b, c) || at(a - 1, b, c) || at(a + 1, b, c) || at(a, b - 1, c) ||
+                                                            at(a, b + 1, c) || at(a, b, c - 1) || at(a, b, c + 1);
             }
-    if (d.marked == 0)
-        return d;
-    const glm::vec3 c(d.count);
-    for (int a = 0; a < 3; ++a) {
-        d.boxMin[a] = lo[a] == 0 ? -1e30f : float(lo[a]) / c[a];
-        d.boxMax[a] = hi[a] == d.count[a] - 1 ? 1e30f : float(hi[a] + 1) / c[a];
-    }
+    d.unshaded = marksFromNodes(f, moving, d.count);
+    d.shaded = marksFromNodes(f, shades, d.count);
     return d;
 }
 

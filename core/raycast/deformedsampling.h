@@ -20,7 +20,8 @@ namespace palpate {
 //
 // Locality: where the nodes of a sample's cell and their neighbours are all zero, u = 0 and C = 0 there, so
 // X = y exactly and the sample equals the undeformed one. DeformedCells marks the other cells; the shader takes
-// the inverse iterations only within the bounds of the marked cells (resources/shaders/raycast.frag).
+// the inverse iterations only on the stretch of each ray between its first and last marked cell, found by
+// marching the cells' Chebyshev distance to the nearest marked cell (resources/shaders/raycast.frag).
 
 // C at node (a, b, c); zero where the node and its six neighbours do not move; zero too where J is (near)
 // singular, which ChainMail's limits keep from happening.
@@ -29,16 +30,30 @@ std::vector<glm::mat3> gradientCorrections(const DisplacementField &field);
 // Trilinear between the nodes' C at a rest position (box mm), clamped like DisplacementField::sample.
 glm::mat3 sampleGradientCorrection(const DisplacementField &field, const std::vector<glm::mat3> &corrections, const glm::dvec3 &boxMm);
 
-struct DeformedCells
+// Cells (between nodes i and i + 1 per axis, x fastest) where a sample may differ from the undeformed one.
+struct CellMarks
 {
-    glm::ivec3 count{0};              // cells per axis: nodes - 1
-    std::vector<std::uint8_t> mask;   // 255 where a sample may be displaced or shaded differently (x fastest), else 0
-    glm::vec3 boxMin{0.0f};           // texture-space bounds of the marked cells; +-1e30 where they reach
-    glm::vec3 boxMax{-1.0f};          // the border (the clamped field continues outside the box)
+    std::vector<std::uint8_t> mask;     // 255 where a sample may differ, else 0
+    std::vector<std::uint8_t> distance; // chebyshevDistance of mask: cells to the nearest marked one (255 if none)
+    glm::vec3 boxMin{0.0f};             // texture-space bounds of the marked cells; +-1e30 where they reach
+    glm::vec3 boxMax{-1.0f};            // the border (the clamped field continues outside the box)
     std::int64_t marked = 0;
 
-    std::int64_t index(int x, int y, int z) const { return x + std::int64_t(count.x) * (y + std::int64_t(count.y) * z); }
     double markedFraction() const { return mask.empty() ? 0.0 : double(marked) / double(mask.size()); }
+};
+
+// A sample's value depends on u and s at its cell's eight corner nodes (s = 0 wherever u = 0: InverseStart
+// solves such a node from X = y, where it already holds), its shading also on C there, which takes each corner's
+// six neighbours: `unshaded` marks the cells with a moving corner, `shaded` those with a corner that moves or
+// has a moving neighbour.
+struct DeformedCells
+{
+    glm::ivec3 count{0}; // cells per axis: nodes - 1
+    CellMarks unshaded;
+    CellMarks shaded;
+
+    std::int64_t index(int x, int y, int z) const { return x + std::int64_t(count.x) * (y + std::int64_t(count.y) * z); }
+    const CellMarks &marks(bool shading) const { return shading ? shaded : unshaded; }
 };
 
 DeformedCells deformedCells(const DisplacementField &field);

@@ -6,10 +6,12 @@
 // Samples sit at t0 + k * step along the ray, so empty-space skipping only ever drops samples, never moves
 // them: images with skipping on and off agree.
 //
-// Deformed: only samples inside the bounds of the deformed cells (u_deformMin/Max, DeformedCells) take the
-// inverse iterations; before and after that stretch of the ray the same samples are taken with iterations = 0,
-// which is exact there. Three loops over one running k rather than a branch per sample: llvmpipe runs both
-// sides of a branch, but leaves a loop as soon as no pixel of its block is still in it.
+// Deformed: only the samples between a ray's first and last point in a deformed cell (CellMarks for the shading
+// in use, marched on their distance texture within the cells' bounds u_deformMin/Max) take the inverse
+// iterations; before and after that stretch of the ray the same samples are taken with iterations = 0, which is
+// exact there. Three loops over one running k rather than a branch per sample: llvmpipe runs both sides of a
+// branch, but leaves a loop as soon as no pixel of its block is still in it. (Measured on the 256 volume of
+// README.md: the marches cost 0.12x an undeformed frame and save 0.27x against the cells' bounding box alone.)
 #version 330 core
 
 #include "raycast_uniforms.glsl"
@@ -24,8 +26,52 @@ out vec4 fragColor;
 #ifdef DEFORM
 uniform vec3 u_deformMin;
 uniform vec3 u_deformMax;
+uniform sampler3D u_cellDistance; // R8 on the deformation's cells: Chebyshev distance to the nearest deformed cell
+uniform vec3 u_cellScale;         // texture -> cell coordinates (cells per axis)
 
-// The samples [kA, kB] whose positions may lie in the deformed cells' bounds (one sample of margin each side).
+// From tA towards tLimit (dirSign +1: forward, -1: backward), the first point of the ray in a deformed cell:
+// found = true there. Each step leaves the cube of undeformed cells around the current one (its distance - 1),
+// so every point between tA and the result is undeformed, also where the march gives up (32 steps) or passes
+// tLimit (found = false). Lookups outside the box clamp to the edge cells, as the field does.
+float marchToDeformed(Ray ray, float tA, float tLimit, float dirSign, out bool found)
+{
+    vec3 d = ray.dir * u_cellScale * dirSign; // cells per mm along the march
+    vec3 sgn = step(0.0, d);
+    vec3 inv = (sgn * 2.0 - 1.0) / max(abs(d), vec3(1e-20));
+    float left = abs(tLimit - tA);
+    float s = 0.0;
+    int i = 0;
+    found = false;
+    bool more = true;
+    while (more) {
+        vec3 q = (ray.origin + ray.dir * (tA + dirSign * s)) * u_cellScale;
+        float dist = floor(textureLod(u_cellDistance, q / u_cellScale, 0.0).r * 255.0 + 0.5);
+        vec3 bound = floor(q) + mix(vec3(1.0 - dist), vec3(dist), sgn);
+        vec3 tq = (bound - q) * inv;
+        found = dist < 0.5;
+        float next = s + max(min(min(tq.x, tq.y), tq.z), 0.0) + 1e-3 * u_step;
+        more = !found && next <= left && ++i < 32;
+        s = found ? s : min(next, left + u_step);
+    }
+    return tA + dirSign * s;
+}
+
+// The samples [kBoxA, kBoxB] inside the volume box [0, 1]^3.
+void samplesInBox(Ray ray, float t0, int kEnd, out int kBoxA, out int kBoxB)
+{
+    vec3 inv = (step(0.0, ray.dir) * 2.0 - 1.0) / max(abs(ray.dir), vec3(1e-20));
+    vec3 ta = -ray.origin * inv;
+    vec3 tb = (vec3(1.0) - ray.origin) * inv;
+    vec3 lo = min(ta, tb);
+    vec3 hi = max(ta, tb);
+    float tIn = max(max(lo.x, lo.y), lo.z);
+    float tOut = min(min(hi.x, hi.y), hi.z);
+    kBoxA = int(clamp(ceil((tIn - t0) / u_step), 0.0, float(kEnd + 1)));
+    kBoxB = tIn <= tOut ? int(clamp(floor((tOut - t0) / u_step), -1.0, float(kEnd))) : -1;
+}
+
+// The samples [kA, kB] that may need the inverse iterations (one sample of margin each side): those between the
+// ray's first and last point in a deformed cell, searched within the deformed cells' bounds.
 void deformedSamples(Ray ray, float t0, int kEnd, out int kA, out int kB)
 {
     vec3 inv = (step(0.0, ray.dir) * 2.0 - 1.0) / max(abs(ray.dir), vec3(1e-20));
@@ -33,12 +79,20 @@ void deformedSamples(Ray ray, float t0, int kEnd, out int kA, out int kB)
     vec3 tb = (u_deformMax - ray.origin) * inv;
     vec3 lo = min(ta, tb);
     vec3 hi = max(ta, tb);
-    float tIn = max(max(lo.x, lo.y), lo.z);
-    float tOut = min(min(hi.x, hi.y), hi.z);
+    float tIn = max(max(max(lo.x, lo.y), lo.z), t0 - u_step);
+    float tOut = min(min(min(hi.x, hi.y), hi.z), t0 + float(kEnd + 1) * u_step);
+    bool hit = tIn <= tOut;
+    bool found;
+    tIn = marchToDeformed(ray, tIn, tOut, 1.0, found);
+    hit = hit && tIn <= tOut;
+    bool foundOut;
+    float back = marchToDeformed(ray, tOut, tIn, -1.0, foundOut);
+    tOut = found ? max(back, tIn) : back; // a corner clipped within the step's margin still counts
+    hit = hit && tIn <= tOut;
     float a = clamp(floor((tIn - t0) / u_step) - 1.0, 0.0, float(kEnd + 1));
     float b = clamp(ceil((tOut - t0) / u_step) + 1.0, -1.0, float(kEnd));
     kA = int(a);
-    kB = tIn <= tOut ? int(b) : -1;
+    kB = hit ? int(b) : -1;
 }
 #endif
 
@@ -81,7 +135,9 @@ void main()
     }
     march(state, done, k, skip, ray, t0, kEnd, kA, 0);
     march(state, done, k, skip, ray, t0, kEnd, kB + 1, INVERSE_ITERATIONS);
-#endif
     march(state, done, k, skip, ray, t0, kEnd, kEnd + 1, 0);
+#else
+    march(state, done, k, skip, ray, t0, kEnd, kEnd + 1, 0);
+#endif
     fragColor = vec4(blendEnd(state, ray), 1.0);
 }

@@ -135,9 +135,13 @@ bool measureRender(const QString &raw, int grabs, int frames, bool quick, QJsonA
     std::printf("tissue carried out of the box (mm, low/high faces): %.2f %.2f %.2f / %.2f %.2f %.2f\n", outLo.x, outLo.y, outLo.z, outHi.x,
                 outHi.y, outHi.z);
     const DeformedCells cells = deformedCells(field);
-    std::printf("deformed cells %.1f%%, their bounds (texture space) %.3f %.3f %.3f - %.3f %.3f %.3f\n", 100.0 * cells.markedFraction(),
-                double(std::max(cells.boxMin.x, 0.0f)), double(std::max(cells.boxMin.y, 0.0f)), double(std::max(cells.boxMin.z, 0.0f)),
-                double(std::min(cells.boxMax.x, 1.0f)), double(std::min(cells.boxMax.y, 1.0f)), double(std::min(cells.boxMax.z, 1.0f)));
+    for (bool shade : {false, true}) {
+        const CellMarks &m = cells.marks(shade);
+        std::printf("deformed cells (shading %s) %.1f%%, their bounds (texture space) %.3f %.3f %.3f - %.3f %.3f %.3f\n", shade ? "on" : "off",
+                    100.0 * m.markedFraction(), double(std::max(m.boxMin.x, 0.0f)), double(std::max(m.boxMin.y, 0.0f)),
+                    double(std::max(m.boxMin.z, 0.0f)), double(std::min(m.boxMax.x, 1.0f)), double(std::min(m.boxMax.y, 1.0f)),
+                    double(std::min(m.boxMax.z, 1.0f)));
+    }
     std::printf("%-8s %-8s %10s %10s %10s %10s\n", "shade", "deform", "median_ms", "ratio", "cells_%", "empty_%");
     bench::TimingOptions timing;
     timing.frames = frames;
@@ -150,7 +154,7 @@ bool measureRender(const QString &raw, int grabs, int frames, bool quick, QJsonA
         RenderSettings s;
         s.shading = shade;
         const std::vector<bench::FrameTiming> t = bench::timeFramesInterleaved(off, *volume, {{s, nullptr}, {s, &field}}, timing);
-        const double cells = 100.0 * off.renderer().deformedCellFraction();
+        const double cells = 100.0 * off.renderer().deformedCellFraction(shade);
         for (int deform = 0; deform < 2; ++deform) {
             const bench::FrameTiming &ft = t[std::size_t(deform)];
             const double ratio = ft.medianMs / t[0].medianMs;

@@ -158,7 +158,7 @@ int runRender(const QStringList &args)
                 std::printf("%-58s median %8.1f ms  (%d frames, blocks %s)  %6.2f fps  first %.0f ms  empty bricks %.0f%%  deformed cells %.0f%%\n",
                             qPrintable(name), med, ft.frames, qPrintable([&] { QStringList b; for (double m : meds) b << QString::number(m, 'f', 1); return b.join(QLatin1Char('/')); }()),
                             1000.0 / med, ft.firstMs, 100.0 * off.renderer().emptyBrickFraction(),
-                            deformed ? 100.0 * off.renderer().deformedCellFraction() : 0.0);
+                            deformed ? 100.0 * off.renderer().deformedCellFraction(s.shading) : 0.0);
                 std::fflush(stdout);
                 summary.append(QJsonObject{{"name", name}, {"dims", dims}, {"dtype", dtype}, {"blend", blend},
                                            {"shade", s.shading ? "on" : "off"}, {"skipping", skip}, {"deform", deform}, {"median_ms", med},

@@ -4,7 +4,9 @@
 #include <QDir>
 #include <QStandardPaths>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 namespace palpate::test {
@@ -92,6 +94,21 @@ double psnr(const QImage &a, const QImage &b)
         return std::numeric_limits<double>::infinity();
     const double mse = se / (3.0 * double(a.width()) * double(a.height()));
     return 10.0 * std::log10(255.0 * 255.0 / mse);
+}
+
+int maxChannelDifference(const QImage &a, const QImage &b)
+{
+    if (a.size() != b.size() || a.isNull())
+        return 255;
+    int worst = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const QRgb p = a.pixel(x, y);
+            const QRgb q = b.pixel(x, y);
+            for (int d : {qRed(p) - qRed(q), qGreen(p) - qGreen(q), qBlue(p) - qBlue(q)})
+                worst = std::max(worst, std::abs(d));
+        }
+    return worst;
 }
 
 QString writeDiffImages(const QString &name, const QImage &a, const QImage &b)

@@ -24,6 +24,9 @@ Camera makeObliqueCamera(const Volume &v, bool orthographic = false);
 
 QImage toQImage(const RgbaImage &img);
 double psnr(const QImage &a, const QImage &b); // over RGB; +inf when identical
+// The largest |a - b| of any RGB channel of any pixel (255 when the sizes differ): a local error that a
+// whole-image PSNR averages away shows here.
+int maxChannelDifference(const QImage &a, const QImage &b);
 // Writes a, b and |a-b| (x8) under the temp dir; returns the folder for the failure message.
 QString writeDiffImages(const QString &name, const QImage &a, const QImage &b);
 bool nonBlank(const QImage &img); // any pixel clearly above black

@@ -18,6 +18,7 @@ namespace {
 // 35 dB: as in tst_raycastgolden; the displacement texture is RGBA32F, so the field adds no error of its own
 // beyond single-precision trilinear weights.
 constexpr double goldenPsnr = 35.0;
+constexpr int maxPixelDifference = 20; // of 255, any channel of any pixel (measured: 13 at worst)
 // 45 dB: skipping over the dilated occupancy only drops zero-opacity samples.
 constexpr double skippingPsnr = 45.0;
 constexpr int imageSize = 64;
@@ -26,19 +27,25 @@ constexpr int imageSize = 64;
 // part of the shell leaves the original box.
 // cutoff > 0: nodes farther than cutoff * radius from the centre stay at zero, so the field is local and the
 // renderer skips the inverse iterations (and the shading correction) in most cells.
-void bulge(DisplacementField &f, double amount, double cutoff = 0.0)
+void addBulge(DisplacementField &f, const glm::dvec3 &centreFraction, const glm::dvec3 &direction, double amount, double cutoff)
 {
     const glm::dvec3 box = f.boxSizeMm();
-    const glm::dvec3 centre(0.85 * box.x, 0.5 * box.y, 0.55 * box.z);
+    const glm::dvec3 centre = centreFraction * box;
     const double radius = 0.35 * box.x;
     for (int c = 0; c < f.nodes().z; ++c)
         for (int b = 0; b < f.nodes().y; ++b)
             for (int a = 0; a < f.nodes().x; ++a) {
                 const double r = glm::length(f.nodeRestPosition(a, b, c) - centre) / radius;
                 const double w = cutoff > 0.0 && r > cutoff ? 0.0 : std::exp(-2.0 * r * r);
-                f.set(f.nodeIndex(a, b, c), glm::vec3(glm::dvec3(1.0, 0.0, 0.4) * (amount * w)));
+                const glm::vec3 u = f.at(f.nodeIndex(a, b, c)) + glm::vec3(direction * (amount * w));
+                f.set(f.nodeIndex(a, b, c), u);
             }
     f.touch();
+}
+
+void bulge(DisplacementField &f, double amount, double cutoff = 0.0)
+{
+    addBulge(f, glm::dvec3(0.85, 0.5, 0.55), glm::dvec3(1.0, 0.0, 0.4), amount, cutoff);
 }
 
 } // namespace
@@ -67,7 +74,12 @@ private:
         const double p = psnr(gl, cpu);
         if (p < minPsnr)
             QFAIL(qPrintable(QStringLiteral("%1: PSNR %2 dB < %3 dB; images in %4").arg(name).arg(p).arg(minPsnr).arg(writeDiffImages(name, gl, cpu))));
-        qInfo().noquote() << name << "PSNR" << p << "dB";
+        // Not only on average: GL and CPU differ by float rounding, never by a region the shader deformed
+        // differently (a stretch of ray taken without its iterations moves tissue by voxels: differences of 50+).
+        const int worst = maxChannelDifference(gl, cpu);
+        if (worst > maxPixelDifference)
+            QFAIL(qPrintable(QStringLiteral("%1: a channel differs by %2 > %3; images in %4").arg(name).arg(worst).arg(maxPixelDifference).arg(writeDiffImages(name, gl, cpu))));
+        qInfo().noquote() << name << "PSNR" << p << "dB, largest channel difference" << worst;
     }
 
 private Q_SLOTS:
@@ -96,6 +108,9 @@ private Q_SLOTS:
         QTest::newRow("iso-shaded-k2") << int(BlendMode::Isosurface) << true << 2;
         QTest::newRow("local-composite-shaded-k3") << int(BlendMode::Composite) << true << -3;
         QTest::newRow("local-iso-shaded-k3") << int(BlendMode::Isosurface) << true << -3;
+        // iterations < -10: two local bulges on opposite sides, undeformed tissue between them on most rays.
+        QTest::newRow("two-local-composite-shaded-k3") << int(BlendMode::Composite) << true << -13;
+        QTest::newRow("two-local-composite-k3") << int(BlendMode::Composite) << false << -13;
     }
 
     void deformedMatchesCpu()
@@ -103,14 +118,21 @@ private Q_SLOTS:
         QFETCH(int, blend);
         QFETCH(bool, shading);
         QFETCH(int, iterations);
-        // iterations < 0: a local field (most cells provably undeformed) with -iterations iterations.
+        // iterations < 0: a local field (most cells provably undeformed) with -iterations iterations; below -10,
+        // two of them (and -iterations - 10 iterations).
         const bool local = iterations < 0;
+        const bool two = iterations < -10;
         DisplacementField field(local ? glm::ivec3(17, 16, 18) : glm::ivec3(9, 8, 10), m_volume->geometry().boxSizeMm());
-        bulge(field, 7.0, local ? 1.0 : 0.0);
+        if (two) {
+            addBulge(field, glm::dvec3(0.8, 0.45, 0.6), glm::dvec3(1.0, 0.0, 0.4), 6.0, 0.6);
+            addBulge(field, glm::dvec3(0.2, 0.55, 0.4), glm::dvec3(-0.5, 0.8, 0.0), 6.0, 0.6);
+        } else {
+            bulge(field, 7.0, local ? 1.0 : 0.0);
+        }
         RenderSettings rs;
         rs.blendMode = BlendMode(blend);
         rs.shading = shading;
-        rs.inverseIterations = std::abs(iterations);
+        rs.inverseIterations = two ? -iterations - 10 : std::abs(iterations);
         rs.isoValue = 0.55 * 255.0;
         const QImage gl = renderGl(rs, &field);
         const QImage cpu = toQImage(CpuRayCaster(m_volume, m_tf, rs, &field).render(m_camera, imageSize, imageSize));
@@ -118,7 +140,7 @@ private Q_SLOTS:
         QVERIFY2(psnr(cpu, undeformed) < 40.0, "the deformation does not change the picture: the test shows nothing");
         compare(QString::fromLatin1(QTest::currentDataTag()), gl, cpu, goldenPsnr);
         if (local) {
-            const double marked = m_gl.renderer().deformedCellFraction();
+            const double marked = m_gl.renderer().deformedCellFraction(shading);
             QVERIFY2(marked > 0.0 && marked < 0.75, qPrintable(QString::number(marked)));
             qInfo() << "cells marked deformed:" << marked;
         }

@@ -4,6 +4,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -78,36 +79,48 @@ private Q_SLOTS:
         f.touch();
         const DeformedCells d = deformedCells(f);
         QCOMPARE(d.count, glm::ivec3(19, 17, 15));
-        QVERIFY(d.marked > 0 && d.markedFraction() < 0.2);
         const std::vector<glm::mat3> corr = gradientCorrections(f);
-        std::mt19937 rng(7);
-        std::uniform_real_distribution<double> uni(-0.05, 1.05); // a little outside the box too: the field clamps
-        int unmarked = 0;
-        for (int i = 0; i < 20000; ++i) {
-            const glm::dvec3 t(uni(rng), uni(rng), uni(rng));
-            const glm::ivec3 cell = glm::clamp(glm::ivec3(glm::floor(t * glm::dvec3(d.count))), glm::ivec3(0), d.count - 1);
-            const bool inBox = glm::all(glm::greaterThanEqual(glm::vec3(t), d.boxMin)) && glm::all(glm::lessThanEqual(glm::vec3(t), d.boxMax));
-            const bool marked = d.mask[std::size_t(d.index(cell.x, cell.y, cell.z))] != 0;
-            const glm::dvec3 mm = t * f.boxSizeMm();
-            if (marked) {
-                QVERIFY(inBox);
-                continue;
+        for (bool shading : {false, true}) {
+            const CellMarks &m = d.marks(shading);
+            QVERIFY(m.marked > 0 && m.markedFraction() < 0.2);
+            std::mt19937 rng(7);
+            std::uniform_real_distribution<double> uni(-0.05, 1.05); // a little outside the box too: the field clamps
+            int unmarked = 0;
+            for (int i = 0; i < 20000; ++i) {
+                const glm::dvec3 t(uni(rng), uni(rng), uni(rng));
+                const glm::ivec3 cell = glm::clamp(glm::ivec3(glm::floor(t * glm::dvec3(d.count))), glm::ivec3(0), d.count - 1);
+                const bool inBox = glm::all(glm::greaterThanEqual(glm::vec3(t), m.boxMin)) && glm::all(glm::lessThanEqual(glm::vec3(t), m.boxMax));
+                const bool marked = m.mask[std::size_t(d.index(cell.x, cell.y, cell.z))] != 0;
+                const glm::dvec3 mm = t * f.boxSizeMm();
+                if (marked) {
+                    QVERIFY(inBox);
+                    continue;
+                }
+                ++unmarked;
+                // What the renderers read there: u, the inverse (start and iterations) and, shaded, C.
+                QCOMPARE(f.sample(mm), glm::dvec3(0.0));
+                QCOMPARE(f.inverse(mm, 3), mm);
+                if (shading)
+                    QCOMPARE(sampleGradientCorrection(f, corr, mm), glm::mat3(0.0f));
             }
-            ++unmarked;
-            QCOMPARE(f.sample(mm), glm::dvec3(0.0));
-            QCOMPARE(sampleGradientCorrection(f, corr, mm), glm::mat3(0.0f));
+            QVERIFY(unmarked > 10000);
+            // A moving node's own cells are marked; shading also marks the cells next to them.
+            QVERIFY(m.mask[std::size_t(d.index(4, 8, 8))] != 0);
+            QVERIFY(m.mask[std::size_t(d.index(15, 2, 2))] == 0);
+            QCOMPARE(m.mask[std::size_t(d.index(1, 8, 8))] != 0, shading);
+            QVERIFY(m.mask[std::size_t(d.index(0, 8, 8))] == 0);
         }
-        QVERIFY(unmarked > 10000);
-        // A moving node's own cells are marked.
-        QVERIFY(d.mask[std::size_t(d.index(4, 8, 8))] != 0);
-        QVERIFY(d.mask[std::size_t(d.index(15, 2, 2))] == 0);
+        QVERIFY(d.unshaded.marked < d.shaded.marked);
     }
 
     void zeroFieldMarksNothing()
     {
         const DeformedCells d = deformedCells(DisplacementField(glm::ivec3(8), glm::dvec3(10.0)));
-        QCOMPARE(d.marked, std::int64_t(0));
-        QVERIFY(d.boxMin.x > d.boxMax.x);
+        for (const CellMarks *m : {&d.unshaded, &d.shaded}) {
+            QCOMPARE(m->marked, std::int64_t(0));
+            QVERIFY(m->boxMin.x > m->boxMax.x);
+            QVERIFY(std::all_of(m->distance.begin(), m->distance.end(), [](std::uint8_t v) { return v == 255; }));
+        }
     }
 };
 
