@@ -253,8 +253,9 @@ void VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &camera, 
         p.setUniformValue("u_corrC", int(CorrCUnit));
         p.setUniformValue("u_start", int(StartUnit));
         p.setUniformValue("u_cellDistance", int(CellDistanceUnit));
-        p.setUniformValue("u_cellScale", qv(glm::vec3(m_fieldTexture.cells().count)));
         const CellMarks &marks = m_fieldTexture.cells().marks(s.shading);
+        p.setUniformValue("u_marchScale", qv(glm::vec3(m_fieldTexture.cells().count) / glm::vec3(marks.marchFactor)));
+        p.setUniformValue("u_marchTexScale", qv(1.0f / glm::vec3(marks.marchCount)));
         p.setUniformValue("u_deformMin", qv(marks.boxMin));
         p.setUniformValue("u_deformMax", qv(marks.boxMax));
     }

@@ -67,29 +67,73 @@ glm::mat3 sampleGradientCorrection(const DisplacementField &f, const std::vector
 }
 
 namespace {
-// Cells with a flagged corner node, their distance field and bounds.
-CellMarks marksFromNodes(const DisplacementField &f, const std::vector<std::uint8_t> &node, const glm::ivec3 &count)
+using Flags = std::vector<std::uint8_t>;
+
+std::size_t flatIndex(const glm::ivec3 &dims, int x, int y, int z)
 {
-    const glm::ivec3 n = f.nodes();
+    return std::size_t(x + std::int64_t(dims.x) * (y + std::int64_t(dims.y) * z));
+}
+
+// Along `axis`: out[i] = any of in[i * stride .. i * stride + window - 1] (clamped to the input), for outCount
+// outputs per line. dims becomes the output's.
+Flags anyAlong(const Flags &in, glm::ivec3 &dims, int axis, int outCount, int stride, int window)
+{
+    glm::ivec3 outDims = dims;
+    outDims[axis] = outCount;
+    Flags out(std::size_t(outDims.x) * std::size_t(outDims.y) * std::size_t(outDims.z), 0);
+    const std::int64_t memory[3] = {1, dims.x, std::int64_t(dims.x) * dims.y}; // input strides per axis
+    std::size_t o = 0;
+    for (int z = 0; z < outDims.z; ++z)
+        for (int y = 0; y < outDims.y; ++y)
+            for (int x = 0; x < outDims.x; ++x, ++o) {
+                int c[3] = {x, y, z};
+                const int first = c[axis] * stride;
+                const int last = std::min(first + window, dims[axis]);
+                c[axis] = first;
+                std::int64_t i = c[0] + memory[1] * c[1] + memory[2] * c[2];
+                std::uint8_t v = 0;
+                for (int k = first; k < last; ++k, i += memory[axis])
+                    v |= in[std::size_t(i)];
+                out[o] = v;
+            }
+    dims = outDims;
+    return out;
+}
+
+// The cells with a flagged corner node, their bounds, and the march grid's distance field.
+CellMarks marksFromNodes(const Flags &node, const glm::ivec3 &nodes, const glm::ivec3 &count)
+{
     CellMarks m;
     m.mask.assign(std::size_t(count.x) * std::size_t(count.y) * std::size_t(count.z), 0);
+    // Cell (x, y, z) has the corner nodes (x..x+1, y..y+1, z..z+1); count = nodes - 1, so all exist.
+    const std::int64_t sy = nodes.x, sz = std::int64_t(nodes.x) * nodes.y;
+    const std::int64_t corner[8] = {0, 1, sy, sy + 1, sz, sz + 1, sz + sy, sz + sy + 1};
     glm::ivec3 lo(count), hi(-1);
+    std::size_t o = 0;
     for (int z = 0; z < count.z; ++z)
         for (int y = 0; y < count.y; ++y)
-            for (int x = 0; x < count.x; ++x) {
-                bool any = false;
-                for (int c = 0; c < 2 && !any; ++c)
-                    for (int b = 0; b < 2 && !any; ++b)
-                        for (int a = 0; a < 2 && !any; ++a)
-                            any = node[std::size_t(f.nodeIndex(std::min(x + a, n.x - 1), std::min(y + b, n.y - 1), std::min(z + c, n.z - 1)))] != 0;
-                if (!any)
+            for (int x = 0; x < count.x; ++x, ++o) {
+                const std::uint8_t *p = node.data() + flatIndex(nodes, x, y, z);
+                std::uint8_t v = 0;
+                for (std::int64_t c : corner)
+                    v |= p[c];
+                if (!v)
                     continue;
-                m.mask[std::size_t(x + std::int64_t(count.x) * (y + std::int64_t(count.y) * z))] = 255;
+                m.mask[o] = 255;
                 ++m.marked;
                 lo = glm::min(lo, glm::ivec3(x, y, z));
                 hi = glm::max(hi, glm::ivec3(x, y, z));
             }
-    m.distance = chebyshevDistance(m.mask, count);
+    // The march grid: blocks of cells, at most marchCells per axis, so the distance field stays cheap to
+    // recompute on every drag step whatever the grid.
+    m.marchFactor = CellMarks::marchFactorFor(count);
+    m.marchCount = CellMarks::marchCountFor(count);
+    Flags blocks = m.mask;
+    glm::ivec3 dims = count;
+    for (int axis = 0; axis < 3; ++axis)
+        if (m.marchFactor[axis] > 1)
+            blocks = anyAlong(blocks, dims, axis, m.marchCount[axis], m.marchFactor[axis], m.marchFactor[axis]);
+    m.distance = chebyshevDistance(blocks, m.marchCount);
     if (m.marked == 0)
         return m;
     const glm::vec3 c(count);
@@ -108,24 +152,21 @@ DeformedCells deformedCells(const DisplacementField &f)
         return d;
     const glm::ivec3 n = f.nodes();
     d.count = glm::max(n - 1, glm::ivec3(1));
-    std::vector<std::uint8_t> moving(std::size_t(f.nodeCount()), 0);
-    for (int c = 0; c < n.z; ++c)
-        for (int b = 0; b < n.y; ++b)
-            for (int a = 0; a < n.x; ++a)
-                moving[std::size_t(f.nodeIndex(a, b, c))] = nodeMoves(f, a, b, c);
+    Flags moving(std::size_t(f.nodeCount()), 0);
+    for (std::size_t i = 0; i < moving.size(); ++i)
+        moving[i] = f.values()[i] != glm::vec3(0.0f);
     // C at a node takes central differences over its six neighbours (gradientCorrectionAt).
-    std::vector<std::uint8_t> shades(moving.size(), 0);
+    Flags shades = moving;
     for (int c = 0; c < n.z; ++c)
         for (int b = 0; b < n.y; ++b)
             for (int a = 0; a < n.x; ++a) {
-                auto at = [&](int x, int y, int z) {
-                    return moving[std::size_t(f.nodeIndex(std::clamp(x, 0, n.x - 1), std::clamp(y, 0, n.y - 1), std::clamp(z, 0, n.z - 1)))] != 0;
-                };
-                shades[std::size_t(f.nodeIndex(a, b, c))] = at(a, b, c) || at(a - 1, b, c) || at(a + 1, b, c) || at(a, b - 1, c) ||
-                                                            at(a, b + 1, c) || at(a, b, c - 1) || at(a, b, c + 1);
+                std::uint8_t &v = shades[flatIndex(n, a, b, c)];
+                v = v || (a > 0 && moving[flatIndex(n, a - 1, b, c)]) || (a + 1 < n.x && moving[flatIndex(n, a + 1, b, c)]) ||
+                    (b > 0 && moving[flatIndex(n, a, b - 1, c)]) || (b + 1 < n.y && moving[flatIndex(n, a, b + 1, c)]) ||
+                    (c > 0 && moving[flatIndex(n, a, b, c - 1)]) || (c + 1 < n.z && moving[flatIndex(n, a, b, c + 1)]);
             }
-    d.unshaded = marksFromNodes(f, moving, d.count);
-    d.shaded = marksFromNodes(f, shades, d.count);
+    d.unshaded = marksFromNodes(moving, n, d.count);
+    d.shaded = marksFromNodes(shades, n, d.count);
     return d;
 }
 

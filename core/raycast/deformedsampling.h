@@ -21,7 +21,7 @@ namespace palpate {
 // Locality: where the nodes of a sample's cell and their neighbours are all zero, u = 0 and C = 0 there, so
 // X = y exactly and the sample equals the undeformed one. DeformedCells marks the other cells; the shader takes
 // the inverse iterations only on the stretch of each ray between its first and last marked cell, found by
-// marching the cells' Chebyshev distance to the nearest marked cell (resources/shaders/raycast.frag).
+// marching a Chebyshev distance to the nearest marked cell (resources/shaders/raycast.frag).
 
 // C at node (a, b, c); zero where the node and its six neighbours do not move; zero too where J is (near)
 // singular, which ChainMail's limits keep from happening.
@@ -33,13 +33,26 @@ glm::mat3 sampleGradientCorrection(const DisplacementField &field, const std::ve
 // Cells (between nodes i and i + 1 per axis, x fastest) where a sample may differ from the undeformed one.
 struct CellMarks
 {
-    std::vector<std::uint8_t> mask;     // 255 where a sample may differ, else 0
-    std::vector<std::uint8_t> distance; // chebyshevDistance of mask: cells to the nearest marked one (255 if none)
-    glm::vec3 boxMin{0.0f};             // texture-space bounds of the marked cells; +-1e30 where they reach
-    glm::vec3 boxMax{-1.0f};            // the border (the clamped field continues outside the box)
+    static constexpr int marchCells = 32; // the march grid's most blocks per axis
+
+    std::vector<std::uint8_t> mask; // 255 where a sample may differ, else 0
+    glm::vec3 boxMin{0.0f};         // texture-space bounds of the marked cells; +-1e30 where they reach
+    glm::vec3 boxMax{-1.0f};        // the border (the clamped field continues outside the box)
     std::int64_t marked = 0;
+    // What the shader marches (resources/shaders/raycast.frag): blocks of marchFactor cells (the last ones per
+    // axis may be partial), each holding its Chebyshev distance, in blocks, to the nearest block with a marked
+    // cell (chebyshevDistance; 255 if none).
+    glm::ivec3 marchFactor{1};
+    glm::ivec3 marchCount{0};
+    std::vector<std::uint8_t> distance;
 
     double markedFraction() const { return mask.empty() ? 0.0 : double(marked) / double(mask.size()); }
+    static glm::ivec3 marchFactorFor(const glm::ivec3 &cells) { return glm::max((cells + marchCells - 1) / marchCells, glm::ivec3(1)); }
+    static glm::ivec3 marchCountFor(const glm::ivec3 &cells)
+    {
+        const glm::ivec3 f = marchFactorFor(cells);
+        return (cells + f - 1) / f;
+    }
 };
 
 // A sample's value depends on u and s at its cell's eight corner nodes (s = 0 wherever u = 0: InverseStart

@@ -26,16 +26,18 @@ out vec4 fragColor;
 #ifdef DEFORM
 uniform vec3 u_deformMin;
 uniform vec3 u_deformMax;
-uniform sampler3D u_cellDistance; // R8 on the deformation's cells: Chebyshev distance to the nearest deformed cell
-uniform vec3 u_cellScale;         // texture -> cell coordinates (cells per axis)
+uniform sampler3D u_cellDistance; // R8 on the march grid (CellMarks): Chebyshev distance to the nearest deformed block
+uniform vec3 u_marchScale;        // texture -> march-grid coordinates (cells per axis / cells per block)
+uniform vec3 u_marchTexScale;     // march-grid coordinates -> its texture's (1 / blocks per axis)
 
-// From tA towards tLimit (dirSign +1: forward, -1: backward), the first point of the ray in a deformed cell:
-// found = true there. Each step leaves the cube of undeformed cells around the current one (its distance - 1),
-// so every point between tA and the result is undeformed, also where the march gives up (32 steps) or passes
-// tLimit (found = false). Lookups outside the box clamp to the edge cells, as the field does.
+// From tA towards tLimit (dirSign +1: forward, -1: backward), the first point of the ray in a block of cells
+// with a deformed one: found = true there. Each step leaves the cube of undeformed blocks around the current one
+// (its distance - 1), so every point between tA and the result is undeformed, also where the march gives up
+// (32 steps) or passes tLimit (found = false). Lookups outside the box clamp to the edge blocks, as the field
+// clamps to its edge nodes.
 float marchToDeformed(Ray ray, float tA, float tLimit, float dirSign, out bool found)
 {
-    vec3 d = ray.dir * u_cellScale * dirSign; // cells per mm along the march
+    vec3 d = ray.dir * u_marchScale * dirSign; // blocks per mm along the march
     vec3 sgn = step(0.0, d);
     vec3 inv = (sgn * 2.0 - 1.0) / max(abs(d), vec3(1e-20));
     float left = abs(tLimit - tA);
@@ -44,8 +46,8 @@ float marchToDeformed(Ray ray, float tA, float tLimit, float dirSign, out bool f
     found = false;
     bool more = true;
     while (more) {
-        vec3 q = (ray.origin + ray.dir * (tA + dirSign * s)) * u_cellScale;
-        float dist = floor(textureLod(u_cellDistance, q / u_cellScale, 0.0).r * 255.0 + 0.5);
+        vec3 q = (ray.origin + ray.dir * (tA + dirSign * s)) * u_marchScale;
+        float dist = floor(textureLod(u_cellDistance, q * u_marchTexScale, 0.0).r * 255.0 + 0.5);
         vec3 bound = floor(q) + mix(vec3(1.0 - dist), vec3(dist), sgn);
         vec3 tq = (bound - q) * inv;
         found = dist < 0.5;
