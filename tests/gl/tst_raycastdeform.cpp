@@ -111,6 +111,8 @@ private Q_SLOTS:
         // iterations < -10: two local bulges on opposite sides, undeformed tissue between them on most rays.
         QTest::newRow("two-local-composite-shaded-k3") << int(BlendMode::Composite) << true << -13;
         QTest::newRow("two-local-composite-k3") << int(BlendMode::Composite) << false << -13;
+        // iterations < -20: one local bulge on a 40^3 grid, whose cells the shader marches in blocks of two.
+        QTest::newRow("local-fine-grid-composite-shaded-k3") << int(BlendMode::Composite) << true << -23;
     }
 
     void deformedMatchesCpu()
@@ -119,10 +121,12 @@ private Q_SLOTS:
         QFETCH(bool, shading);
         QFETCH(int, iterations);
         // iterations < 0: a local field (most cells provably undeformed) with -iterations iterations; below -10,
-        // two of them (and -iterations - 10 iterations).
+        // two of them (and -iterations - 10 iterations); below -20 one on a finer grid (-iterations - 20).
         const bool local = iterations < 0;
-        const bool two = iterations < -10;
-        DisplacementField field(local ? glm::ivec3(17, 16, 18) : glm::ivec3(9, 8, 10), m_volume->geometry().boxSizeMm());
+        const bool fine = iterations < -20;
+        const bool two = iterations < -10 && !fine;
+        const glm::ivec3 nodes = fine ? glm::ivec3(40) : local ? glm::ivec3(17, 16, 18) : glm::ivec3(9, 8, 10);
+        DisplacementField field(nodes, m_volume->geometry().boxSizeMm());
         if (two) {
             addBulge(field, glm::dvec3(0.8, 0.45, 0.6), glm::dvec3(1.0, 0.0, 0.4), 6.0, 0.6);
             addBulge(field, glm::dvec3(0.2, 0.55, 0.4), glm::dvec3(-0.5, 0.8, 0.0), 6.0, 0.6);
@@ -132,7 +136,7 @@ private Q_SLOTS:
         RenderSettings rs;
         rs.blendMode = BlendMode(blend);
         rs.shading = shading;
-        rs.inverseIterations = two ? -iterations - 10 : std::abs(iterations);
+        rs.inverseIterations = fine ? -iterations - 20 : two ? -iterations - 10 : std::abs(iterations);
         rs.isoValue = 0.55 * 255.0;
         const QImage gl = renderGl(rs, &field);
         const QImage cpu = toQImage(CpuRayCaster(m_volume, m_tf, rs, &field).render(m_camera, imageSize, imageSize));
