@@ -58,20 +58,6 @@ float marchToDeformed(Ray ray, float tA, float tLimit, float dirSign, out bool f
     return tA + dirSign * s;
 }
 
-// The samples [kBoxA, kBoxB] inside the volume box [0, 1]^3.
-void samplesInBox(Ray ray, float t0, int kEnd, out int kBoxA, out int kBoxB)
-{
-    vec3 inv = (step(0.0, ray.dir) * 2.0 - 1.0) / max(abs(ray.dir), vec3(1e-20));
-    vec3 ta = -ray.origin * inv;
-    vec3 tb = (vec3(1.0) - ray.origin) * inv;
-    vec3 lo = min(ta, tb);
-    vec3 hi = max(ta, tb);
-    float tIn = max(max(lo.x, lo.y), lo.z);
-    float tOut = min(min(hi.x, hi.y), hi.z);
-    kBoxA = int(clamp(ceil((tIn - t0) / u_step), 0.0, float(kEnd + 1)));
-    kBoxB = tIn <= tOut ? int(clamp(floor((tOut - t0) / u_step), -1.0, float(kEnd))) : -1;
-}
-
 // The samples [kA, kB] that may need the inverse iterations (one sample of margin each side): those between the
 // ray's first and last point in a deformed cell, searched within the deformed cells' bounds.
 void deformedSamples(Ray ray, float t0, int kEnd, out int kA, out int kB)
@@ -137,9 +123,7 @@ void main()
     }
     march(state, done, k, skip, ray, t0, kEnd, kA, 0);
     march(state, done, k, skip, ray, t0, kEnd, kB + 1, INVERSE_ITERATIONS);
-    march(state, done, k, skip, ray, t0, kEnd, kEnd + 1, 0);
-#else
-    march(state, done, k, skip, ray, t0, kEnd, kEnd + 1, 0);
 #endif
+    march(state, done, k, skip, ray, t0, kEnd, kEnd + 1, 0);
     fragColor = vec4(blendEnd(state, ray), 1.0);
 }
