@@ -133,9 +133,24 @@ CellMarks marksFromNodes(const Flags &node, const glm::ivec3 &nodes, const glm::
     for (int axis = 0; axis < 3; ++axis)
         if (m.marchFactor[axis] > 1)
             blocks = anyAlong(blocks, dims, axis, m.marchCount[axis], m.marchFactor[axis], m.marchFactor[axis]);
-    m.distance = chebyshevDistance(blocks, m.marchCount);
-    if (m.marked == 0)
+    if (m.marked == 0) {
+        m.distance.assign(blocks.size(), 255);
         return m;
+    }
+    // Exact within the marked blocks' bounds, which hold every marked block (and where the shader marches); the
+    // blocks outside are unmarked, so 1 there is a true lower bound. The cost follows the stroke, not the grid.
+    const glm::ivec3 bLo = lo / m.marchFactor, bHi = hi / m.marchFactor, sub = bHi - bLo + 1;
+    Flags inside(std::size_t(sub.x) * std::size_t(sub.y) * std::size_t(sub.z));
+    for (int z = 0; z < sub.z; ++z)
+        for (int y = 0; y < sub.y; ++y)
+            for (int x = 0; x < sub.x; ++x)
+                inside[flatIndex(sub, x, y, z)] = blocks[flatIndex(m.marchCount, bLo.x + x, bLo.y + y, bLo.z + z)];
+    const Flags near = chebyshevDistance(inside, sub);
+    m.distance.assign(blocks.size(), 1);
+    for (int z = 0; z < sub.z; ++z)
+        for (int y = 0; y < sub.y; ++y)
+            for (int x = 0; x < sub.x; ++x)
+                m.distance[flatIndex(m.marchCount, bLo.x + x, bLo.y + y, bLo.z + z)] = near[flatIndex(sub, x, y, z)];
     const glm::vec3 c(count);
     for (int a = 0; a < 3; ++a) {
         m.boxMin[a] = lo[a] == 0 ? -1e30f : float(lo[a]) / c[a];

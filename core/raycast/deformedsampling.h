@@ -39,9 +39,10 @@ struct CellMarks
     glm::vec3 boxMin{0.0f};         // texture-space bounds of the marked cells; +-1e30 where they reach
     glm::vec3 boxMax{-1.0f};        // the border (the clamped field continues outside the box)
     std::int64_t marked = 0;
-    // What the shader marches (resources/shaders/raycast.frag): blocks of marchFactor cells (the last ones per
-    // axis may be partial), each holding its Chebyshev distance, in blocks, to the nearest block with a marked
-    // cell (chebyshevDistance; 255 if none).
+    // What the shader marches (resources/shaders/raycast.frag), within boxMin/Max: blocks of marchFactor cells
+    // (the last ones per axis may be partial), each holding its Chebyshev distance, in blocks, to the nearest block
+    // with a marked cell (chebyshevDistance), exact within the marked blocks' bounds and 1 outside them (a lower
+    // bound: they hold no marked cell); 255 everywhere when nothing is marked.
     glm::ivec3 marchFactor{1};
     glm::ivec3 marchCount{0};
     std::vector<std::uint8_t> distance;

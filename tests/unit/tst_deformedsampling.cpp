@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 
 using namespace palpate;
@@ -111,6 +112,58 @@ private Q_SLOTS:
             QVERIFY(m.mask[std::size_t(d.index(0, 8, 8))] == 0);
         }
         QVERIFY(d.unshaded.marked < d.shaded.marked);
+    }
+
+    void marchDistanceIsSafeAndExactWhereMarched_data()
+    {
+        QTest::addColumn<int>("nodes");
+        QTest::newRow("20 nodes: one cell per block") << 20;
+        QTest::newRow("70 nodes: blocks of three cells") << 70;
+    }
+
+    void marchDistanceIsSafeAndExactWhereMarched()
+    {
+        // What the shader's march relies on: a block at distance d has no block with a marked cell within
+        // d - 1 (so a ray may leave that cube in one step), and within the marked bounds, where it marches, d is
+        // exact (so it leaves as much as it can).
+        QFETCH(int, nodes);
+        DisplacementField f(glm::ivec3(nodes), glm::dvec3(100.0));
+        const int a0 = nodes / 4, b0 = nodes / 3;
+        f.set(f.nodeIndex(a0, b0, nodes / 2), glm::vec3(1.0f, 0.0f, 0.0f));
+        f.set(f.nodeIndex(a0 + nodes / 3, b0, nodes / 2 + 2), glm::vec3(0.0f, 2.0f, 0.0f));
+        f.touch();
+        const DeformedCells d = deformedCells(f);
+        for (bool shading : {false, true}) {
+            const CellMarks &m = d.marks(shading);
+            const glm::ivec3 n = m.marchCount;
+            QCOMPARE(n, CellMarks::marchCountFor(d.count));
+            QVERIFY(glm::all(glm::lessThanEqual(n, glm::ivec3(CellMarks::marchCells))));
+            std::vector<glm::ivec3> markedBlocks;
+            for (int z = 0; z < d.count.z; ++z)
+                for (int y = 0; y < d.count.y; ++y)
+                    for (int x = 0; x < d.count.x; ++x)
+                        if (m.mask[std::size_t(d.index(x, y, z))])
+                            markedBlocks.push_back(glm::ivec3(x, y, z) / m.marchFactor);
+            QVERIFY(!markedBlocks.empty());
+            glm::ivec3 lo(n), hi(-1);
+            for (const glm::ivec3 &b : markedBlocks) {
+                lo = glm::min(lo, b);
+                hi = glm::max(hi, b);
+            }
+            for (int z = 0; z < n.z; ++z)
+                for (int y = 0; y < n.y; ++y)
+                    for (int x = 0; x < n.x; ++x) {
+                        int nearest = 255;
+                        for (const glm::ivec3 &b : markedBlocks)
+                            nearest = std::min(nearest, std::max({std::abs(b.x - x), std::abs(b.y - y), std::abs(b.z - z)}));
+                        const int stored = m.distance[std::size_t(x + n.x * (y + n.y * z))];
+                        QVERIFY2(stored <= nearest, "a march step would pass a deformed block");
+                        const bool within = glm::all(glm::greaterThanEqual(glm::ivec3(x, y, z), lo)) &&
+                                            glm::all(glm::lessThanEqual(glm::ivec3(x, y, z), hi));
+                        if (within)
+                            QCOMPARE(stored, nearest);
+                    }
+        }
     }
 
     void zeroFieldMarksNothing()
