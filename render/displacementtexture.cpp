@@ -64,10 +64,9 @@ void DisplacementTexture::uploadCellDistance(GlFunctions &gl)
 {
     gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     for (bool shading : {false, true}) {
-        const CellMarks &m = m_cells.marks(shading);
-        const glm::ivec3 c = m.marchCount;
+        const glm::ivec3 c = m_cells.marchCount;
         gl.glBindTexture(GL_TEXTURE_3D, cellDistance(shading));
-        gl.glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, c.x, c.y, c.z, GL_RED, GL_UNSIGNED_BYTE, m.distance.data());
+        gl.glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, c.x, c.y, c.z, GL_RED, GL_UNSIGNED_BYTE, m_cells.marks(shading).distance.data());
     }
     gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 }
@@ -100,7 +99,7 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
             gl.glBindTexture(GL_TEXTURE_3D, id);
             gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA32F, n.x, n.y, n.z, 0, GL_RGBA, GL_FLOAT, nullptr);
         }
-        const glm::ivec3 march = CellMarks::marchCountFor(glm::max(n - 1, glm::ivec3(1))); // DeformedCells::count
+        const glm::ivec3 march = DeformedCells::marchCountFor(glm::max(n - 1, glm::ivec3(1))); // DeformedCells::count
         for (GLuint id : {m_cellDistanceShaded, m_cellDistanceUnshaded}) {
             gl.glBindTexture(GL_TEXTURE_3D, id);
             gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, march.x, march.y, march.z, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);

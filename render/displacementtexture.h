@@ -16,9 +16,9 @@ namespace palpate {
 //   corrC  = (C[2][1], C[0][2], C[1][2], C[2][2])        (glm's C[column][row])
 // and which cells samples can move in at all (DeformedCells: the shader iterates only where a ray crosses them).
 // A fourth, start = (s.x, s.y, s.z, 0), holds the inverse start s (core/deform/inversestart.h), the first
-// iterate of phi^-1. Two more, R8 on the cell grid (nearest), hold each cell's Chebyshev distance to the nearest
-// cell marked deformed (CellMarks::distance, with shading and without): the shader marches the one it needs to
-// find where on a ray the iterations are.
+// iterate of phi^-1. Two more, R8 on the march grid (blocks of cells, nearest), hold each block's Chebyshev distance
+// to the nearest block with a cell marked deformed (CellMarks::distance, with shading and without): the shader
+// marches the one it needs to find where on a ray the iterations are.
 // After an operation only the dirty node box goes up, with glTexSubImage3D, grown by one node because C takes
 // central differences; the start's box grows by the largest displacement before or after (s moves with the
 // tissue).

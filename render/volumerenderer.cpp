@@ -253,9 +253,10 @@ void VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &camera, 
         p.setUniformValue("u_corrC", int(CorrCUnit));
         p.setUniformValue("u_start", int(StartUnit));
         p.setUniformValue("u_cellDistance", int(CellDistanceUnit));
-        const CellMarks &marks = m_fieldTexture.cells().marks(s.shading);
-        p.setUniformValue("u_marchScale", qv(glm::vec3(m_fieldTexture.cells().count) / glm::vec3(marks.marchFactor)));
-        p.setUniformValue("u_marchTexScale", qv(1.0f / glm::vec3(marks.marchCount)));
+        const DeformedCells &cells = m_fieldTexture.cells();
+        const CellMarks &marks = cells.marks(s.shading);
+        p.setUniformValue("u_marchScale", qv(glm::vec3(cells.count) / glm::vec3(cells.marchFactor)));
+        p.setUniformValue("u_marchTexScale", qv(1.0f / glm::vec3(cells.marchCount)));
         p.setUniformValue("u_deformMin", qv(marks.boxMin));
         p.setUniformValue("u_deformMax", qv(marks.boxMax));
     }

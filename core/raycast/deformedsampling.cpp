@@ -74,12 +74,12 @@ std::size_t flatIndex(const glm::ivec3 &dims, int x, int y, int z)
     return std::size_t(x + std::int64_t(dims.x) * (y + std::int64_t(dims.y) * z));
 }
 
-// Along `axis`: out[i] = any of in[i * stride .. i * stride + window - 1] (clamped to the input), for outCount
-// outputs per line. dims becomes the output's.
-Flags anyAlong(const Flags &in, glm::ivec3 &dims, int axis, int outCount, int stride, int window)
+// Along `axis`: out[i] = any of in[i * factor .. i * factor + factor - 1] (the last block may be partial).
+// dims becomes the output's.
+Flags anyInBlocks(const Flags &in, glm::ivec3 &dims, int axis, int factor)
 {
     glm::ivec3 outDims = dims;
-    outDims[axis] = outCount;
+    outDims[axis] = (dims[axis] + factor - 1) / factor;
     Flags out(std::size_t(outDims.x) * std::size_t(outDims.y) * std::size_t(outDims.z), 0);
     const std::int64_t memory[3] = {1, dims.x, std::int64_t(dims.x) * dims.y}; // input strides per axis
     std::size_t o = 0;
@@ -87,8 +87,8 @@ Flags anyAlong(const Flags &in, glm::ivec3 &dims, int axis, int outCount, int st
         for (int y = 0; y < outDims.y; ++y)
             for (int x = 0; x < outDims.x; ++x, ++o) {
                 int c[3] = {x, y, z};
-                const int first = c[axis] * stride;
-                const int last = std::min(first + window, dims[axis]);
+                const int first = c[axis] * factor;
+                const int last = std::min(first + factor, dims[axis]);
                 c[axis] = first;
                 std::int64_t i = c[0] + memory[1] * c[1] + memory[2] * c[2];
                 std::uint8_t v = 0;
@@ -101,8 +101,9 @@ Flags anyAlong(const Flags &in, glm::ivec3 &dims, int axis, int outCount, int st
 }
 
 // The cells with a flagged corner node, their bounds, and the march grid's distance field.
-CellMarks marksFromNodes(const Flags &node, const glm::ivec3 &nodes, const glm::ivec3 &count)
+CellMarks marksFromNodes(const Flags &node, const glm::ivec3 &nodes, const DeformedCells &grid)
 {
+    const glm::ivec3 count = grid.count;
     CellMarks m;
     m.mask.assign(std::size_t(count.x) * std::size_t(count.y) * std::size_t(count.z), 0);
     // Cell (x, y, z) has the corner nodes (x..x+1, y..y+1, z..z+1); count = nodes - 1, so all exist.
@@ -124,33 +125,29 @@ CellMarks marksFromNodes(const Flags &node, const glm::ivec3 &nodes, const glm::
                 lo = glm::min(lo, glm::ivec3(x, y, z));
                 hi = glm::max(hi, glm::ivec3(x, y, z));
             }
-    // The march grid: blocks of cells, at most marchCells per axis, so the distance field stays cheap to
-    // recompute on every drag step whatever the grid.
-    m.marchFactor = CellMarks::marchFactorFor(count);
-    m.marchCount = CellMarks::marchCountFor(count);
     Flags blocks = m.mask;
     glm::ivec3 dims = count;
     for (int axis = 0; axis < 3; ++axis)
-        if (m.marchFactor[axis] > 1)
-            blocks = anyAlong(blocks, dims, axis, m.marchCount[axis], m.marchFactor[axis], m.marchFactor[axis]);
+        if (grid.marchFactor[axis] > 1)
+            blocks = anyInBlocks(blocks, dims, axis, grid.marchFactor[axis]);
     if (m.marked == 0) {
         m.distance.assign(blocks.size(), 255);
         return m;
     }
     // Exact within the marked blocks' bounds, which hold every marked block (and where the shader marches); the
     // blocks outside are unmarked, so 1 there is a true lower bound. The cost follows the stroke, not the grid.
-    const glm::ivec3 bLo = lo / m.marchFactor, bHi = hi / m.marchFactor, sub = bHi - bLo + 1;
+    const glm::ivec3 bLo = lo / grid.marchFactor, bHi = hi / grid.marchFactor, sub = bHi - bLo + 1;
     Flags inside(std::size_t(sub.x) * std::size_t(sub.y) * std::size_t(sub.z));
     for (int z = 0; z < sub.z; ++z)
         for (int y = 0; y < sub.y; ++y)
             for (int x = 0; x < sub.x; ++x)
-                inside[flatIndex(sub, x, y, z)] = blocks[flatIndex(m.marchCount, bLo.x + x, bLo.y + y, bLo.z + z)];
+                inside[flatIndex(sub, x, y, z)] = blocks[flatIndex(grid.marchCount, bLo.x + x, bLo.y + y, bLo.z + z)];
     const Flags near = chebyshevDistance(inside, sub);
     m.distance.assign(blocks.size(), 1);
     for (int z = 0; z < sub.z; ++z)
         for (int y = 0; y < sub.y; ++y)
             for (int x = 0; x < sub.x; ++x)
-                m.distance[flatIndex(m.marchCount, bLo.x + x, bLo.y + y, bLo.z + z)] = near[flatIndex(sub, x, y, z)];
+                m.distance[flatIndex(grid.marchCount, bLo.x + x, bLo.y + y, bLo.z + z)] = near[flatIndex(sub, x, y, z)];
     const glm::vec3 c(count);
     for (int a = 0; a < 3; ++a) {
         m.boxMin[a] = lo[a] == 0 ? -1e30f : float(lo[a]) / c[a];
@@ -167,6 +164,8 @@ DeformedCells deformedCells(const DisplacementField &f)
         return d;
     const glm::ivec3 n = f.nodes();
     d.count = glm::max(n - 1, glm::ivec3(1));
+    d.marchFactor = DeformedCells::marchFactorFor(d.count);
+    d.marchCount = DeformedCells::marchCountFor(d.count);
     Flags moving(std::size_t(f.nodeCount()), 0);
     for (std::size_t i = 0; i < moving.size(); ++i)
         moving[i] = f.values()[i] != glm::vec3(0.0f);
@@ -180,8 +179,8 @@ DeformedCells deformedCells(const DisplacementField &f)
                     (b > 0 && moving[flatIndex(n, a, b - 1, c)]) || (b + 1 < n.y && moving[flatIndex(n, a, b + 1, c)]) ||
                     (c > 0 && moving[flatIndex(n, a, b, c - 1)]) || (c + 1 < n.z && moving[flatIndex(n, a, b, c + 1)]);
             }
-    d.unshaded = marksFromNodes(moving, n, d.count);
-    d.shaded = marksFromNodes(shades, n, d.count);
+    d.unshaded = marksFromNodes(moving, n, d);
+    d.shaded = marksFromNodes(shades, n, d);
     return d;
 }
 

@@ -33,27 +33,17 @@ glm::mat3 sampleGradientCorrection(const DisplacementField &field, const std::ve
 // Cells (between nodes i and i + 1 per axis, x fastest) where a sample may differ from the undeformed one.
 struct CellMarks
 {
-    static constexpr int marchCells = 32; // the march grid's most blocks per axis
-
     std::vector<std::uint8_t> mask; // 255 where a sample may differ, else 0
     glm::vec3 boxMin{0.0f};         // texture-space bounds of the marked cells; +-1e30 where they reach
     glm::vec3 boxMax{-1.0f};        // the border (the clamped field continues outside the box)
     std::int64_t marked = 0;
-    // What the shader marches (resources/shaders/raycast.frag), within boxMin/Max: blocks of marchFactor cells
-    // (the last ones per axis may be partial), each holding its Chebyshev distance, in blocks, to the nearest block
-    // with a marked cell (chebyshevDistance), exact within the marked blocks' bounds and 1 outside them (a lower
-    // bound: they hold no marked cell); 255 everywhere when nothing is marked.
-    glm::ivec3 marchFactor{1};
-    glm::ivec3 marchCount{0};
+    // What the shader marches (resources/shaders/raycast.frag), within boxMin/Max, on DeformedCells' march grid:
+    // each block's Chebyshev distance, in blocks, to the nearest block with a marked cell (chebyshevDistance),
+    // exact within the marked blocks' bounds and 1 outside them (a lower bound: they hold no marked cell); 255
+    // everywhere when nothing is marked.
     std::vector<std::uint8_t> distance;
 
     double markedFraction() const { return mask.empty() ? 0.0 : double(marked) / double(mask.size()); }
-    static glm::ivec3 marchFactorFor(const glm::ivec3 &cells) { return glm::max((cells + marchCells - 1) / marchCells, glm::ivec3(1)); }
-    static glm::ivec3 marchCountFor(const glm::ivec3 &cells)
-    {
-        const glm::ivec3 f = marchFactorFor(cells);
-        return (cells + f - 1) / f;
-    }
 };
 
 // A sample's value depends on u and s at its cell's eight corner nodes (s = 0 wherever u = 0: InverseStart
@@ -62,9 +52,22 @@ struct CellMarks
 // has a moving neighbour.
 struct DeformedCells
 {
+    static constexpr int marchCells = 32; // the march grid's most blocks per axis
+
     glm::ivec3 count{0}; // cells per axis: nodes - 1
+    // The march grid: blocks of marchFactor cells (the last ones per axis may be partial), at most marchCells per
+    // axis, so the distance fields stay cheap to recompute on every drag step whatever the grid.
+    glm::ivec3 marchFactor{1};
+    glm::ivec3 marchCount{0};
     CellMarks unshaded;
     CellMarks shaded;
+
+    static glm::ivec3 marchFactorFor(const glm::ivec3 &cells) { return glm::max((cells + marchCells - 1) / marchCells, glm::ivec3(1)); }
+    static glm::ivec3 marchCountFor(const glm::ivec3 &cells)
+    {
+        const glm::ivec3 f = marchFactorFor(cells);
+        return (cells + f - 1) / f;
+    }
 
     std::int64_t index(int x, int y, int z) const { return x + std::int64_t(count.x) * (y + std::int64_t(count.y) * z); }
     const CellMarks &marks(bool shading) const { return shading ? shaded : unshaded; }

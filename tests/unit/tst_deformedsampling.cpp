@@ -135,15 +135,15 @@ private Q_SLOTS:
         const DeformedCells d = deformedCells(f);
         for (bool shading : {false, true}) {
             const CellMarks &m = d.marks(shading);
-            const glm::ivec3 n = m.marchCount;
-            QCOMPARE(n, CellMarks::marchCountFor(d.count));
-            QVERIFY(glm::all(glm::lessThanEqual(n, glm::ivec3(CellMarks::marchCells))));
+            const glm::ivec3 n = d.marchCount;
+            QCOMPARE(n, DeformedCells::marchCountFor(d.count));
+            QVERIFY(glm::all(glm::lessThanEqual(n, glm::ivec3(DeformedCells::marchCells))));
             std::vector<glm::ivec3> markedBlocks;
             for (int z = 0; z < d.count.z; ++z)
                 for (int y = 0; y < d.count.y; ++y)
                     for (int x = 0; x < d.count.x; ++x)
                         if (m.mask[std::size_t(d.index(x, y, z))])
-                            markedBlocks.push_back(glm::ivec3(x, y, z) / m.marchFactor);
+                            markedBlocks.push_back(glm::ivec3(x, y, z) / d.marchFactor);
             QVERIFY(!markedBlocks.empty());
             glm::ivec3 lo(n), hi(-1);
             for (const glm::ivec3 &b : markedBlocks) {
