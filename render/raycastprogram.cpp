@@ -31,18 +31,26 @@ QString RaycastFeatures::defines() const
         d += QStringLiteral("#define JITTER\n");
     if (clipPlane)
         d += QStringLiteral("#define CLIP_PLANE\n");
+    if (deform && deformOutside)
+        d += QStringLiteral("#define DEFORM_OUTSIDE\n");
     return d;
 }
 
 namespace {
 
+bool expandIncludes(const QString &path, QString &out, int depth, QString *error);
+
+} // namespace
+
 // PALPATE_SHADER_DIR=resources/shaders reads the files from disk instead of the embedded copies, so shader
 // work needs no rebuild (Inviwo does the same in development).
-QString shaderPath(const QString &name)
+QString RaycastProgramCache::shaderPath(const QString &name)
 {
     static const QString dir = qEnvironmentVariable("PALPATE_SHADER_DIR");
     return dir.isEmpty() ? QStringLiteral(":/shaders/") + name : dir + QLatin1Char('/') + name;
 }
+
+namespace {
 
 bool expandIncludes(const QString &path, QString &out, int depth, QString *error)
 {
@@ -57,7 +65,7 @@ bool expandIncludes(const QString &path, QString &out, int depth, QString *error
     for (const QString &line : lines) {
         const QRegularExpressionMatch m = include.match(line);
         if (m.hasMatch()) {
-            if (!expandIncludes(shaderPath(m.captured(1)), out, depth + 1, error))
+            if (!expandIncludes(RaycastProgramCache::shaderPath(m.captured(1)), out, depth + 1, error))
                 return false;
         } else {
             out += line;

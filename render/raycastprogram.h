@@ -23,6 +23,9 @@ struct RaycastFeatures
     bool skipping = false;
     bool jitter = false;
     bool clipPlane = false;
+    // Deformed, but for pixels whose ray meets no deformed cell (render/deformsplitpass.h): the deformed stretch's
+    // search and loop are compiled out; the rest (grown bounds, samples outside the box) stays as deformed.
+    bool deformOutside = false;
 
     QString defines() const;
     auto operator<=>(const RaycastFeatures &) const = default;
@@ -38,6 +41,9 @@ public:
 
     // The shader text with includes expanded and defines inserted; empty with *error set when a file is missing.
     static QString assemble(const QString &resourcePath, const QString &defines, QString *error);
+
+    // Where shader `name` is read from: the embedded copy, or PALPATE_SHADER_DIR/name when that is set.
+    static QString shaderPath(const QString &name);
 
 private:
     std::map<RaycastFeatures, std::unique_ptr<QOpenGLShaderProgram>> m_programs;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "render/volumerenderer.h"
 
+#include "core/raycast/deformedregionfaces.h"
+
 #include "core/raycast/rayframe.h"
 
 #include <QLoggingCategory>
@@ -89,6 +91,8 @@ void VolumeRenderer::releaseGL()
     m_neighbours.release(*m_gl);
     m_programs.clear();
     m_timer.release(*m_gl);
+    m_split.release(*m_gl);
+    m_splitFacesVersion = 0;
     if (m_vao)
         m_gl->glDeleteVertexArrays(1, &m_vao);
     if (m_lodFbo)
@@ -195,8 +199,8 @@ GLuint VolumeRenderer::lodFramebuffer(const QSize &size)
     return m_lodFbo;
 }
 
-void VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &camera, const RenderSettings &s, const QSize &size,
-                                 bool deform, bool skipping)
+RayFrame VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &camera, const RenderSettings &s, const QSize &size,
+                                     bool deform, bool skipping)
 {
     const ConstVolumePtr &sv = m_volumeTexture.sampled();
     const VolumeGeometry &g = sv->geometry();
@@ -260,6 +264,48 @@ void VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &camera, 
         p.setUniformValue("u_deformMin", qv(marks.boxMin));
         p.setUniformValue("u_deformMax", qv(marks.boxMax));
     }
+    return f;
+}
+
+bool VolumeRenderer::drawSplit(QOpenGLShaderProgram &deformed, const RaycastFeatures &features, const RayFrame &frame, const Camera &camera,
+                               const RenderSettings &settings, const QSize &size, bool skipping, GLuint target)
+{
+    GlFunctions &gl = *m_gl;
+    RaycastFeatures outsideFeatures = features;
+    outsideFeatures.deformOutside = true;
+    QString error;
+    QOpenGLShaderProgram *outside = m_programs.program(outsideFeatures, &error);
+    if (!outside)
+        return false;
+    const CellMarks &marks = m_fieldTexture.cells().marks(settings.shading);
+    if (m_splitFacesVersion != m_fieldTexture.version() || m_splitFacesShading != settings.shading || m_splitFacesMin != frame.boundsMin
+        || m_splitFacesMax != frame.boundsMax) {
+        // A hundredth of a voxel (texture units) of margin: far more than the rasterizer's rounding, far less than a block.
+        const float grow = 0.01f / float(std::max({m_volume->dims().x, m_volume->dims().y, m_volume->dims().z}));
+        m_split.setFaces(gl, deformedRegionFaces(m_fieldTexture.cells(), marks, frame.boundsMin, frame.boundsMax, grow));
+        m_splitFacesVersion = m_fieldTexture.version();
+        m_splitFacesShading = settings.shading;
+        m_splitFacesMin = frame.boundsMin;
+        m_splitFacesMax = frame.boundsMax;
+    }
+    if (!m_split.begin(gl, size, frame, &error)) {
+        qCDebug(lcRenderer) << "deformed frame in one pass:" << error;
+        gl.glBindFramebuffer(GL_FRAMEBUFFER, target);
+        gl.glViewport(0, 0, size.width(), size.height());
+        return false;
+    }
+    gl.glBindVertexArray(m_vao);
+    m_split.selectDeformed(gl);
+    deformed.bind();
+    gl.glDrawArrays(GL_TRIANGLES, 0, 3);
+    outside->bind();
+    setUniforms(*outside, camera, settings, size, true, skipping);
+    m_split.selectUndeformed(gl);
+    gl.glDrawArrays(GL_TRIANGLES, 0, 3);
+    outside->release();
+    gl.glBindVertexArray(0);
+    m_split.end(gl, target);
+    return true;
 }
 
 bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings, const QSize &viewport, GLuint fbo)
@@ -328,7 +374,7 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
     gl.glDisable(GL_CULL_FACE);
 
     prog->bind();
-    setUniforms(*prog, camera, settings, size, deform, skipping);
+    const RayFrame frame = setUniforms(*prog, camera, settings, size, deform, skipping);
     gl.glActiveTexture(GL_TEXTURE0 + VolumeUnit);
     gl.glBindTexture(GL_TEXTURE_3D, m_volumeTexture.id());
     gl.glActiveTexture(GL_TEXTURE0 + TfUnit);
@@ -349,9 +395,14 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
     gl.glBindTexture(GL_TEXTURE_3D, deform ? m_fieldTexture.inverseStart() : 0);
     gl.glActiveTexture(GL_TEXTURE0 + CellDistanceUnit);
     gl.glBindTexture(GL_TEXTURE_3D, deform ? m_fieldTexture.cellDistance(settings.shading) : 0);
-    gl.glBindVertexArray(m_vao);
-    gl.glDrawArrays(GL_TRIANGLES, 0, 3);
-    gl.glBindVertexArray(0);
+    m_lastFrameSplit = deform && m_deformSplit && m_fieldTexture.cells().marks(settings.shading).marked > 0
+                       && drawSplit(*prog, features, frame, camera, settings, size, skipping, target);
+    if (!m_lastFrameSplit) {
+        prog->bind();
+        gl.glBindVertexArray(m_vao);
+        gl.glDrawArrays(GL_TRIANGLES, 0, 3);
+        gl.glBindVertexArray(0);
+    }
     prog->release();
     gl.glActiveTexture(GL_TEXTURE0);
 

@@ -6,6 +6,7 @@
 #include "core/raycast/rendersettings.h"
 #include "core/tf/transferfunction.h"
 #include "core/volume.h"
+#include "render/deformsplitpass.h"
 #include "render/displacementtexture.h"
 #include "render/gputimer.h"
 #include "render/neighbourtextures.h"
@@ -49,6 +50,14 @@ public:
     void setNeighbourBudget(std::int64_t bytes); // 0 turns the two-fetch shading off (tests compare both)
     bool usingNeighbourTextures() const { return m_neighbours.valid(); }
 
+    // Deformed frames in two parts, the deformed shader only where a ray can meet a deformed cell
+    // (render/deformsplitpass.h); on by default. Off draws every pixel with the deformed shader (tests compare).
+    void setDeformSplit(bool on) { m_deformSplit = on; }
+    bool deformSplit() const { return m_deformSplit; }
+    // Whether the last frame was drawn in two parts, and the deformed region's triangles it rasterized.
+    bool lastFrameSplit() const { return m_lastFrameSplit; }
+    std::int64_t deformedRegionTriangles() const { return m_split.triangleCount(); }
+
     // Renders into framebuffer `fbo` (0 = default) of size `viewport` in device pixels.
     bool render(const Camera &camera, const RenderSettings &settings, const QSize &viewport, GLuint fbo);
 
@@ -72,7 +81,11 @@ Q_SIGNALS:
 
 private:
     bool syncVolume();
-    void setUniforms(QOpenGLShaderProgram &p, const Camera &camera, const RenderSettings &s, const QSize &size, bool deform, bool skipping);
+    // Returns the frame the uniforms describe.
+    RayFrame setUniforms(QOpenGLShaderProgram &p, const Camera &camera, const RenderSettings &s, const QSize &size, bool deform, bool skipping);
+    // Both parts of a split deformed frame into `target`; false (nothing drawn) when the pass cannot be made.
+    bool drawSplit(QOpenGLShaderProgram &deformed, const RaycastFeatures &features, const RayFrame &frame, const Camera &camera,
+                   const RenderSettings &settings, const QSize &size, bool skipping, GLuint target);
     GLuint lodFramebuffer(const QSize &size);
     void onContextDestroyed();
 
@@ -96,6 +109,12 @@ private:
     RaycastProgramCache m_programs;
     GpuTimer m_timer;
     GLuint m_vao = 0;
+    DeformSplitPass m_split;
+    bool m_deformSplit = true;
+    bool m_lastFrameSplit = false;
+    std::uint64_t m_splitFacesVersion = 0; // the field texture's version, shading and bounds the faces were made for
+    bool m_splitFacesShading = false;
+    glm::vec3 m_splitFacesMin{0.0f}, m_splitFacesMax{0.0f};
     GLuint m_lodFbo = 0;
     GLuint m_lodColor = 0;
     QSize m_lodSize;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The ray-casting skeleton. ShaderProgram puts the feature #defines (BLEND_*, SHADING, DEFORM,
-// INVERSE_ITERATIONS, NEIGHBOURS, SKIPPING, JITTER, CLIP_PLANE) after #version and expands the #include lines. Each part
+// INVERSE_ITERATIONS, NEIGHBOURS, SKIPPING, JITTER, CLIP_PLANE, DEFORM_OUTSIDE) after #version and expands the #include lines. Each part
 // fills one extension point; core/raycast/cpuraycaster.cpp computes the same function on the CPU.
 //
 // Samples sit at t0 + k * step along the ray, so empty-space skipping only ever drops samples, never moves
@@ -12,6 +12,8 @@
 // exact there. Three loops over one running k rather than a branch per sample: llvmpipe runs both sides of a
 // branch, but leaves a loop as soon as no pixel of its block is still in it. (Measured on the 256 volume of
 // README.md: the marches cost 0.12x an undeformed frame and save 0.27x against the cells' bounding box alone.)
+// DEFORM_OUTSIDE (render/deformsplitpass.h): the pixels whose ray crosses no deformed cell, where one plain loop
+// is exact; the renderer's stencil keeps them apart from the others, so they skip the search and the split loops.
 #version 330 core
 
 #include "raycast_uniforms.glsl"
@@ -113,7 +115,7 @@ void main()
     BlendState state = blendBegin();
     bool done = false;
     int k = 0;
-#ifdef DEFORM
+#if defined(DEFORM) && !defined(DEFORM_OUTSIDE)
     int kA;
     int kB;
     deformedSamples(ray, t0, kEnd, kA, kB);

@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: MIT
 // palpate-bench deform: the time of one ChainMail grab step against grid size, volume size and drag length,
 // then the render cost of a user's deformation under ../shared/bench/PROTOCOL.md (deformation off and on
-// back to back, shading off and on).
-//   palpate-bench deform [--outdir DIR] [--quick] [--raw name_WxHxD_type.raw] [--grabs 1] [--frames 15] [--no-render] [--no-grab]
+// back to back, shading off and on), and the time and accuracy of exporting that deformation's inverse field.
+//   palpate-bench deform [--outdir DIR] [--quick] [--raw name_WxHxD_type.raw] [--grabs 1] [--frames 15] [--iterations 3] [--no-split] [--no-render] [--no-grab]
 // Both volumes span the same 256 mm box (64^3 at 4 mm, 512^3 at 0.5 mm), so any difference between them would
 // be a cost of the volume's size: the node stiffness is sampled from the volume once per grid, never per grab.
 #include "benchprotocol.h"
 #include "benchregistry.h"
 
 #include "core/deform/deformationengine.h"
+#include "core/deform/deformationgrid.h"
+#include "core/deform/inversedisplacement.h"
 #include "core/raycast/deformedsampling.h"
 #include "render/offscreenrenderer.h"
 
@@ -106,10 +108,33 @@ std::vector<Stats> measureGrab(const std::vector<DeformationEngine *> &engines, 
     return stats;
 }
 
+// The export's inverse field (what File > Export writes for ITK / 3D Slicer) for the render benchmark's deformation,
+// on the volume's own grid: its time, and its worst |phi(y + d(y)) - y| over every 7th sample.
+void measureExport(const VolumeGeometry &g, const DisplacementField &field, QJsonObject &out)
+{
+    const glm::ivec3 dims = InverseDisplacement::defaultDims(g);
+    (void)field.inverseStart(); // as in the app, where the renderer has it current
+    QElapsedTimer t;
+    t.start();
+    const InverseDisplacement inv = InverseDisplacement::compute(field, g, dims);
+    const double ms = double(t.nsecsElapsed()) * 1e-6;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < inv.d.size(); i += 7) {
+        const std::int64_t x = std::int64_t(i) % dims.x, y = (std::int64_t(i) / dims.x) % dims.y, z = std::int64_t(i) / (std::int64_t(dims.x) * dims.y);
+        const glm::dvec3 p = (glm::dvec3(double(x), double(y), double(z)) + 0.5) * inv.spacing;
+        const glm::dvec3 X = p + DeformationGrid::boxVectorFromLps(g, glm::dvec3(inv.d[i]));
+        worst = std::max(worst, glm::length(field.forward(X) - p));
+    }
+    std::printf("inverse export %dx%dx%d: %.0f ms, worst |phi(y + d(y)) - y| %.2e mm\n", dims.x, dims.y, dims.z, ms, worst);
+    out = QJsonObject{{QStringLiteral("dims"), QStringLiteral("%1x%2x%3").arg(dims.x).arg(dims.y).arg(dims.z)},
+                      {QStringLiteral("ms"), ms},
+                      {QStringLiteral("worst_residual_mm"), worst}};
+}
+
 // Render ms/frame with the deformation off and on, frames interleaved off/on at each camera of the protocol's
 // path, so the ratio sees one machine load.
 // The volume: --raw (a protocol file), else the 64^3 soft ball above. The deformation: bench::userGrabs.
-bool measureRender(const QString &raw, int grabs, int frames, bool quick, QJsonArray &rows)
+bool measureRender(const QString &raw, int grabs, int frames, int iterations, bool split, bool quick, QJsonArray &rows, QJsonObject &exportRow)
 {
     QString error;
     const VolumePtr volume = raw.isEmpty() ? phantom(64) : bench::readProtocolRaw(raw, &error);
@@ -123,17 +148,20 @@ bool measureRender(const QString &raw, int grabs, int frames, bool quick, QJsonA
         return false;
     }
     off.renderer().setVolume(volume);
+    off.renderer().setDeformSplit(split);
     off.renderer().setTransferFunction(bench::protocolTf(volume->minValue(), volume->maxValue()));
     QString what;
     const DisplacementField field = bench::userGrabs(volume->geometry(), grabs, 20.0, 10.0, &what);
     const QString dims = QStringLiteral("%1x%2x%3").arg(volume->dims().x).arg(volume->dims().y).arg(volume->dims().z);
     const QString vol = raw.isEmpty() ? dims + QStringLiteral(" soft ball") : QFileInfo(raw).fileName();
-    std::printf("\nrender, %s, 512x512, composite, k = 3: deformation = %s, max |u| %.2f mm\n", qPrintable(vol), qPrintable(what),
+    std::printf("\nrender, %s, 512x512, composite, k = %d, %s: deformation = %s, max |u| %.2f mm\n", qPrintable(vol), iterations,
+                split ? "split at the deformed region's faces" : "one pass", qPrintable(what),
                 double(field.maxMagnitude()));
     glm::dvec3 outLo, outHi;
     outwardExtentMm(field, outLo, outHi);
     std::printf("tissue carried out of the box (mm, low/high faces): %.2f %.2f %.2f / %.2f %.2f %.2f\n", outLo.x, outLo.y, outLo.z, outHi.x,
                 outHi.y, outHi.z);
+    measureExport(volume->geometry(), field, exportRow);
     const DeformedCells cells = deformedCells(field);
     for (bool shade : {false, true}) {
         const CellMarks &m = cells.marks(shade);
@@ -153,6 +181,7 @@ bool measureRender(const QString &raw, int grabs, int frames, bool quick, QJsonA
     for (bool shade : {false, true}) {
         RenderSettings s;
         s.shading = shade;
+        s.inverseIterations = iterations;
         const std::vector<bench::FrameTiming> t = bench::timeFramesInterleaved(off, *volume, {{s, nullptr}, {s, &field}}, timing);
         const double cells = 100.0 * off.renderer().deformedCellFraction(shade);
         for (int deform = 0; deform < 2; ++deform) {
@@ -168,6 +197,8 @@ bool measureRender(const QString &raw, int grabs, int frames, bool quick, QJsonA
                                     {QStringLiteral("shade"), shade ? "on" : "off"},
                                     {QStringLiteral("volume"), vol},
                                     {QStringLiteral("deformation"), deform ? what : QString()},
+                                    {QStringLiteral("inverse_iterations"), iterations},
+                                    {QStringLiteral("split"), split},
                                     {QStringLiteral("median_ms"), ft.medianMs},
                                     {QStringLiteral("block_medians_ms"), blocks},
                                     {QStringLiteral("ratio_to_off"), ratio},
@@ -184,7 +215,9 @@ int runDeform(const QStringList &args)
     QString raw;
     int grabs = 1;
     int frames = 15;
+    int iterations = RenderSettings().inverseIterations;
     bool quick = false;
+    bool split = true;
     bool render = true;
     bool grab = true;
     for (int i = 0; i < args.size(); ++i) {
@@ -196,6 +229,10 @@ int runDeform(const QStringList &args)
             grabs = args[++i].toInt();
         else if (args[i] == QLatin1String("--frames") && i + 1 < args.size())
             frames = std::max(1, args[++i].toInt());
+        else if (args[i] == QLatin1String("--iterations") && i + 1 < args.size())
+            iterations = std::clamp(args[++i].toInt(), 1, 16);
+        else if (args[i] == QLatin1String("--no-split"))
+            split = false;
         else if (args[i] == QLatin1String("--quick"))
             quick = true;
         else if (args[i] == QLatin1String("--no-render"))
@@ -203,7 +240,7 @@ int runDeform(const QStringList &args)
         else if (args[i] == QLatin1String("--no-grab"))
             grab = false;
         else {
-            std::fprintf(stderr, "usage: palpate-bench deform [--outdir DIR] [--quick] [--raw name_WxHxD_type.raw] [--grabs 1] [--frames 15] [--no-render] [--no-grab]\n");
+            std::fprintf(stderr, "usage: palpate-bench deform [--outdir DIR] [--quick] [--raw name_WxHxD_type.raw] [--grabs 1] [--frames 15] [--iterations 3] [--no-split] [--no-render] [--no-grab]\n");
             return 2;
         }
     }
@@ -247,7 +284,8 @@ int runDeform(const QStringList &args)
         }
     }
     QJsonArray renderRows;
-    if (render && !measureRender(raw, grabs, frames, quick, renderRows))
+    QJsonObject exportRow;
+    if (render && !measureRender(raw, grabs, frames, iterations, split, quick, renderRows, exportRow))
         return 1;
     if (!outdir.isEmpty()) {
         QDir().mkpath(outdir);
@@ -256,7 +294,7 @@ int runDeform(const QStringList &args)
             std::fprintf(stderr, "cannot write %s\n", qPrintable(f.fileName()));
             return 1;
         }
-        f.write(QJsonDocument(QJsonObject{{QStringLiteral("grab"), rows}, {QStringLiteral("render"), renderRows}}).toJson());
+        f.write(QJsonDocument(QJsonObject{{QStringLiteral("grab"), rows}, {QStringLiteral("render"), renderRows}, {QStringLiteral("export"), exportRow}}).toJson());
         std::printf("wrote %s\n", qPrintable(f.fileName()));
     }
     return 0;

@@ -171,6 +171,65 @@ private Q_SLOTS:
         compare(QStringLiteral("deformed-skipping"), a, b, skippingPsnr);
     }
 
+    void splitFrameEqualsOnePass_data()
+    {
+        QTest::addColumn<QString>("view");
+        QTest::addColumn<bool>("shading");
+        QTest::addColumn<bool>("border"); // the bulge reaches the box's face: border blocks reach out to the ray bounds
+        QTest::newRow("oblique") << QStringLiteral("oblique") << false << false;
+        QTest::newRow("oblique, shaded, border") << QStringLiteral("oblique") << true << true;
+        QTest::newRow("eye inside the deformed region, shaded") << QStringLiteral("inside") << true << false;
+        QTest::newRow("orthographic, border") << QStringLiteral("ortho") << false << true;
+        QTest::newRow("clip plane and half resolution, shaded") << QStringLiteral("clip-lod") << true << false;
+    }
+
+    void splitFrameEqualsOnePass()
+    {
+        // render/deformsplitpass.h: the pixels the deformed region's faces do not cover run the shader without its
+        // deformed stretch. That is exact only if every ray that meets a deformed cell is covered, so the two-part
+        // frame must equal the one-pass frame pixel for pixel, from any eye (inside the region too).
+        QFETCH(QString, view);
+        QFETCH(bool, shading);
+        QFETCH(bool, border);
+        DisplacementField field(glm::ivec3(17, 16, 18), m_volume->geometry().boxSizeMm());
+        if (border)
+            addBulge(field, glm::dvec3(0.95, 0.5, 0.55), glm::dvec3(1.0, 0.0, 0.4), 6.0, 0.8);
+        else
+            addBulge(field, glm::dvec3(0.7, 0.5, 0.55), glm::dvec3(0.6, 0.3, 0.4), 5.0, 0.6);
+        RenderSettings rs;
+        rs.shading = shading;
+        const Camera saved = m_camera;
+        const VolumeGeometry &g = m_volume->geometry();
+        if (view == QLatin1String("inside")) {
+            m_camera.position = g.indexToPhysical(glm::dvec3(0.7, 0.5, 0.55) * glm::dvec3(g.dims));
+            m_camera.focalPoint = g.indexToPhysical(0.5 * glm::dvec3(g.dims));
+            m_camera.viewAngleDeg = 80.0;
+        } else if (view == QLatin1String("ortho")) {
+            m_camera.orthographic = true;
+            m_camera.parallelScale = 20.0;
+        } else if (view == QLatin1String("clip-lod")) {
+            rs.clip.enabled = true;
+            rs.clip.point = g.indexToPhysical(0.6 * glm::dvec3(g.dims));
+            rs.clip.normal = glm::normalize(glm::dvec3(-1.0, 0.3, 0.2));
+            rs.lodResolutionScale = 0.5;
+        }
+        m_gl.renderer().setDeformSplit(false);
+        const QImage one = renderGl(rs, &field);
+        QVERIFY(!m_gl.renderer().lastFrameSplit());
+        m_gl.renderer().setDeformSplit(true);
+        const QImage two = renderGl(rs, &field);
+        const bool split = m_gl.renderer().lastFrameSplit();
+        const std::int64_t triangles = m_gl.renderer().deformedRegionTriangles();
+        const QImage undeformed = renderGl(rs, nullptr);
+        m_camera = saved;
+        QVERIFY2(split && triangles > 0, "the frame was not drawn in two parts");
+        QVERIFY2(psnr(one, undeformed) < 45.0, "the deformation does not change the picture: the test shows nothing");
+        const int worst = maxChannelDifference(one, two);
+        qInfo("%lld triangles; largest difference %d", qlonglong(triangles), worst);
+        if (worst != 0)
+            QFAIL(qPrintable(QStringLiteral("split and one-pass frames differ by %1; images in %2").arg(worst).arg(writeDiffImages(QString::fromLatin1(QTest::currentDataTag()), two, one))));
+    }
+
     void zeroFieldIsIdenticalToNone()
     {
         DisplacementField zero(glm::ivec3(9, 8, 10), m_volume->geometry().boxSizeMm());
