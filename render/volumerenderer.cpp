@@ -280,7 +280,9 @@ bool VolumeRenderer::drawSplit(QOpenGLShaderProgram &deformed, const RaycastFeat
     const CellMarks &marks = m_fieldTexture.cells().marks(settings.shading);
     if (m_splitFacesVersion != m_fieldTexture.version() || m_splitFacesShading != settings.shading || m_splitFacesMin != frame.boundsMin
         || m_splitFacesMax != frame.boundsMax) {
-        // A hundredth of a voxel (texture units) of margin: far more than the rasterizer's rounding, far less than a block.
+        // A hundredth of a voxel of margin (texture units), far less than a block. u is zero on the region's surface
+        // (its faces border unmarked cells only), so a ray that grazes it within the rasterizer's rounding, should a
+        // voxel project to less than a tenth of a pixel, still loses nothing it could show.
         const float grow = 0.01f / float(std::max({m_volume->dims().x, m_volume->dims().y, m_volume->dims().z}));
         m_split.setFaces(gl, deformedRegionFaces(m_fieldTexture.cells(), marks, frame.boundsMin, frame.boundsMax, grow));
         m_splitFacesVersion = m_fieldTexture.version();
