@@ -2,6 +2,7 @@
 #include "dcmtk/config/osconfig.h" // DCMTK requires its configuration first
 
 #include "core/io/dicomheader.h"
+#include "core/io/allocationlimit.h"
 #include "core/io/dicomdataset.h"
 
 #include "dcmtk/dcmdata/dcrledrg.h"
@@ -11,7 +12,11 @@
 #include "dcmtk/oflog/oflog.h"
 
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
+#include <QTemporaryFile>
+
+#include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -127,11 +132,97 @@ void fillDicomHeader(DcmDataset *ds, DcmMetaInfo *meta, DicomHeader &h)
     h.gridFrameOffsets = dicomDoubles(ds, DCM_GridFrameOffsetVector);
 }
 
+namespace {
+
+OFCondition dicomError(const char *text)
+{
+    return makeOFCondition(OFM_dcmdata, 1001, OF_error, text);
+}
+
+// Deflated Explicit VR Little Endian: DCMTK inflates the dataset as it parses and, not knowing how many bytes
+// remain, allocates whatever length an element claims before reading it (a fuzzed 10 KB file asked for 3 GB).
+// So such a file is inflated here first, within deflate's ratio and the volume allocation limit, into a
+// temporary file that DCMTK reads as plain explicit little endian, checking every length against the bytes left;
+// the file's own meta header is kept. False when the file is not deflated (c untouched).
+bool loadDeflatedDicom(DcmFileFormat &ff, const QString &path, Uint32 maxReadLength, OFCondition &c)
+{
+    const OFFilename name(QFile::encodeName(path).constData());
+    DcmFileFormat meta;
+    if (meta.loadFile(name, EXS_Unknown, EGL_noChange, maxReadLength, ERM_metaOnly).bad())
+        return false;
+    OFString ts;
+    if (meta.getMetaInfo()->findAndGetOFString(DCM_TransferSyntaxUID, ts).bad() || ts != UID_DeflatedExplicitVRLittleEndianTransferSyntax)
+        return false;
+    Uint32 groupLength = 0;
+    if (meta.getMetaInfo()->findAndGetUint32(DCM_FileMetaInformationGroupLength, groupLength).bad()) {
+        c = dicomError("deflated DICOM without a meta group length");
+        return true;
+    }
+    QFile in(path);
+    // The preamble, "DICM", the group length element (12 bytes) and the rest of the meta group.
+    const qint64 start = 128 + 4 + 12 + qint64(groupLength);
+    if (!in.open(QIODevice::ReadOnly) || in.size() < start || !in.seek(start)) {
+        c = dicomError("deflated DICOM shorter than its meta header says");
+        return true;
+    }
+    const QByteArray packed = in.readAll();
+    const std::int64_t cap = std::min<std::int64_t>(kMaxDeflateRatio * (std::int64_t(packed.size()) + 64), volumeByteLimit());
+    z_stream z{};
+    if (inflateInit2(&z, -MAX_WBITS) != Z_OK) { // DICOM's deflate is raw (PS3.5 A.5)
+        c = dicomError("zlib cannot inflate");
+        return true;
+    }
+    z.next_in = reinterpret_cast<Bytef *>(const_cast<char *>(packed.constData()));
+    z.avail_in = uInt(packed.size());
+    QByteArray plain;
+    int rc = Z_OK;
+    char chunk[65536];
+    while (rc == Z_OK) {
+        z.next_out = reinterpret_cast<Bytef *>(chunk);
+        z.avail_out = sizeof chunk;
+        rc = inflate(&z, Z_NO_FLUSH);
+        const qint64 got = qint64(sizeof chunk - z.avail_out);
+        if (std::int64_t(plain.size()) + got > cap) {
+            rc = Z_MEM_ERROR;
+            break;
+        }
+        plain.append(chunk, got);
+        if (rc == Z_BUF_ERROR && z.avail_in == 0)
+            break; // truncated: parse what inflated
+    }
+    inflateEnd(&z);
+    if (rc == Z_MEM_ERROR || rc == Z_DATA_ERROR || rc == Z_NEED_DICT || rc == Z_STREAM_ERROR) {
+        c = dicomError(rc == Z_MEM_ERROR ? "deflated DICOM inflates past what its size or memory allows" : "deflated DICOM is corrupt");
+        return true;
+    }
+    QTemporaryFile tmp;
+    if (!tmp.open() || tmp.write(plain) != plain.size() || !tmp.flush()) {
+        c = dicomError("cannot write the inflated DICOM dataset to a temporary file");
+        return true;
+    }
+    plain = QByteArray();
+    DcmFileFormat inflated;
+    c = inflated.loadFile(OFFilename(QFile::encodeName(tmp.fileName()).constData()), EXS_LittleEndianExplicit, EGL_noChange,
+                          DCM_MaxReadLength, ERM_dataset);
+    if (c.good()) {
+        // Every value is in memory (DCM_MaxReadLength: no delayed loading from the temporary file, which goes now).
+        inflated.loadAllDataIntoMemory();
+        ff = inflated;
+        *ff.getMetaInfo() = *meta.getMetaInfo();
+    }
+    return true;
+}
+
+} // namespace
+
 OFCondition loadDicomFileFormat(DcmFileFormat &ff, const QString &path, Uint32 maxReadLength)
 {
     ensureDicomCodecs();
     const OFFilename name(QFile::encodeName(path).constData());
-    OFCondition c = ff.loadFile(name, EXS_Unknown, EGL_noChange, maxReadLength, ERM_autoDetect);
+    OFCondition c;
+    if (loadDeflatedDicom(ff, path, maxReadLength, c))
+        return c;
+    c = ff.loadFile(name, EXS_Unknown, EGL_noChange, maxReadLength, ERM_autoDetect);
     if (c.good())
         return c;
     // DCMTK's guess of the syntax of a preamble-less dataset (pydicom's no_meta.dcm) can fail where an

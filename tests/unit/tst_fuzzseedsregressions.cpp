@@ -171,6 +171,21 @@ private Q_SLOTS:
         }
     }
 
+    void deflatedDicomElementBeyondItsDataIsRefused()
+    {
+        // fuzz/regressions/fuzz_dicom/oom-*: a 10 KB deflated DICOM whose element claims 3 GB. DCMTK, inflating as it
+        // parsed, allocated that before reading (libFuzzer's malloc limit caught it); the reader now inflates the
+        // file first (within deflate's ratio) and DCMTK checks the length against the bytes there are.
+        const QDir regressions(QStringLiteral(PALPATE_SOURCE_DIR "/fuzz/regressions/fuzz_dicom"));
+        const QStringList files = regressions.entryList({QStringLiteral("oom-*")}, QDir::Files);
+        QVERIFY(!files.isEmpty());
+        for (const QString &f : files) {
+            const LoadResult r = loadVolume(regressions.filePath(f));
+            QVERIFY2(!r.ok() && !r.message().isEmpty(), qPrintable(f + QStringLiteral(": ") + r.message()));
+            qInfo("%s: %s", qPrintable(f), qPrintable(r.message()));
+        }
+    }
+
     void sessionThatWouldNotSaveAgainIsRefused()
     {
         // fuzz/regressions/fuzz_session/crash-*: material.ambient and background[0] of 1e300 loaded (as float
