@@ -36,12 +36,6 @@ QString RaycastFeatures::defines() const
     return d;
 }
 
-namespace {
-
-bool expandIncludes(const QString &path, QString &out, int depth, QString *error);
-
-} // namespace
-
 // PALPATE_SHADER_DIR=resources/shaders reads the files from disk instead of the embedded copies, so shader
 // work needs no rebuild (Inviwo does the same in development).
 QString RaycastProgramCache::shaderPath(const QString &name)

@@ -92,7 +92,7 @@ void VolumeRenderer::releaseGL()
     m_programs.clear();
     m_timer.release(*m_gl);
     m_split.release(*m_gl);
-    m_splitFacesVersion = 0;
+    m_splitFaces = {};
     if (m_vao)
         m_gl->glDeleteVertexArrays(1, &m_vao);
     if (m_lodFbo)
@@ -278,17 +278,14 @@ bool VolumeRenderer::drawSplit(QOpenGLShaderProgram &deformed, const RaycastFeat
     if (!outside)
         return false;
     const CellMarks &marks = m_fieldTexture.cells().marks(settings.shading);
-    if (m_splitFacesVersion != m_fieldTexture.version() || m_splitFacesShading != settings.shading || m_splitFacesMin != frame.boundsMin
-        || m_splitFacesMax != frame.boundsMax) {
+    const SplitFacesKey key{m_fieldTexture.version(), settings.shading, frame.boundsMin, frame.boundsMax};
+    if (key != m_splitFaces) {
         // A hundredth of a voxel of margin (texture units), far less than a block. u is zero on the region's surface
         // (its faces border unmarked cells only), so a ray that grazes it within the rasterizer's rounding, should a
         // voxel project to less than a tenth of a pixel, still loses nothing it could show.
         const float grow = 0.01f / float(std::max({m_volume->dims().x, m_volume->dims().y, m_volume->dims().z}));
         m_split.setFaces(gl, deformedRegionFaces(m_fieldTexture.cells(), marks, frame.boundsMin, frame.boundsMax, grow));
-        m_splitFacesVersion = m_fieldTexture.version();
-        m_splitFacesShading = settings.shading;
-        m_splitFacesMin = frame.boundsMin;
-        m_splitFacesMax = frame.boundsMax;
+        m_splitFaces = key;
     }
     if (!m_split.begin(gl, size, frame, &error)) {
         qCDebug(lcRenderer) << "deformed frame in one pass:" << error;

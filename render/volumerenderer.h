@@ -112,9 +112,15 @@ private:
     DeformSplitPass m_split;
     bool m_deformSplit = true;
     bool m_lastFrameSplit = false;
-    std::uint64_t m_splitFacesVersion = 0; // the field texture's version, shading and bounds the faces were made for
-    bool m_splitFacesShading = false;
-    glm::vec3 m_splitFacesMin{0.0f}, m_splitFacesMax{0.0f};
+    struct SplitFacesKey // what the split pass's faces were made for
+    {
+        std::uint64_t fieldVersion = 0;
+        bool shading = false;
+        glm::vec3 boundsMin{0.0f};
+        glm::vec3 boundsMax{0.0f};
+        bool operator==(const SplitFacesKey &) const = default;
+    };
+    SplitFacesKey m_splitFaces;
     GLuint m_lodFbo = 0;
     GLuint m_lodColor = 0;
     QSize m_lodSize;
