@@ -2,10 +2,10 @@
 #include "app/guiapplication.h"
 
 #include "app/headlesscommands.h"
-#include "ui/mainwindow.h"
-#include "ui/recoverycontroller.h"
-#include "ui/sessionactions.h"
-#include "ui/workspace.h"
+#include "ui/window/mainwindow.h"
+#include "ui/window/recoverycontroller.h"
+#include "ui/files/sessionactions.h"
+#include "ui/window/workspace.h"
 
 #include <QApplication>
 #include <QMessageBox>

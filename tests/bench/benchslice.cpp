@@ -7,8 +7,8 @@
 
 #include "core/deform/deformationengine.h"
 #include "core/deform/deformationgrid.h"
-#include "ui/slice/sliceresampler.h"
-#include "ui/slice/sliceview.h"
+#include "render/sliceresampler.h"
+#include "ui/views/sliceview.h"
 
 #include <QElapsedTimer>
 #include <QThreadPool>

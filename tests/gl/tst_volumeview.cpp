@@ -3,7 +3,7 @@
 // standard views and picking helpers.
 #include "common/renderfixtures.h"
 #include "core/raycast/cpuraycaster.h"
-#include "ui/volumeview.h"
+#include "ui/views/volumeview.h"
 
 #include <QApplication>
 #include <QSignalSpy>

@@ -2,12 +2,12 @@
 // The deformation's file actions through the menus (paths from an injected provider instead of file dialogs):
 // save, reset, load round-trips the field bit for bit; the unsaved-changes prompt appears when there is
 // unsaved work (close, open another volume, load) and not after a save; failures are shown and keep the field.
-#include "ui/deformationactions.h"
-#include "ui/mainwindow.h"
+#include "ui/deform/deformationactions.h"
+#include "ui/window/mainwindow.h"
 #include "ui/tools/toolcontroller.h"
-#include "ui/unsavedchangesguard.h"
-#include "ui/volumeview.h"
-#include "ui/workspace.h"
+#include "ui/window/unsavedchangesguard.h"
+#include "ui/views/volumeview.h"
+#include "ui/window/workspace.h"
 
 #include "common/guitestmain.h"
 

@@ -4,9 +4,9 @@
 #include "core/io/rawwriter.h"
 #include "core/phantom/sphericalshell.h"
 #include "core/tf/tfpresets.h"
-#include "ui/mainwindow.h"
-#include "ui/volumeview.h"
-#include "ui/workspace.h"
+#include "ui/window/mainwindow.h"
+#include "ui/views/volumeview.h"
+#include "ui/window/workspace.h"
 
 #include "common/guitestmain.h"
 

@@ -6,10 +6,10 @@
 #include "core/deform/deformationstatefile.h"
 #include "core/io/volumeloader.h"
 #include "core/recovery/recoverystore.h"
-#include "ui/mainwindow.h"
-#include "ui/recoverycontroller.h"
-#include "ui/recoverytestscript.h"
-#include "ui/workspace.h"
+#include "ui/window/mainwindow.h"
+#include "ui/window/recoverycontroller.h"
+#include "ui/window/recoverytestscript.h"
+#include "ui/window/workspace.h"
 
 #include "common/guitestmain.h"
 

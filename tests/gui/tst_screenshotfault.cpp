@@ -5,7 +5,7 @@
 // words, leave the old PNG byte for byte as it was, and leave no temporary file behind.
 #include "common/savefaultfixtures.h"
 
-#include "ui/screenshotaction.h"
+#include "ui/files/screenshotaction.h"
 
 #include <QDir>
 #include <QFileInfo>

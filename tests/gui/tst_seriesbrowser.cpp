@@ -3,11 +3,11 @@
 // reader injected as the loader), driven through objectNames as a user would.
 #include "core/io/dicomreader.h"
 #include "core/io/dicomscanner.h"
-#include "ui/metadatapanel.h"
-#include "ui/rawimportdialog.h"
-#include "ui/seriesbrowserdialog.h"
-#include "ui/seriestablemodel.h"
-#include "ui/volumeopener.h"
+#include "ui/files/metadatapanel.h"
+#include "ui/files/rawimportdialog.h"
+#include "ui/files/seriesbrowserdialog.h"
+#include "ui/files/seriestablemodel.h"
+#include "ui/files/volumeopener.h"
 
 #include "common/ioclinicalreference.h"
 

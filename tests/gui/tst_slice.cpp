@@ -3,13 +3,13 @@
 // incremental update after a grab equals a full resampling, the views sample V(φ⁻¹(y)) with the 3D view's k,
 // and the overlays mark displaced and folded tissue.
 #include "core/deform/deformationgrid.h"
-#include "ui/mainwindow.h"
-#include "ui/slice/crosshair.h"
-#include "ui/slice/sliceresampler.h"
-#include "ui/slice/sliceview.h"
-#include "ui/viewlayout.h"
-#include "ui/volumeview.h"
-#include "ui/workspace.h"
+#include "ui/window/mainwindow.h"
+#include "ui/views/crosshair.h"
+#include "render/sliceresampler.h"
+#include "ui/views/sliceview.h"
+#include "ui/views/viewlayout.h"
+#include "ui/views/volumeview.h"
+#include "ui/window/workspace.h"
 
 #include "common/guiinspect.h"
 #include "common/guitestmain.h"

@@ -3,11 +3,11 @@
 // with the mouse changes the model and the rendered frame, undo brings the frame back, and switching presets
 // re-renders.
 #include "core/tf/tfpresets.h"
-#include "ui/mainwindow.h"
+#include "ui/window/mainwindow.h"
 #include "ui/tf/tfcurveeditor.h"
 #include "ui/tf/transferfunctiondock.h"
-#include "ui/volumeview.h"
-#include "ui/workspace.h"
+#include "ui/views/volumeview.h"
+#include "ui/window/workspace.h"
 
 #include "common/guitestmain.h"
 

@@ -4,13 +4,13 @@
 // all of them gives exactly the zero field, redoing all exactly the field (and stroke log) after the strokes.
 #include "core/deform/deformationgrid.h"
 #include "core/phantom/sphericalshell.h"
-#include "ui/commands/deformdeltacomposer.h"
-#include "ui/commands/deformgridresolutioncommand.h"
-#include "ui/commands/deformresetcommand.h"
-#include "ui/commands/deformstrokecommand.h"
+#include "ui/deform/deformdeltacomposer.h"
+#include "ui/deform/deformgridresolutioncommand.h"
+#include "ui/deform/deformresetcommand.h"
+#include "ui/deform/deformstrokecommand.h"
 #include "ui/tools/grabtool.h"
 #include "ui/tools/pushtool.h"
-#include "ui/workspace.h"
+#include "ui/window/workspace.h"
 
 #include "common/guitestmain.h"
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "ui/tf/tfpointmodel.h"
 
-#include "ui/commands/tfeditcommand.h"
+#include "ui/tf/tfeditcommand.h"
 
 #include <QUndoStack>
 

@@ -2,8 +2,8 @@
 #include "ui/tools/probeoverlay.h"
 
 #include "ui/tools/probetool.h"
-#include "ui/tools/viewplane.h"
-#include "ui/volumeview.h"
+#include "core/raycast/viewplane.h"
+#include "ui/views/volumeview.h"
 
 #include <QEvent>
 #include <QPainter>

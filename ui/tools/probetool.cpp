@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "ui/tools/probetool.h"
 
-#include "ui/commands/deformstrokecommand.h"
-#include "ui/volumeview.h"
-#include "ui/workspace.h"
+#include "ui/deform/deformstrokecommand.h"
+#include "ui/views/volumeview.h"
+#include "ui/window/workspace.h"
 
 #include <QMouseEvent>
 #include <QWheelEvent>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "ui/commands/deformdeltacomposer.h"
-#include "ui/orbitinteraction.h"
-#include "ui/viewinteraction.h"
+#include "ui/deform/deformdeltacomposer.h"
+#include "ui/tools/orbitinteraction.h"
+#include "ui/tools/viewinteraction.h"
 
 #include <QPointF>
 #include <QString>

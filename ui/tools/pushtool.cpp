@@ -2,9 +2,9 @@
 #include "ui/tools/pushtool.h"
 
 #include "core/deform/deformationgrid.h"
-#include "ui/tools/viewplane.h"
-#include "ui/volumeview.h"
-#include "ui/workspace.h"
+#include "core/raycast/viewplane.h"
+#include "ui/views/volumeview.h"
+#include "ui/window/workspace.h"
 
 #include <QCoreApplication>
 #include <QWheelEvent>

@@ -2,8 +2,8 @@
 #include "ui/tools/toolcontroller.h"
 
 #include "ui/tools/probeoverlay.h"
-#include "ui/volumeview.h"
-#include "ui/workspace.h"
+#include "ui/views/volumeview.h"
+#include "ui/window/workspace.h"
 
 #include <QAction>
 #include <QActionGroup>

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+#include "ui/window/preferences.h"
+
+#include <QSettings>
+
+namespace palpate {
+
+Preferences Preferences::load()
+{
+    QSettings s;
+    return load(s);
+}
+
+void Preferences::save() const
+{
+    QSettings s;
+    save(s);
+}
+
+Preferences Preferences::load(QSettings &s)
+{
+    Preferences p;
+    const Preferences d;
+    s.beginGroup(QStringLiteral("preferences"));
+    p.gridNodes = s.value(QStringLiteral("gridNodes"), d.gridNodes).toInt();
+    p.targetFrameMs = s.value(QStringLiteral("targetFrameMs"), d.targetFrameMs).toDouble();
+    p.inverseIterations = s.value(QStringLiteral("inverseIterations"), d.inverseIterations).toInt();
+    p.background = QColor(s.value(QStringLiteral("background"), d.background.name()).toString());
+    s.endGroup();
+    if (p.gridNodes < 4 || p.gridNodes > 128)
+        p.gridNodes = d.gridNodes;
+    if (!(p.targetFrameMs >= 5.0 && p.targetFrameMs <= 1000.0))
+        p.targetFrameMs = d.targetFrameMs;
+    if (p.inverseIterations < 1 || p.inverseIterations > 16)
+        p.inverseIterations = d.inverseIterations;
+    if (!p.background.isValid())
+        p.background = d.background;
+    return p;
+}
+
+void Preferences::save(QSettings &s) const
+{
+    s.beginGroup(QStringLiteral("preferences"));
+    s.setValue(QStringLiteral("gridNodes"), gridNodes);
+    s.setValue(QStringLiteral("targetFrameMs"), targetFrameMs);
+    s.setValue(QStringLiteral("inverseIterations"), inverseIterations);
+    s.setValue(QStringLiteral("background"), background.name());
+    s.endGroup();
+}
+
+} // namespace palpate

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "ui/window/preferences.h"
+
+#include <QDialog>
+
+class QDoubleSpinBox;
+class QPushButton;
+class QSpinBox;
+
+namespace palpate {
+
+// Edit ▸ Preferences: the values of Preferences; the caller saves and applies them on accept.
+class PreferencesDialog : public QDialog
+{
+    Q_OBJECT
+public:
+    explicit PreferencesDialog(const Preferences &initial, QWidget *parent = nullptr);
+    Preferences preferences() const;
+
+private:
+    void setBackground(const QColor &c);
+
+    QSpinBox *m_grid;
+    QDoubleSpinBox *m_frame;
+    QSpinBox *m_iterations;
+    QPushButton *m_backgroundButton;
+    QColor m_background;
+};
+
+} // namespace palpate
