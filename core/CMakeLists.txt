@@ -5,7 +5,7 @@ target_include_directories(palpate_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(palpate_core PUBLIC PALPATE_VERSION="${PROJECT_VERSION}" QT_NO_KEYWORDS)
 target_link_libraries(palpate_core
   PUBLIC Qt6::Core Qt6::Concurrent glm::glm
-  PRIVATE ZLIB::ZLIB DCMTK::dcmdata DCMTK::dcmimgle DCMTK::dcmimage DCMTK::dcmjpeg DCMTK::dcmjpls
+  PRIVATE ZLIB::ZLIB DCMTK::dcmdata DCMTK::dcmimgle DCMTK::dcmimage DCMTK::dcmjpeg DCMTK::dcmjpls DCMTK::dcmnet
           palpate_nifti palpate_teem)
 file(GLOB preset_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/presets/*.json)
 if(preset_files)

@@ -12,6 +12,7 @@ packages=(
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libqt6openglwidgets6 qt6-qpa-plugins
   libgl-dev libgl1-mesa-dri libglm-dev zlib1g-dev
   libdcmtk-dev libnifti2-dev libteem-dev teem-apps
+  orthanc dcmtk
   xvfb xauth fonts-dejavu-core
   python3 python3-numpy python3-vtk9 python3-nibabel python3-pydicom mricron-data
 )
