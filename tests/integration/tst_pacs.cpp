@@ -95,8 +95,11 @@ private Q_SLOTS:
         QVERIFY(m_data.isValid());
         const QString ct = m_data.filePath(QStringLiteral("ct"));
         QVERIFY(QDir().mkpath(ct));
-        const test::ReferenceRun run = m_set.generate(kCtScript, ct, 24);
-        PALPATE_REQUIRE_REFERENCE(run);
+        bool absent = false;
+        const QString generated = m_set.generate(kCtScript, ct, 24, &absent);
+        if (absent)
+            QSKIP(qPrintable(generated));
+        QVERIFY2(generated.isEmpty(), qPrintable(generated));
         m_orthanc = std::make_unique<OrthancServer>();
         const QString started = m_orthanc->start();
         QVERIFY2(started.isEmpty(), qPrintable(started));
