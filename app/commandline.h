@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "app/pacsoptions.h"
 #include "core/io/loadoptions.h"
 
 #include <QSize>
@@ -14,7 +15,7 @@ namespace palpate {
 // What the user asked for on the command line.
 struct CommandLine
 {
-    enum class Mode { Gui, Info, Render, Convert, Help, Version, Error };
+    enum class Mode { Gui, Info, Render, Convert, Help, Version, Error, PacsEcho, PacsFind, PacsGet };
 
     Mode mode = Mode::Gui;
     QString input;       // file, folder or phantom:NAME; empty = the Shepp–Logan phantom
@@ -26,6 +27,7 @@ struct CommandLine
     QString transferFunction; // --tf FILE.json
     QString session;     // --session FILE.palpate
     LoadOptions load;
+    PacsCommandLine pacs; // --pacs-echo, --pacs-find, --pacs-get
     QString helpText;
     QString error;
 

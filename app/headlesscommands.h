@@ -10,6 +10,7 @@ namespace palpate {
 int runInfoCommand(const CommandLine &cl);
 int runConvertCommand(const CommandLine &cl);
 int runRenderCommand(const CommandLine &cl);
+int runPacsCommand(const CommandLine &cl); // --pacs-echo, --pacs-find, --pacs-get
 
 // The volume the command line names: FILE, or the Shepp-Logan phantom when there is none.
 QString inputSource(const CommandLine &cl);

@@ -36,6 +36,12 @@ int main(int argc, char **argv)
         QCoreApplication app(argc, argv);
         return runConvertCommand(cl);
     }
+    case CommandLine::Mode::PacsEcho:
+    case CommandLine::Mode::PacsFind:
+    case CommandLine::Mode::PacsGet: {
+        QCoreApplication app(argc, argv);
+        return runPacsCommand(cl);
+    }
     case CommandLine::Mode::Render: {
         configureOpenGLFormat();
         QGuiApplication app(argc, argv);

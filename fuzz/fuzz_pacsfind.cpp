@@ -1,16 +1,15 @@
 // SPDX-License-Identifier: MIT
-// Feeds arbitrary bytes, read as a DICOM dataset the way DIMSE reads a C-FIND response identifier, to the code that
-// turns responses into the Query/Retrieve dialog's rows (PacsFindResponse::study and ::series). The first byte picks
-// the transfer syntax (implicit LE, explicit LE, explicit BE), as the association may have negotiated any of them.
-// A dropped response is the expected answer to garbage; a crash, leak or sanitizer report is a bug, and so is a
-// row with a UID that could name a path outside the cache or a text longer than the rows promise.
+// Feeds arbitrary values, as a server may send them in C-FIND response identifiers, to the code that turns responses
+// into the Query/Retrieve dialog's rows (PacsFindResponse::study and ::series); fuzz/pacsfindfuzzinput.h says how the
+// bytes become a dataset. A dropped response is the expected answer to garbage; a crash, leak or sanitizer report is
+// a bug, and so is a row with a UID that could name a path outside the cache or a text longer than rows promise.
 #include "dcmtk/config/osconfig.h" // DCMTK requires its configuration first
 
 #include "fuzzinput.h"
+#include "pacsfindfuzzinput.h"
 
 #include "core/pacs/pacsfindresponse.h"
 
-#include "dcmtk/dcmdata/dcistrmb.h"
 #include "dcmtk/dcmdata/dctk.h"
 #include "dcmtk/oflog/oflog.h"
 
@@ -34,19 +33,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         return true;
     }();
     (void)quietDcmtk;
-    if (size < 1)
-        return 0;
-    static const E_TransferSyntax syntaxes[] = {EXS_LittleEndianImplicit, EXS_LittleEndianExplicit, EXS_BigEndianExplicit};
-    const E_TransferSyntax xfer = syntaxes[data[0] % 3];
-    DcmInputBufferStream stream;
-    stream.setBuffer(data + 1, offile_off_t(size - 1));
-    stream.setEos();
     DcmDataset ds;
-    ds.transferInit();
-    const OFCondition c = ds.read(stream, xfer);
-    ds.transferEnd();
-    if (c.bad())
-        return 0;
+    palpate::fuzz::decodePacsFindInput(data, size, ds);
     for (int level = 0; level < 2; ++level) {
         DcmDataset copy(ds); // each reader may convert the character set in place
         if (level == 0) {

@@ -60,7 +60,8 @@ PacsAssociation::~PacsAssociation()
 
 QString PacsAssociation::describe(const OFCondition &c, const QString &doing) const
 {
-    const QString where = QStringLiteral("%1 (%2)").arg(m_server.displayName(), m_server.address());
+    const QString where = m_server.name.isEmpty() ? m_server.address()
+                                                  : QStringLiteral("%1 (%2)").arg(m_server.name, m_server.address());
     const QString detail = QString::fromLatin1(c.text());
     if (c == DUL_ASSOCIATIONREJECTED)
         return QStringLiteral("%1 refused the association: check the called AE title \"%2\" and that the server "

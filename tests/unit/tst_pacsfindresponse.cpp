@@ -2,12 +2,13 @@
 // C-FIND response identifiers -> rows (PacsFindResponse), on datasets built the way a server sends them, including
 // the hostile ones: a UID that would name a path outside the cache, overlong and multi-valued texts, a count that
 // is not a number, Latin-1 text. Each dataset is also written as a seed for fuzz/fuzz_pacsfind.cpp
-// (build/fuzz-seeds/fuzz_pacsfind/, read by scripts/fuzz.sh): first byte the transfer syntax, then the dataset.
+// (build/fuzz-seeds/fuzz_pacsfind/, read by scripts/fuzz.sh) in its record form (fuzz/pacsfindfuzzinput.h), and the
+// seed decodes back to the same row.
 #include "dcmtk/config/osconfig.h" // DCMTK requires its configuration first
 
 #include "core/pacs/pacsfindresponse.h"
+#include "fuzz/pacsfindfuzzinput.h"
 
-#include "dcmtk/dcmdata/dcostrmb.h"
 #include "dcmtk/dcmdata/dctk.h"
 
 #include <QDir>
@@ -18,30 +19,19 @@ using namespace palpate;
 
 namespace {
 
-// The seed's first byte: 0 implicit VR little endian, 1 explicit VR little endian (fuzz_pacsfind's choice).
-QByteArray serialize(DcmDataset &ds, bool explicitVr)
-{
-    const E_TransferSyntax xfer = explicitVr ? EXS_LittleEndianExplicit : EXS_LittleEndianImplicit;
-    QByteArray buffer(int(ds.calcElementLength(xfer, EET_ExplicitLength)) + 64, '\0');
-    DcmOutputBufferStream out(buffer.data(), offile_off_t(buffer.size()));
-    ds.transferInit();
-    const OFCondition c = ds.write(out, xfer, EET_ExplicitLength, nullptr);
-    ds.transferEnd();
-    if (c.bad())
-        return {};
-    void *written = nullptr;
-    offile_off_t length = 0;
-    out.flushBuffer(written, length);
-    return QByteArray(1, char(explicitVr ? 1 : 0)) + QByteArray(static_cast<const char *>(written), qsizetype(length));
-}
-
-void writeSeed(const char *name, DcmDataset &ds, bool explicitVr = false)
+void writeSeed(const char *name, DcmDataset &ds)
 {
     const QString dir = QStringLiteral(PALPATE_BINARY_DIR "/fuzz-seeds/fuzz_pacsfind");
     QDir().mkpath(dir);
     QFile f(dir + QLatin1Char('/') + QLatin1String(name));
-    const QByteArray bytes = serialize(ds, explicitVr);
+    const QByteArray bytes = fuzz::encodePacsFindInput(ds);
     QVERIFY2(!bytes.isEmpty() && f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size(), name);
+    DcmDataset decoded;
+    fuzz::decodePacsFindInput(reinterpret_cast<const std::uint8_t *>(bytes.constData()), std::size_t(bytes.size()), decoded);
+    DcmDataset a(ds), b(decoded);
+    QCOMPARE(PacsFindResponse::study(b), PacsFindResponse::study(a));
+    DcmDataset c(ds), d(decoded);
+    QCOMPARE(PacsFindResponse::series(d), PacsFindResponse::series(c));
 }
 
 void studyKeys(DcmDataset &ds, const char *uid)
@@ -81,7 +71,6 @@ private Q_SLOTS:
         DcmDataset ds;
         studyKeys(ds, "1.2.826.0.1.3680043.8.498.1");
         writeSeed("study", ds);
-        writeSeed("study-explicit", ds, true);
         const std::optional<PacsStudy> s = PacsFindResponse::study(ds);
         QVERIFY(s);
         QCOMPARE(s->studyUid, QStringLiteral("1.2.826.0.1.3680043.8.498.1"));

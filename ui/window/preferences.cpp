@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ui/window/preferences.h"
 
+#include "core/pacs/pacsserversettings.h"
+
 #include <QSettings>
 
 namespace palpate {
@@ -35,6 +37,7 @@ Preferences Preferences::load(QSettings &s)
         p.inverseIterations = d.inverseIterations;
     if (!p.background.isValid())
         p.background = d.background;
+    p.pacsServers = PacsServerSettings::load(s);
     return p;
 }
 
@@ -46,6 +49,7 @@ void Preferences::save(QSettings &s) const
     s.setValue(QStringLiteral("inverseIterations"), inverseIterations);
     s.setValue(QStringLiteral("background"), background.name());
     s.endGroup();
+    PacsServerSettings::save(s, pacsServers);
 }
 
 } // namespace palpate

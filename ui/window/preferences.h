@@ -1,20 +1,25 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "core/pacs/pacsserver.h"
+
 #include <QColor>
+#include <QList>
 
 class QSettings;
 
 namespace palpate {
 
 // The user's defaults, kept in QSettings ("preferences/..."): the deformation grid a new volume gets, the
-// interactive frame-time target, the inverse iterations of the deformed sampling and the 3D background.
+// interactive frame-time target, the inverse iterations of the deformed sampling, the 3D background and the DICOM
+// servers (kept apart, as "pacs/servers", by PacsServerSettings).
 struct Preferences
 {
     int gridNodes = 32;
     double targetFrameMs = 50.0;
     int inverseIterations = 3;
     QColor background = Qt::black;
+    QList<PacsServer> pacsServers;
 
     static Preferences load(); // from the default QSettings; out-of-range values fall back to the defaults
     void save() const;

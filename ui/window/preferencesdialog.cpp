@@ -1,19 +1,23 @@
 // SPDX-License-Identifier: MIT
 #include "ui/window/preferencesdialog.h"
 
+#include "ui/pacs/pacsserverspage.h"
+
 #include <QColorDialog>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
 namespace palpate {
 
 PreferencesDialog::PreferencesDialog(const Preferences &initial, QWidget *parent)
     : QDialog(parent), m_grid(new QSpinBox(this)), m_frame(new QDoubleSpinBox(this)), m_iterations(new QSpinBox(this)),
-      m_backgroundButton(new QPushButton(this))
+      m_backgroundButton(new QPushButton(this)), m_pacsPage(new PacsServersPage(initial.pacsServers, this))
 {
     setObjectName(QStringLiteral("preferencesDialog"));
     setWindowTitle(tr("Preferences"));
@@ -46,8 +50,14 @@ PreferencesDialog::PreferencesDialog(const Preferences &initial, QWidget *parent
     buttons->setObjectName(QStringLiteral("preferencesButtons"));
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    auto *general = new QWidget(this);
+    general->setLayout(form);
+    auto *tabs = new QTabWidget(this);
+    tabs->setObjectName(QStringLiteral("preferencesTabs"));
+    tabs->addTab(general, tr("General"));
+    tabs->addTab(m_pacsPage, tr("DICOM servers"));
     auto *layout = new QVBoxLayout(this);
-    layout->addLayout(form);
+    layout->addWidget(tabs);
     layout->addWidget(buttons);
 }
 
@@ -67,7 +77,17 @@ Preferences PreferencesDialog::preferences() const
     p.targetFrameMs = m_frame->value();
     p.inverseIterations = m_iterations->value();
     p.background = m_background;
+    p.pacsServers = m_pacsPage->servers();
     return p;
+}
+
+void PreferencesDialog::accept()
+{
+    if (const QString why = m_pacsPage->validationError(); !why.isEmpty()) {
+        QMessageBox::warning(this, tr("Preferences"), why);
+        return;
+    }
+    QDialog::accept();
 }
 
 } // namespace palpate

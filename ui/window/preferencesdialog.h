@@ -10,6 +10,10 @@ class QPushButton;
 class QSpinBox;
 
 namespace palpate {
+class PacsServersPage;
+}
+
+namespace palpate {
 
 // Edit ▸ Preferences: the values of Preferences; the caller saves and applies them on accept.
 class PreferencesDialog : public QDialog
@@ -19,6 +23,8 @@ public:
     explicit PreferencesDialog(const Preferences &initial, QWidget *parent = nullptr);
     Preferences preferences() const;
 
+    void accept() override; // refuses a DICOM server entry that cannot be used, saying why
+
 private:
     void setBackground(const QColor &c);
 
@@ -27,6 +33,7 @@ private:
     QSpinBox *m_iterations;
     QPushButton *m_backgroundButton;
     QColor m_background;
+    PacsServersPage *m_pacsPage;
 };
 
 } // namespace palpate

@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: MIT
-# Writes a generated multi-slice CT series into OUTDIR: N axial slices of 48x40 int16 (CT Image Storage,
+# Writes a generated multi-slice CT series into OUTDIR: N axial slices of COLSxROWS (default 48x40) int16 (CT Image Storage,
 # explicit VR little endian, RescaleIntercept -1024), 2.5 mm apart, a bright ball in water inside air, written in
 # shuffled order so that a reader must sort them. Patient "Palpate^Phantom", ID PALP-CT-1, study date 20260315.
-# Usage: make_ct_series.py OUTDIR [N]. Prints {"study_uid", "series_uid", "instances"} as JSON.
+# Usage: make_ct_series.py OUTDIR [N] [ROWS COLS]. Prints {"study_uid", "series_uid", "instances"} as JSON.
 import json
 import os
 import random
@@ -15,7 +15,7 @@ from pydicom.uid import ExplicitVRLittleEndian, generate_uid
 
 out_dir = sys.argv[1]
 n = int(sys.argv[2]) if len(sys.argv) > 2 else 24
-rows, cols = 40, 48
+rows, cols = (int(sys.argv[3]), int(sys.argv[4])) if len(sys.argv) > 4 else (40, 48)
 study_uid, series_uid, frame_uid = generate_uid(), generate_uid(), generate_uid()
 order = list(range(n))
 random.Random(7).shuffle(order)
