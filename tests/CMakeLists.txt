@@ -20,6 +20,9 @@ set(PALPATE_TEST_TIMEOUT_unit 300)
 set(PALPATE_TEST_TIMEOUT_integration 600)
 set(PALPATE_TEST_TIMEOUT_gl 600)
 set(PALPATE_TEST_TIMEOUT_gui 600)
+# A test whose code, not its label's GL or widgets, needs a higher layer links it here (LodController is plain
+# arithmetic that lives in render/).
+set(PALPATE_TEST_LINKS_tst_lodcontroller palpate_render)
 
 foreach(label unit integration gl gui)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${label}/tst_*.cpp)
@@ -33,6 +36,9 @@ foreach(label unit integration gl gui)
     else()
       target_link_libraries(${name} PRIVATE palpate_core palpate_testcommon Qt6::Test)
     endif()
+    if(DEFINED PALPATE_TEST_LINKS_${name})
+      target_link_libraries(${name} PRIVATE ${PALPATE_TEST_LINKS_${name}})
+    endif()
     if(PALPATE_SANITIZE AND label MATCHES "^(gl|gui)$")
       # Keeps Mesa's DRI driver mapped until LeakSanitizer has scanned it (see the file).
       target_sources(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/keepmodulesloaded.cpp)
@@ -45,8 +51,11 @@ foreach(label unit integration gl gui)
       # GUI tests share one X display: parallel ones steal each other's focus and window activation.
       set_tests_properties(${name} PROPERTIES RESOURCE_LOCK x_display)
     endif()
+    # A QtTest run that skipped something and failed nothing is a skip, not a pass (QtTest exits 0 for it).
+    # One that failed does not match and fails on its exit code, skips or not.
     set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${PALPATE_TEST_TIMEOUT_${label}}
-      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;PALPATE_APP=$<TARGET_FILE:palpate>")
+      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;PALPATE_APP=$<TARGET_FILE:palpate>"
+      SKIP_REGULAR_EXPRESSION "Totals: [0-9]+ passed, 0 failed, [1-9][0-9]* skipped")
   endforeach()
 endforeach()
 

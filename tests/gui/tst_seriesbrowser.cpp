@@ -29,6 +29,13 @@ namespace {
 
 QString tf(const QString &name) { return test::pydicomTestFiles() + QLatin1Char('/') + name; }
 
+// In a test that reads pydicom's files: skips it when they are not installed (the RAW and progress tests need none).
+#define REQUIRE_PYDICOM_FILES()                                                                                        \
+    do {                                                                                                               \
+        if (!QFileInfo::exists(tf(QStringLiteral("dicomdirtests/DICOMDIR"))))                                          \
+            QSKIP("python3-pydicom's test files are not installed");                                                   \
+    } while (false)
+
 // Runs `act` on the first visible dialog of type D once it is shown (polling, as exec() blocks the test).
 template <typename D>
 void whenShown(std::function<void(D *)> act)
@@ -54,14 +61,9 @@ class TestSeriesBrowser : public QObject
     Q_OBJECT
 
 private Q_SLOTS:
-    void initTestCase()
-    {
-        if (!QFileInfo::exists(tf(QStringLiteral("dicomdirtests/DICOMDIR"))))
-            QSKIP("python3-pydicom's test files are not installed");
-    }
-
     void modelPassesTester()
     {
+        REQUIRE_PYDICOM_FILES();
         SeriesTableModel model;
         QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
         const auto series = scanDicom(tf(QStringLiteral("dicomdirtests/DICOMDIR")));
@@ -79,6 +81,7 @@ private Q_SLOTS:
 
     void dialogPreselectsLargest()
     {
+        REQUIRE_PYDICOM_FILES();
         const auto series = scanDicom(tf(QStringLiteral("dicomdirtests/98892001")));
         QCOMPARE(series.size(), std::size_t(3));
         SeriesBrowserDialog dlg(series);
@@ -96,6 +99,7 @@ private Q_SLOTS:
 
     void metadataPanelShowsTags()
     {
+        REQUIRE_PYDICOM_FILES();
         const LoadResult r = readDicom(tf(QStringLiteral("MR_small.dcm")));
         QVERIFY2(r.ok(), qPrintable(r.message()));
         MetadataPanel panel;
@@ -141,6 +145,7 @@ private Q_SLOTS:
 
     void openerShowsSeriesBrowser()
     {
+        REQUIRE_PYDICOM_FILES();
         whenShown<SeriesBrowserDialog>([](SeriesBrowserDialog *d) {
             QTest::mouseClick(d->findChild<QPushButton *>(QStringLiteral("seriesOpenButton")), Qt::LeftButton);
         });
@@ -151,6 +156,7 @@ private Q_SLOTS:
 
     void openerCancelInBrowser()
     {
+        REQUIRE_PYDICOM_FILES();
         whenShown<SeriesBrowserDialog>([](SeriesBrowserDialog *d) { d->reject(); });
         const LoadResult r = VolumeOpener::open(nullptr, tf(QStringLiteral("dicomdirtests/98892001")), {}, &readDicom);
         QVERIFY(r.cancelled);

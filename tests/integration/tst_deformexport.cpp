@@ -5,10 +5,11 @@
 #include "core/deform/deformationexport.h"
 #include "core/deform/deformationgrid.h"
 
+#include "common/ioclinicalreference.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -49,20 +50,9 @@ out["nrrd"]["gzip_vs_vtk"] = float(np.abs(gz - np.array(out["nrrd"]["values"])).
 print(json.dumps(out))
 )PY";
 
-QJsonObject readBack(const QString &nrrd, const QString &mha, const QString &nii, const QString &rawNrrd, QString *skip)
+test::ReferenceRun readBack(const QString &nrrd, const QString &mha, const QString &nii, const QString &rawNrrd)
 {
-    QProcess py;
-    py.start(QStringLiteral("/usr/bin/python3"), {QStringLiteral("-c"), QString::fromLatin1(readerScript), nrrd, mha, nii, rawNrrd});
-    if (!py.waitForFinished(60000) || py.exitStatus() != QProcess::NormalExit) {
-        *skip = QStringLiteral("/usr/bin/python3 did not run: %1").arg(py.errorString());
-        return {};
-    }
-    const QByteArray err = py.readAllStandardError();
-    if (py.exitCode() != 0) {
-        *skip = QStringLiteral("python failed: %1").arg(QString::fromLocal8Bit(err.right(600)));
-        return {};
-    }
-    return QJsonDocument::fromJson(py.readAllStandardOutput()).object();
+    return test::runPythonCode(QString::fromLatin1(readerScript), {nrrd, mha, nii, rawNrrd});
 }
 
 double maxValueDiff(const QJsonArray &values, const InverseDisplacement &f)
@@ -143,10 +133,10 @@ private Q_SLOTS:
         for (const QString &p : {nrrd, mha, nii})
             QVERIFY2(DeformationExport::write(p, inv, &err), qPrintable(err));
         QVERIFY2(DeformationExport::write(rawNrrd, inv, &err, false), qPrintable(err));
-        QString skip;
-        const QJsonObject r = readBack(nrrd, mha, nii, rawNrrd, &skip);
-        if (r.isEmpty())
-            QSKIP(qPrintable(skip));
+        // VTK or nibabel not installed: a skip. Installed and failing to read the files: a failure.
+        const test::ReferenceRun read = readBack(nrrd, mha, nii, rawNrrd);
+        PALPATE_REQUIRE_REFERENCE(read);
+        const QJsonObject r = read.json.object();
 
         // NIfTI (nibabel): the full affine in RAS and the LPS vectors, intent vector.
         const QJsonObject n = r.value(QStringLiteral("nii")).toObject();

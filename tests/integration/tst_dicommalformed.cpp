@@ -80,11 +80,9 @@ private Q_SLOTS:
     {
         // The header says 65535×65535×1000 pixels; the file holds 64×64. No allocation of that size may follow.
         QTemporaryDir dir;
-        QString why;
-        const QJsonDocument doc = test::runPythonReference(QStringLiteral(PALPATE_SOURCE_DIR "/tests/integration/scripts/make_mr_series.py"),
-                                                           {dir.path(), QStringLiteral("liar")}, &why);
-        if (doc.isNull())
-            QSKIP(qPrintable(why));
+        const test::ReferenceRun made = test::runPythonReference(
+            QStringLiteral(PALPATE_SOURCE_DIR "/tests/integration/scripts/make_mr_series.py"), {dir.path(), QStringLiteral("liar")});
+        PALPATE_REQUIRE_REFERENCE(made);
         const LoadResult r = readDicom(dir.filePath(QStringLiteral("IM0000")));
         QVERIFY(!r.ok());
         // Either refusal is right, whichever check comes first: the memory limit (the claimed size exceeds what

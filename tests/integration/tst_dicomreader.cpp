@@ -19,14 +19,8 @@ QString tf(const QString &name) { return test::pydicomTestFiles() + QLatin1Char(
 const QString kSeriesScript = QStringLiteral(PALPATE_SOURCE_DIR "/tests/integration/scripts/make_mr_series.py");
 const QString kScript = QStringLiteral(PALPATE_SOURCE_DIR "/tests/integration/scripts/pydicom_reference.py");
 
-QJsonArray reference(const QStringList &files)
-{
-    QString why;
-    const QJsonDocument doc = test::runPythonReference(kScript, files, &why);
-    if (doc.isNull())
-        qWarning("%s", qPrintable(why));
-    return doc.array();
-}
+// pydicom's reading of the files; a test that uses it calls PALPATE_REQUIRE_REFERENCE on the run first.
+test::ReferenceRun reference(const QStringList &files) { return test::runPythonReference(kScript, files); }
 
 glm::dvec3 vec3(const QJsonValue &v) { const QJsonArray a = v.toArray(); return {a[0].toDouble(), a[1].toDouble(), a[2].toDouble()}; }
 
@@ -61,7 +55,9 @@ private Q_SLOTS:
     {
         const LoadResult r = readDicom(tf(QStringLiteral("CT_small.dcm")));
         QVERIFY2(r.ok(), qPrintable(r.message()));
-        const QJsonObject ref = reference({tf(QStringLiteral("CT_small.dcm"))})[0].toObject();
+        const test::ReferenceRun pydicom = reference({tf(QStringLiteral("CT_small.dcm"))});
+        PALPATE_REQUIRE_REFERENCE(pydicom);
+        const QJsonObject ref = pydicom.json.array()[0].toObject();
         QVERIFY(ref.contains(QLatin1String("values")));
         const Volume &v = *r.volume;
         QCOMPARE(v.dims(), glm::ivec3(128, 128, 1));
@@ -89,7 +85,9 @@ private Q_SLOTS:
     {
         // Every lossless syntax must give exactly the pixels pydicom decodes from the uncompressed original.
         QFETCH(QString, file);
-        static const QJsonObject ref = reference({tf(QStringLiteral("MR_small.dcm"))})[0].toObject();
+        const test::ReferenceRun pydicom = reference({tf(QStringLiteral("MR_small.dcm"))});
+        PALPATE_REQUIRE_REFERENCE(pydicom);
+        const QJsonObject ref = pydicom.json.array()[0].toObject();
         const LoadResult r = readDicom(tf(file));
         QVERIFY2(r.ok(), qPrintable(r.message()));
         QCOMPARE(r.volume->dims(), glm::ivec3(64, 64, 1));
@@ -101,7 +99,9 @@ private Q_SLOTS:
 
     void deflate()
     {
-        const QJsonObject ref = reference({tf(QStringLiteral("image_dfl.dcm"))})[0].toObject();
+        const test::ReferenceRun pydicom = reference({tf(QStringLiteral("image_dfl.dcm"))});
+        PALPATE_REQUIRE_REFERENCE(pydicom);
+        const QJsonObject ref = pydicom.json.array()[0].toObject();
         const LoadResult r = readDicom(tf(QStringLiteral("image_dfl.dcm")));
         QVERIFY2(r.ok(), qPrintable(r.message()));
         QCOMPARE(r.volume->dims(), glm::ivec3(ref[QLatin1String("cols")].toInt(), ref[QLatin1String("rows")].toInt(), 1));
@@ -118,7 +118,9 @@ private Q_SLOTS:
     {
         // pydicom on Debian cannot decode JPEG, so only the header is the reference here.
         QFETCH(QString, file);
-        const QJsonObject ref = reference({tf(file)})[0].toObject();
+        const test::ReferenceRun pydicom = reference({tf(file)});
+        PALPATE_REQUIRE_REFERENCE(pydicom);
+        const QJsonObject ref = pydicom.json.array()[0].toObject();
         const LoadResult r = readDicom(tf(file));
         QVERIFY2(r.ok(), qPrintable(r.message()));
         QCOMPARE(r.volume->dims().x, ref[QLatin1String("cols")].toInt());
@@ -128,7 +130,9 @@ private Q_SLOTS:
 
     void rtDose()
     {
-        const QJsonObject ref = reference({tf(QStringLiteral("rtdose.dcm"))})[0].toObject();
+        const test::ReferenceRun pydicom = reference({tf(QStringLiteral("rtdose.dcm"))});
+        PALPATE_REQUIRE_REFERENCE(pydicom);
+        const QJsonObject ref = pydicom.json.array()[0].toObject();
         const LoadResult r = readDicom(tf(QStringLiteral("rtdose.dcm")));
         QVERIFY2(r.ok(), qPrintable(r.message()));
         const Volume &v = *r.volume;
@@ -146,10 +150,9 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString file = dir.filePath(QStringLiteral("enhanced.dcm"));
-        QString why;
-        const QJsonDocument doc = test::runPythonReference(QStringLiteral(PALPATE_SOURCE_DIR "/tests/integration/scripts/make_enhanced_mr.py"), {file}, &why);
-        if (doc.isNull())
-            QSKIP(qPrintable(why));
+        const test::ReferenceRun made = test::runPythonReference(QStringLiteral(PALPATE_SOURCE_DIR "/tests/integration/scripts/make_enhanced_mr.py"), {file});
+        PALPATE_REQUIRE_REFERENCE(made);
+        const QJsonDocument &doc = made.json;
         const LoadResult r = readDicom(file);
         QVERIFY2(r.ok(), qPrintable(r.message()));
         const Volume &v = *r.volume;
@@ -190,7 +193,9 @@ private Q_SLOTS:
         QVERIFY(std::abs(r.volume->geometry().spacing.z - 2.5) < 1e-4);
         QVERIFY(r.warnings.isEmpty());
         // Slice k must be the file at the k-th position along the normal (z ascending for axial).
-        const QJsonArray refs = reference(ct5->files);
+        const test::ReferenceRun pydicom = reference(ct5->files);
+        PALPATE_REQUIRE_REFERENCE(pydicom);
+        const QJsonArray refs = pydicom.json.array();
         for (const QJsonValue &f : refs) {
             const glm::dvec3 ipp = vec3(f.toObject()[QLatin1String("ImagePositionPatient")]);
             const glm::dvec3 idx = r.volume->geometry().physicalToIndex(ipp);
@@ -214,10 +219,8 @@ private Q_SLOTS:
         QVERIFY2(r.warnings.join(QLatin1Char(' ')).contains(QLatin1String("missing slice")), qPrintable(r.warnings.join(QLatin1Char('|'))));
 
         QTemporaryDir dir;
-        QString why;
-        const QJsonDocument doc = test::runPythonReference(kSeriesScript, {dir.path(), QStringLiteral("samepos")}, &why);
-        if (doc.isNull())
-            QSKIP(qPrintable(why));
+        const test::ReferenceRun made = test::runPythonReference(kSeriesScript, {dir.path(), QStringLiteral("samepos")});
+        PALPATE_REQUIRE_REFERENCE(made);
         r = readDicom(dir.path());
         QVERIFY2(r.ok(), qPrintable(r.message()));
         QCOMPARE(r.volume->dims().z, 3);
@@ -227,10 +230,8 @@ private Q_SLOTS:
     void obliqueSeriesWithPerSliceSlope()
     {
         QTemporaryDir dir;
-        QString why;
-        const QJsonDocument doc = test::runPythonReference(kSeriesScript, {dir.path(), QStringLiteral("uniform")}, &why);
-        if (doc.isNull())
-            QSKIP(qPrintable(why));
+        const test::ReferenceRun made = test::runPythonReference(kSeriesScript, {dir.path(), QStringLiteral("uniform")});
+        PALPATE_REQUIRE_REFERENCE(made);
         const LoadResult r = readDicom(dir.path());
         QVERIFY2(r.ok(), qPrintable(r.message()));
         QVERIFY2(r.warnings.isEmpty(), qPrintable(r.warnings.join(QLatin1Char('|'))));
@@ -238,8 +239,10 @@ private Q_SLOTS:
         QCOMPARE(v.dims(), glm::ivec3(64, 64, 5));
         QCOMPARE(v.voxelType(), VoxelType::Float32); // one slice has slope 2
         QVERIFY(std::abs(v.geometry().spacing.z - 3.0) < 1e-4);
-        const QJsonArray mr = reference({tf(QStringLiteral("MR_small.dcm"))})[0].toObject()[QLatin1String("values")].toArray();
-        for (const QJsonValue &f : doc.array()) {
+        const test::ReferenceRun pydicom = reference({tf(QStringLiteral("MR_small.dcm"))});
+        PALPATE_REQUIRE_REFERENCE(pydicom);
+        const QJsonArray mr = pydicom.json.array()[0].toObject()[QLatin1String("values")].toArray();
+        for (const QJsonValue &f : made.json.array()) {
             const QJsonObject o = f.toObject();
             const glm::dvec3 idx = v.geometry().physicalToIndex(vec3(o[QLatin1String("ipp")]));
             QVERIFY2(glm::length(idx - glm::dvec3(0, 0, std::round(idx.z))) < 1e-3, "slice origin off the grid");

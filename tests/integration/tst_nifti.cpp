@@ -36,15 +36,12 @@ class TestNifti : public QObject
     Q_OBJECT
 
     QTemporaryDir m_dir;
-    bool m_made = false;
+    test::ReferenceRun m_made; // the files make_nifti.py writes with nibabel
 
 private Q_SLOTS:
     void initTestCase()
     {
-        QString why;
-        m_made = !test::runPythonReference(kMake, {m_dir.path()}, &why).isNull();
-        if (!m_made)
-            qWarning("nibabel files not made: %s", qPrintable(why));
+        m_made = test::runPythonReference(kMake, {m_dir.path()}); // colin27 needs none of it: each test checks
     }
 
     void colin27()
@@ -56,10 +53,9 @@ private Q_SLOTS:
         QVERIFY2(r.ok(), qPrintable(r.message()));
         const QStringList voxels{QStringLiteral("90,108,90"), QStringLiteral("0,0,0"), QStringLiteral("60,150,100"),
                                  QStringLiteral("120,80,40"), QStringLiteral("180,216,180"), QStringLiteral("91,60,130")};
-        QString why;
-        const QJsonObject ref = test::runPythonReference(kRef, QStringList{path} + voxels, &why).object();
-        if (ref.isEmpty())
-            QSKIP(qPrintable(why));
+        const test::ReferenceRun nibabel = test::runPythonReference(kRef, QStringList{path} + voxels);
+        PALPATE_REQUIRE_REFERENCE(nibabel);
+        const QJsonObject ref = nibabel.json.object();
         const QJsonArray shape = ref[QLatin1String("shape")].toArray();
         QCOMPARE(r.volume->dims(), glm::ivec3(shape[0].toInt(), shape[1].toInt(), shape[2].toInt()));
         compareAffine(r.volume->geometry(), ref[QLatin1String("affine")].toArray(), 1e-4);
@@ -83,8 +79,7 @@ private Q_SLOTS:
     }
     void nibabelFiles()
     {
-        if (!m_made)
-            QSKIP("nibabel is not available to make the files");
+        PALPATE_REQUIRE_REFERENCE(m_made);
         QFETCH(QString, file);
         QFETCH(int, type);
         QFETCH(bool, warns);
@@ -93,9 +88,9 @@ private Q_SLOTS:
         QVERIFY2(r.ok(), qPrintable(r.message()));
         QCOMPARE(int(r.volume->voxelType()), type);
         QCOMPARE(!r.warnings.isEmpty(), warns);
-        QString why;
-        const QJsonObject ref = test::runPythonReference(kRef, {path}, &why).object();
-        QVERIFY2(!ref.isEmpty(), qPrintable(why));
+        const test::ReferenceRun nibabel = test::runPythonReference(kRef, {path});
+        PALPATE_REQUIRE_REFERENCE(nibabel);
+        const QJsonObject ref = nibabel.json.object();
         compareAffine(r.volume->geometry(), ref[QLatin1String("affine")].toArray(), 1e-5);
         const QJsonArray values = ref[QLatin1String("values")].toArray();
         QCOMPARE(values.size(), qsizetype(r.volume->voxelCount()));
@@ -112,8 +107,7 @@ private Q_SLOTS:
     }
     void malformed()
     {
-        if (!m_made)
-            QSKIP("nibabel is not available to make the files");
+        PALPATE_REQUIRE_REFERENCE(m_made);
         QFETCH(QString, what);
         QByteArray nii = test::readFileBytes(m_dir.filePath(QStringLiteral("nifti2.nii")));
         QByteArray n1 = test::readFileBytes(m_dir.filePath(QStringLiteral("scaled.nii")));
@@ -164,11 +158,14 @@ private Q_SLOTS:
         QVERIFY(looksLikeNifti(QStringLiteral("x.nii.gz")));
         QVERIFY(looksLikeNifti(QStringLiteral("x.HDR")));
         QVERIFY(!looksLikeNifti(QStringLiteral(PALPATE_SOURCE_DIR "/CMakeLists.txt")));
-        if (m_made) {
-            const QString renamed = m_dir.filePath(QStringLiteral("noext"));
-            QVERIFY(QFile::copy(m_dir.filePath(QStringLiteral("scaled.nii")), renamed));
-            QVERIFY(looksLikeNifti(renamed));
-        }
+    }
+
+    void probeByContent()
+    {
+        PALPATE_REQUIRE_REFERENCE(m_made);
+        const QString renamed = m_dir.filePath(QStringLiteral("noext"));
+        QVERIFY(QFile::copy(m_dir.filePath(QStringLiteral("scaled.nii")), renamed));
+        QVERIFY(looksLikeNifti(renamed));
     }
 };
 

@@ -25,15 +25,16 @@ class TestNrrd : public QObject
     Q_OBJECT
 
     QTemporaryDir m_dir;
+    test::ReferenceRun m_made; // the files, written with numpy
     QJsonObject m_expected;
 
 private Q_SLOTS:
     void initTestCase()
     {
-        QString why;
-        m_expected = test::runPythonReference(kMake, {m_dir.path()}, &why).object();
-        if (m_expected.isEmpty())
-            QSKIP(qPrintable(QStringLiteral("python3-numpy is needed to make the NRRD files: ") + why));
+        // Every test here reads the files this makes: numpy absent skips them all, the script failing fails.
+        m_made = test::runPythonReference(kMake, {m_dir.path()});
+        PALPATE_REQUIRE_REFERENCE(m_made);
+        m_expected = m_made.json.object();
     }
 
     void files_data()

@@ -93,10 +93,10 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("check.nii.gz"));
         QVERIFY(saveVolume(*v, path));
-        QString why;
-        const QJsonObject ref = test::runPythonReference(QStringLiteral(PALPATE_SOURCE_DIR "/tests/integration/scripts/nibabel_reference.py"), {path}, &why).object();
-        if (ref.isEmpty())
-            QSKIP(qPrintable(why));
+        const test::ReferenceRun nibabel =
+            test::runPythonReference(QStringLiteral(PALPATE_SOURCE_DIR "/tests/integration/scripts/nibabel_reference.py"), {path});
+        PALPATE_REQUIRE_REFERENCE(nibabel);
+        const QJsonObject ref = nibabel.json.object();
         // nibabel's affine is RAS: LPS x and y negated.
         const glm::dmat4 lps = lpsAffine(v->geometry());
         const QJsonArray aff = ref[QLatin1String("affine")].toArray();
