@@ -20,9 +20,10 @@ struct Ray
 class Camera
 {
 public:
-    glm::dvec3 position{0.0, 0.0, 1.0};
+    // A default camera is the anterior view (StandardView::Anterior), superior up, as a view opens.
+    glm::dvec3 position{0.0, -1.0, 0.0};
     glm::dvec3 focalPoint{0.0};
-    glm::dvec3 viewUp{0.0, 1.0, 0.0};
+    glm::dvec3 viewUp{0.0, 0.0, 1.0};
     double viewAngleDeg = 30.0;   // vertical, perspective
     bool orthographic = false;
     double parallelScale = 1.0;   // half the view height in mm, orthographic

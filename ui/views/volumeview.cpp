@@ -92,7 +92,7 @@ void VolumeView::resetCamera()
     if (m_volume) {
         const VolumeGeometry &g = m_volume->geometry();
         const glm::dvec3 centre = g.indexToPhysical(glm::dvec3(g.dims - 1) * 0.5);
-        m_camera.reset(centre, 0.5 * glm::length(g.boxSizeMm()));
+        m_camera.setStandardView(StandardView::Anterior, centre, 0.5 * glm::length(g.boxSizeMm()));
     }
     update();
 }

@@ -39,7 +39,7 @@ public:
     Camera &camera() { return m_camera; }
     const Camera &camera() const { return m_camera; }
     void cameraChanged() { update(); } // after editing camera()
-    void resetCamera();
+    void resetCamera(); // the anterior view, superior up, framing the volume: how a view opens (Home)
     void setStandardView(StandardView view);
 
     RenderSettings &renderSettings() { return m_settings; }
@@ -50,6 +50,7 @@ public:
     // LOD on while true (reduced resolution / sample rate from the measured frame time); full quality on false.
     void setInteracting(bool interacting);
     bool interacting() const { return m_lod.interacting(); }
+    const LodController &levelOfDetail() const { return m_lod; }
     void interactBriefly(); // interacting for a moment (wheel zoom), then refine
 
     // Not owned; null restores the default orbit/pan/zoom.

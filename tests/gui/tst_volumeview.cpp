@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The QOpenGLWidget front end: renders what the renderer renders, orbit/pan/zoom input, LOD on drag,
-// standard views and picking helpers.
+// The QOpenGLWidget front end (a widget test): renders what the renderer renders, orbit input and the level of
+// detail it turns on, the view it opens in, standard views and picking helpers. Only the tests that draw need GL.
 #include "common/renderfixtures.h"
 #include "core/raycast/cpuraycaster.h"
 #include "ui/views/volumeview.h"
@@ -20,25 +20,36 @@ private:
     std::unique_ptr<VolumeView> m_view;
     VolumePtr m_volume;
 
+private:
+    // Why the view cannot draw here, or empty when it can: the GL tests skip with it, the others need no frame.
+    QString glUnavailable()
+    {
+        if (QGuiApplication::platformName() == QLatin1String("offscreen"))
+            return QStringLiteral("QOpenGLWidget needs a windowing platform (run under xvfb-run)");
+        if (!m_view->isVisible()) {
+            m_view->show();
+            if (!QTest::qWaitForWindowExposed(m_view.get()))
+                return QStringLiteral("no window could be shown");
+        }
+        if (!m_view->renderer().isInitialized())
+            return QStringLiteral("no OpenGL 3.3 core context for the view");
+        return {};
+    }
+
 private Q_SLOTS:
     void initTestCase()
     {
-        if (QGuiApplication::platformName() == QLatin1String("offscreen"))
-            QSKIP("QOpenGLWidget needs a windowing platform (run under xvfb-run)");
         m_volume = makeShellVolume(glm::ivec3(24, 26, 22), VoxelType::UInt8);
         m_view = std::make_unique<VolumeView>();
-        m_view->resize(64, 64);
+        m_view->resize(160, 160); // large enough that a frame costs llvmpipe more than the 1 ms LOD target below
         m_view->setVolume(m_volume);
         m_view->setTransferFunction(makeTestTf(0.0, 255.0));
-        m_view->show();
-        if (!QTest::qWaitForWindowExposed(m_view.get()))
-            QSKIP("no window could be shown");
-        if (!m_view->renderer().isInitialized())
-            QSKIP("no OpenGL 3.3 core context for the view");
     }
 
     void grabMatchesCpuReference()
     {
+        if (const QString why = glUnavailable(); !why.isEmpty())
+            QSKIP(qPrintable(why));
         m_view->camera() = makeObliqueCamera(*m_volume);
         m_view->cameraChanged();
         const QImage gl = m_view->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
@@ -51,19 +62,53 @@ private Q_SLOTS:
 
     void dragOrbitsAndTogglesLod()
     {
+        if (const QString why = glUnavailable(); !why.isEmpty())
+            QSKIP(qPrintable(why));
+        const RenderSettings saved = m_view->renderSettings();
+        RenderSettings s = saved;
+        s.targetFrameMs = 1.0; // no frame here is that fast: while dragging the level of detail must lower the scale
+        m_view->setRenderSettings(s);
         const Camera before = m_view->camera();
-        QSignalSpy frames(m_view.get(), &VolumeView::frameRendered);
+        QSignalSpy completed(m_view.get(), &VolumeView::frameCompleted);
         QTest::mousePress(m_view.get(), Qt::LeftButton, {}, QPoint(20, 30));
         QVERIFY(m_view->interacting());
         QMouseEvent move(QEvent::MouseMove, QPointF(40, 30), m_view->mapToGlobal(QPointF(40, 30)), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
         QApplication::sendEvent(m_view.get(), &move);
+        // Each interactive frame feeds its cost to the level of detail, which asks for the next frame while the
+        // scale changes: the scale falls without further input.
+        QTRY_VERIFY_WITH_TIMEOUT(m_view->levelOfDetail().resolutionScale() < 0.99, 10000);
+        const int dragFrames = int(completed.count());
+        QVERIFY(dragFrames >= 1);
         QTest::mouseRelease(m_view.get(), Qt::LeftButton, {}, QPoint(40, 30));
         QVERIFY(!m_view->interacting());
+        QCOMPARE(m_view->levelOfDetail().resolutionScale(), 1.0); // released: full quality again
+        QCOMPARE(m_view->levelOfDetail().sampleScale(), 1.0);
+        QTRY_VERIFY_WITH_TIMEOUT(completed.count() > dragFrames, 10000); // and a refined frame is drawn
         QVERIFY(glm::length(m_view->camera().position - before.position) > 1e-3);
         QVERIFY(glm::length(m_view->camera().focalPoint - before.focalPoint) < 1e-9); // orbit keeps the focus
-        m_view->grabFramebuffer();
-        m_view->grabFramebuffer();
-        QVERIFY(frames.count() >= 1); // GL timer results arrive one frame late
+        m_view->setRenderSettings(saved);
+    }
+
+    void opensInTheAnteriorViewAndHomeReturnsThere()
+    {
+        VolumeView view;
+        view.setVolume(m_volume);
+        const VolumeGeometry &g = m_volume->geometry();
+        const glm::dvec3 centre = g.indexToPhysical(glm::dvec3(g.dims - 1) * 0.5);
+        auto isAnterior = [&](const Camera &c) {
+            return glm::dot(c.direction(), glm::dvec3(0, 1, 0)) > 0.999999 && glm::dot(c.up(), glm::dvec3(0, 0, 1)) > 0.999999;
+        };
+        QVERIFY(isAnterior(view.camera()));
+        QVERIFY(glm::length(view.camera().focalPoint - centre) < 1e-9);
+        QVERIFY(isAnterior(Camera{})); // a default camera too, before any volume frames it
+        view.camera().orbit(40.0, -25.0);
+        view.camera().pan(glm::dvec2(0.3, 0.1), 1.0);
+        QVERIFY(!isAnterior(view.camera()));
+        view.resetCamera(); // Home
+        QVERIFY(isAnterior(view.camera()));
+        Camera anterior;
+        anterior.setStandardView(StandardView::Anterior, centre, 0.5 * glm::length(g.boxSizeMm()));
+        QVERIFY(glm::length(view.camera().position - anterior.position) < 1e-9);
     }
 
     void standardViewsHaveTheirLpsMeaning()
