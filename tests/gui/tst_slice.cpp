@@ -173,12 +173,22 @@ private Q_SLOTS:
         QVERIFY2(farthest < 60.0, qPrintable(QStringLiteral("a change %1 mm from the grab").arg(farthest)));
         QVERIFY(unchangedFar > 1000);
 
-        // The sagittal slice through the centre (x = volume centre) is 20 mm from the grab: changed too, but the same
-        // incremental/full identity holds there.
+        // The sagittal slice through the centre (x = volume centre) is 20 mm from the grab, within the tissue the grab
+        // carries along: it changed too, only where the tissue moved, and the incremental/full identity holds there.
         QTRY_VERIFY(!sagittal->hasCoarsePixels()); // the refine timer
         const QImage sagittalAfter = sagittal->sliceImage();
         QCOMPARE(test::differingPixels(sagittalAfter, sagittal->renderImage(sagittal->size())), 0);
-        Q_UNUSED(sagittalBefore);
+        const SliceResampler sagittalResampler(*f.volume, &field, sagittal->inverseIterations());
+        int sagittalChanged = 0;
+        for (int y = 0; y < sagittalAfter.height(); ++y)
+            for (int x = 0; x < sagittalAfter.width(); ++x) {
+                if (sagittalAfter.pixel(x, y) == sagittalBefore.pixel(x, y))
+                    continue;
+                ++sagittalChanged;
+                const glm::dvec3 lps = sagittal->widgetToLps(QPointF(x + 0.5, y + 0.5));
+                QVERIFY2(sagittalResampler.restPosition(lps) != lps, "a sagittal pixel changed where the tissue did not move");
+            }
+        QVERIFY2(sagittalChanged > 0, "the grab 20 mm from the sagittal slice left it unchanged");
 
         // Resetting the deformation gives back the very same image.
         f.window.workspace()->resetDeformation();
@@ -266,8 +276,8 @@ private Q_SLOTS:
         u.set(u.nodeIndex(mid.x, mid.y, mid.z), glm::vec3(float(2.5 * u.nodeSpacingMm().x), 0.0f, 0.0f));
         u.touch();
         QString error;
-        if (!f.window.workspace()->setDeformationState(folded, &error))
-            QSKIP(qPrintable(QStringLiteral("the engine refuses a folded state: ") + error));
+        // A state file made elsewhere may fold; the view must load it and show where.
+        QVERIFY2(f.window.workspace()->setDeformationState(folded, &error), qPrintable(error));
         f.window.findChild<QAction *>(QStringLiteral("actionFoldWarning"))->trigger();
         axial->refine();
         const QImage warn = axial->sliceImage();
