@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/volume.h"
 
+#include "core/trilinear.h"
+
 #include "core/io/allocationlimit.h"
 
 #include <QCoreApplication>
@@ -101,22 +103,9 @@ void Volume::setValue(int i, int j, int k, double v)
 
 double Volume::sampleLinear(const glm::dvec3 &index) const
 {
-    const glm::ivec3 n = m_geometry.dims;
-    const glm::dvec3 p = glm::clamp(index, glm::dvec3(0.0), glm::dvec3(n - 1));
-    const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(p)), n - 1);
-    const glm::ivec3 i1 = glm::min(i0 + 1, n - 1);
-    const glm::dvec3 f = p - glm::dvec3(i0);
     return dispatchVoxelType(m_type, [&](auto tag) {
         using T = decltype(tag);
-        const T *d = reinterpret_cast<const T *>(m_data.get());
-        auto at = [&](int x, int y, int z) { return double(d[linearIndex(x, y, z)]); };
-        const double c00 = at(i0.x, i0.y, i0.z) * (1 - f.x) + at(i1.x, i0.y, i0.z) * f.x;
-        const double c10 = at(i0.x, i1.y, i0.z) * (1 - f.x) + at(i1.x, i1.y, i0.z) * f.x;
-        const double c01 = at(i0.x, i0.y, i1.z) * (1 - f.x) + at(i1.x, i0.y, i1.z) * f.x;
-        const double c11 = at(i0.x, i1.y, i1.z) * (1 - f.x) + at(i1.x, i1.y, i1.z) * f.x;
-        const double c0 = c00 * (1 - f.y) + c10 * f.y;
-        const double c1 = c01 * (1 - f.y) + c11 * f.y;
-        return c0 * (1 - f.z) + c1 * f.z;
+        return trilinearClamped(reinterpret_cast<const T *>(m_data.get()), m_geometry.dims, index);
     });
 }
 

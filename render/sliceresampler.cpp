@@ -3,6 +3,8 @@
 
 #include "core/deform/deformationgrid.h"
 #include "core/deform/jacobian.h"
+#include "core/deform/nodeinterpolation.h"
+#include "core/trilinear.h"
 
 #include <QtConcurrent/QtConcurrentMap>
 
@@ -16,69 +18,32 @@ namespace palpate {
 
 namespace {
 
-// Trilinear in continuous voxel index, clamped inside the box; nullopt outside the box [-0.5, n - 0.5]
-// (where the texture has nothing, so the shader's ray sees nothing either).
+// Volume::sampleLinear (the same trilinearClamped) inside the box [-0.5, n - 0.5]; nullopt outside it (where the
+// texture has nothing, so the shader's ray sees nothing either).
 template<typename T> inline std::optional<double> sampleBox(const T *d, const glm::ivec3 &n, const glm::dvec3 &index)
 {
     if (index.x < -0.5 || index.y < -0.5 || index.z < -0.5 || index.x > n.x - 0.5 || index.y > n.y - 0.5
         || index.z > n.z - 0.5)
         return std::nullopt;
-    const glm::dvec3 p = glm::clamp(index, glm::dvec3(0.0), glm::dvec3(n - 1));
-    const glm::ivec3 i0 = glm::min(glm::ivec3(p), n - 1);
-    const glm::ivec3 i1 = glm::min(i0 + 1, n - 1);
-    const glm::dvec3 f = p - glm::dvec3(i0);
-    const std::int64_t sx = 1, sy = n.x, sz = std::int64_t(n.x) * n.y;
-    const std::int64_t b = i0.x + sy * i0.y + sz * i0.z;
-    const std::int64_t dx = (i1.x - i0.x) * sx, dy = (i1.y - i0.y) * sy, dz = (i1.z - i0.z) * sz;
-    const double c00 = d[b] + (double(d[b + dx]) - d[b]) * f.x;
-    const double c10 = d[b + dy] + (double(d[b + dy + dx]) - d[b + dy]) * f.x;
-    const double c01 = d[b + dz] + (double(d[b + dz + dx]) - d[b + dz]) * f.x;
-    const double c11 = d[b + dz + dy] + (double(d[b + dz + dy + dx]) - d[b + dz + dy]) * f.x;
-    const double c0 = c00 + (c10 - c00) * f.y;
-    const double c1 = c01 + (c11 - c01) * f.y;
-    return c0 + (c1 - c0) * f.z;
+    return trilinearClamped(d, n, index);
 }
 
-// DisplacementField::sample and ::inverse with their operations in the same order (so the result is
-// bit-identical), with the per-call set-up (node spacing, bounds) hoisted out of the pixel loop.
+// DisplacementField::sample and ::inverse (the same NodeInterpolation), with the field's pointers and the
+// interpolation's set-up taken once, outside the pixel loop.
 class FieldSampler
 {
 public:
     explicit FieldSampler(const DisplacementField &f)
-        : m_u(f.values().data()), m_s(f.inverseStart().data()), m_n(f.nodes()), m_spacing(f.nodeSpacingMm()),
-          m_hi(glm::dvec3(f.nodes() - 1)), m_sy(f.nodes().x), m_sz(std::int64_t(f.nodes().x) * f.nodes().y)
+        : m_u(f.values().data()), m_s(f.inverseStart().data()), m_interpolation(f.nodes(), f.nodeSpacingMm())
     {
     }
-    glm::dvec3 sample(const glm::dvec3 &boxMm) const { return sampleNodes(m_u, boxMm); }
-    glm::dvec3 sampleNodes(const glm::vec3 *values, const glm::dvec3 &boxMm) const
-    {
-        const glm::dvec3 g = glm::clamp(boxMm / m_spacing, glm::dvec3(0.0), m_hi);
-        const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(g)), m_n - 2);
-        const glm::dvec3 f = g - glm::dvec3(i0);
-        const glm::vec3 *c = values + (i0.x + m_sy * i0.y + m_sz * i0.z);
-        const std::int64_t y = m_sy, z = m_sz;
-        const glm::dvec3 c00 = glm::mix(glm::dvec3(c[0]), glm::dvec3(c[1]), f.x);
-        const glm::dvec3 c10 = glm::mix(glm::dvec3(c[y]), glm::dvec3(c[y + 1]), f.x);
-        const glm::dvec3 c01 = glm::mix(glm::dvec3(c[z]), glm::dvec3(c[z + 1]), f.x);
-        const glm::dvec3 c11 = glm::mix(glm::dvec3(c[z + y]), glm::dvec3(c[z + y + 1]), f.x);
-        return glm::mix(glm::mix(c00, c10, f.y), glm::mix(c01, c11, f.y), f.z);
-    }
-    glm::dvec3 inverse(const glm::dvec3 &y, int iterations) const
-    {
-        if (iterations < 1)
-            return y;
-        glm::dvec3 x = y + sampleNodes(m_s, y);
-        for (int i = 1; i < iterations; ++i)
-            x = y - sample(x);
-        return x;
-    }
+    glm::dvec3 sample(const glm::dvec3 &boxMm) const { return m_interpolation.at(m_u, boxMm); }
+    glm::dvec3 inverse(const glm::dvec3 &y, int iterations) const { return m_interpolation.inverse(m_u, m_s, y, iterations); }
 
 private:
     const glm::vec3 *m_u;
     const glm::vec3 *m_s;
-    glm::ivec3 m_n;
-    glm::dvec3 m_spacing, m_hi;
-    std::int64_t m_sy, m_sz;
+    NodeInterpolation m_interpolation;
 };
 
 QRgb heatColour(double t)

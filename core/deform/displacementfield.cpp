@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "core/deform/displacementfield.h"
+#include "core/deform/nodeinterpolation.h"
 
 #include <algorithm>
 #include <atomic>
@@ -41,31 +42,17 @@ glm::dvec3 DisplacementField::sampleNodes(const std::vector<glm::vec3> &values, 
 {
     if (isEmpty() || values.size() != m_u.size())
         return glm::dvec3(0.0);
-    const glm::dvec3 g = glm::clamp(boxMm / nodeSpacingMm(), glm::dvec3(0.0), glm::dvec3(m_nodes - 1));
-    const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(g)), m_nodes - 2);
-    const glm::dvec3 f = g - glm::dvec3(i0);
-    auto u = [&](int dx, int dy, int dz) { return glm::dvec3(values[std::size_t(nodeIndex(i0.x + dx, i0.y + dy, i0.z + dz))]); };
-    const glm::dvec3 c00 = glm::mix(u(0, 0, 0), u(1, 0, 0), f.x);
-    const glm::dvec3 c10 = glm::mix(u(0, 1, 0), u(1, 1, 0), f.x);
-    const glm::dvec3 c01 = glm::mix(u(0, 0, 1), u(1, 0, 1), f.x);
-    const glm::dvec3 c11 = glm::mix(u(0, 1, 1), u(1, 1, 1), f.x);
-    return glm::mix(glm::mix(c00, c10, f.y), glm::mix(c01, c11, f.y), f.z);
+    return NodeInterpolation(m_nodes, nodeSpacingMm()).at(values.data(), boxMm);
 }
 
 glm::dvec3 DisplacementField::inverse(const glm::dvec3 &deformedBoxMm, int iterations, glm::dvec3 *lastArg) const
 {
-    const glm::dvec3 &y = deformedBoxMm;
-    glm::dvec3 x = y;
-    glm::dvec3 arg = y;
-    if (iterations >= 1 && !isEmpty())
-        x = y + sampleNodes(inverseStart(), y);
-    for (int i = 1; i < iterations; ++i) {
-        arg = x;
-        x = y - sample(x);
+    if (isEmpty()) { // no field: u = 0, so the fixed-point steps give y
+        if (lastArg)
+            *lastArg = deformedBoxMm;
+        return deformedBoxMm;
     }
-    if (lastArg)
-        *lastArg = arg;
-    return x;
+    return NodeInterpolation(m_nodes, nodeSpacingMm()).inverse(m_u.data(), inverseStart().data(), deformedBoxMm, iterations, lastArg);
 }
 
 bool DisplacementField::isZero() const
