@@ -11,7 +11,6 @@ class LodController
 {
 public:
     void setTargetMs(double ms) { m_targetMs = ms > 1.0 ? ms : 1.0; }
-    double targetMs() const { return m_targetMs; }
 
     void setInteracting(bool on);
     bool interacting() const { return m_interacting; }

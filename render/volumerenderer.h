@@ -53,7 +53,6 @@ public:
     // Deformed frames in two parts, the deformed shader only where a ray can meet a deformed cell
     // (render/deformsplitpass.h); on by default. Off draws every pixel with the deformed shader (tests compare).
     void setDeformSplit(bool on) { m_deformSplit = on; }
-    bool deformSplit() const { return m_deformSplit; }
     // Whether the last frame was drawn in two parts, and the deformed region's triangles it rasterized.
     bool lastFrameSplit() const { return m_lastFrameSplit; }
     std::int64_t deformedRegionTriangles() const { return m_split.triangleCount(); }

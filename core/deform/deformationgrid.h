@@ -29,8 +29,6 @@ public:
     // Vectors (displacements): only the rotation applies.
     static glm::dvec3 lpsVectorFromBox(const VolumeGeometry &g, const glm::dvec3 &v) { return g.direction * v; }
     static glm::dvec3 boxVectorFromLps(const VolumeGeometry &g, const glm::dvec3 &v);
-    static glm::dvec3 boxMmFromTexture(const VolumeGeometry &g, const glm::dvec3 &t) { return t * g.boxSizeMm(); }
-    static glm::dvec3 textureFromBoxMm(const VolumeGeometry &g, const glm::dvec3 &b) { return b / g.boxSizeMm(); }
 };
 
 } // namespace palpate

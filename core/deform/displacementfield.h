@@ -24,8 +24,6 @@ public:
     DisplacementField() = default;
     DisplacementField(const glm::ivec3 &nodes, const glm::dvec3 &boxSizeMm); // zero field
 
-    static glm::dvec3 boxSizeFor(const VolumeGeometry &g) { return g.boxSizeMm(); }
-
     const glm::ivec3 &nodes() const { return m_nodes; }
     const glm::dvec3 &boxSizeMm() const { return m_box; }
     glm::dvec3 nodeSpacingMm() const;

@@ -32,7 +32,6 @@ struct DeformationDelta
     double appliedScale = 1.0; // < 1 when pinned nodes limited the operation
 
     bool isEmpty() const { return nodes.empty(); }
-    glm::ivec3 dirtySize() const { return glm::max(dirtyMax - dirtyMin + 1, glm::ivec3(0)); }
 };
 
 } // namespace palpate

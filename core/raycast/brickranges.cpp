@@ -4,7 +4,6 @@
 #include "core/raycast/chebyshevdistance.h"
 
 #include <QtConcurrent/QtConcurrentMap>
-#include <QtGlobal>
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +15,7 @@ namespace palpate {
 glm::ivec3 BrickRanges::defaultBrickSize(const glm::ivec3 &dims)
 {
     const int m = std::max({dims.x, dims.y, dims.z});
-    static const int per = qEnvironmentVariableIntValue("PALPATE_BRICKS_PER_AXIS") > 0 ? qEnvironmentVariableIntValue("PALPATE_BRICKS_PER_AXIS") : 64;
+    constexpr int per = 64; // bricks per axis at most (and 2..32 voxels per brick)
     return glm::ivec3(std::clamp((m + per - 1) / per, 2, 32));
 }
 

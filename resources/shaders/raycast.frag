@@ -10,8 +10,7 @@
 // in use, marched on their distance texture within the cells' bounds u_deformMin/Max) take the inverse
 // iterations; before and after that stretch of the ray the same samples are taken with iterations = 0, which is
 // exact there. Three loops over one running k rather than a branch per sample: llvmpipe runs both sides of a
-// branch, but leaves a loop as soon as no pixel of its block is still in it. (Measured on the 256 volume of
-// README.md: the marches cost 0.12x an undeformed frame and save 0.27x against the cells' bounding box alone.)
+// branch, but leaves a loop as soon as no pixel of its block is still in it (README.md, "Measured", has the costs).
 // DEFORM_OUTSIDE (render/deformsplitpass.h): the pixels whose ray crosses no deformed cell, where one plain loop
 // is exact; the renderer's stencil keeps them apart from the others, so they skip the search and the split loops.
 #version 330 core

@@ -23,8 +23,8 @@ vec3 centralDifferences(vec3 x)
 // adds the inverse start s read at y, iterations 2..k are x <- y - u(x). `iterations` is always a literal
 // (INVERSE_ITERATIONS, or 0 outside the deformed cells' bounds, where u = 0, s = 0 and C = 0 make x = y and the
 // rest gradient exact: core/raycast/deformedsampling.h). GLSL inlines every call, so each literal compiles to its
-// own unrolled code without per-sample branching. (Loops with a per-pixel trip count, zero where the cell does not
-// move, measured slower on llvmpipe than these fixed ones: 3.4x against 2.3x the undeformed frame.)
+// own unrolled code without per-sample branching (loops with a per-pixel trip count, zero where the cell does not
+// move, measured slower on llvmpipe: README.md, "Measured").
 uniform sampler3D u_corrB;
 uniform sampler3D u_corrC;
 uniform sampler3D u_start;
