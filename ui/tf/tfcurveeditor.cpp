@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "ui/tf/tfcurveeditor.h"
+#include "ui/tf/tfcurvedrags.h"
 
 #include "ui/tf/tfpointmodel.h"
 
@@ -21,8 +22,6 @@ constexpr double kTopMargin = 8.0;
 constexpr double kBottomMargin = 40.0; // colour bar + value labels
 constexpr double kColorBarGap = 4.0;
 constexpr double kColorBarHeight = 14.0;
-// Shift+drag: pixels of vertical motion that double (or halve) the window.
-constexpr double kWindowPixelsPerDoubling = 120.0;
 
 double distance(const QPointF &a, const QPointF &b)
 {
@@ -243,38 +242,35 @@ int TfCurveEditor::hitColorStop(const QPointF &pos) const
     return best;
 }
 
+TfCurveEditor::~TfCurveEditor() = default;
+
 void TfCurveEditor::mousePressEvent(QMouseEvent *event)
 {
-    if (event->button() != Qt::LeftButton || m_drag != Drag::None) {
+    if (event->button() != Qt::LeftButton || m_drag) {
         QWidget::mousePressEvent(event);
         return;
     }
     const QPointF pos = event->position();
-    m_dragStartPos = pos;
     if (event->modifiers() & Qt::ShiftModifier) {
-        m_dragStartValues.clear();
-        for (const TfPoint &p : m_model->transferFunction().points())
-            m_dragStartValues.push_back(p.value);
-        if (m_dragStartValues.empty())
+        auto drag = std::make_unique<WindowLevelDrag>(m_model->transferFunction(), pos);
+        if (drag->isEmpty())
             return;
-        m_drag = Drag::WindowLevel;
+        m_drag = std::move(drag);
     } else if (m_stiffnessEditing) {
         const int hit = hitStiffnessPoint(pos);
         setSelectedPoint(hit);
         if (hit < 0)
             return;
-        m_drag = Drag::StiffnessPoint;
+        m_drag = std::make_unique<StiffnessPointDrag>(hit);
     } else {
         int hit = hitPoint(pos);
-        Drag drag = Drag::Point;
-        if (hit < 0) {
+        const bool onColorBar = hit < 0;
+        if (onColorBar)
             hit = hitColorStop(pos);
-            drag = Drag::ColorStop;
-        }
         setSelectedPoint(hit);
         if (hit < 0)
             return;
-        m_drag = drag;
+        m_drag = std::make_unique<PointDrag>(hit, onColorBar);
     }
     m_model->beginInteraction();
     event->accept();
@@ -282,7 +278,7 @@ void TfCurveEditor::mousePressEvent(QMouseEvent *event)
 
 void TfCurveEditor::mouseMoveEvent(QMouseEvent *event)
 {
-    if (m_drag == Drag::None) {
+    if (!m_drag) {
         const QPointF pos = event->position();
         const bool overPoint = m_stiffnessEditing ? hitStiffnessPoint(pos) >= 0 : hitPoint(pos) >= 0;
         const bool overStop = !m_stiffnessEditing && hitColorStop(pos) >= 0;
@@ -290,77 +286,25 @@ void TfCurveEditor::mouseMoveEvent(QMouseEvent *event)
         QWidget::mouseMoveEvent(event);
         return;
     }
-    if (m_drag == Drag::WindowLevel)
-        windowLevelTo(event->position());
-    else
-        dragTo(event->position());
+    dragTo(event->position());
     event->accept();
 }
 
 void TfCurveEditor::mouseReleaseEvent(QMouseEvent *event)
 {
-    if (event->button() != Qt::LeftButton || m_drag == Drag::None) {
+    if (event->button() != Qt::LeftButton || !m_drag) {
         QWidget::mouseReleaseEvent(event);
         return;
     }
-    if (m_drag == Drag::WindowLevel)
-        windowLevelTo(event->position());
-    else
-        dragTo(event->position());
-    const Drag drag = m_drag;
-    m_drag = Drag::None;
-    m_model->endInteraction(drag == Drag::WindowLevel       ? tr("Window/level transfer function")
-                            : drag == Drag::StiffnessPoint ? tr("Move stiffness point")
-                                                           : tr("Move transfer function point"));
+    dragTo(event->position());
+    const std::unique_ptr<Drag> drag = std::move(m_drag);
+    m_model->endInteraction(drag->undoText());
     event->accept();
 }
 
-// Moves the dragged point, kept between its neighbours so that its index (and the selection) stays put.
 void TfCurveEditor::dragTo(const QPointF &pos)
 {
-    TransferFunction tf = m_model->transferFunction();
-    const double v = valueAt(pos.x());
-    if (m_drag == Drag::StiffnessPoint) {
-        std::vector<StiffnessPoint> curve = tf.stiffnessCurve();
-        const int n = int(curve.size());
-        if (m_selected < 0 || m_selected >= n)
-            return;
-        const double lo = m_selected > 0 ? curve[std::size_t(m_selected - 1)].value : -std::numeric_limits<double>::max();
-        const double hi = m_selected < n - 1 ? curve[std::size_t(m_selected + 1)].value : std::numeric_limits<double>::max();
-        curve[std::size_t(m_selected)] = {std::clamp(v, lo, hi), yToStiffness(pos.y())};
-        tf.setStiffnessCurve(std::move(curve));
-    } else {
-        const auto &pts = tf.points();
-        const int n = int(pts.size());
-        if (m_selected < 0 || m_selected >= n)
-            return;
-        TfPoint p = pts[std::size_t(m_selected)];
-        const double lo = m_selected > 0 ? pts[std::size_t(m_selected - 1)].value : -std::numeric_limits<double>::max();
-        const double hi = m_selected < n - 1 ? pts[std::size_t(m_selected + 1)].value : std::numeric_limits<double>::max();
-        p.value = std::clamp(v, lo, hi);
-        if (m_drag == Drag::Point)
-            p.opacity = opacityAt(pos.y());
-        tf.setPoint(m_selected, p);
-    }
-    m_model->updateInteraction(tf);
-}
-
-// Level: horizontal motion shifts every point; window: vertical motion scales their spread about the
-// centre of the points at the press (up widens), so the curve's shape is kept.
-void TfCurveEditor::windowLevelTo(const QPointF &pos)
-{
-    const auto [minIt, maxIt] = std::minmax_element(m_dragStartValues.begin(), m_dragStartValues.end());
-    const double centre = 0.5 * (*minIt + *maxIt);
-    const double shift = (pos.x() - m_dragStartPos.x()) / plotRect().width() * (m_viewHi - m_viewLo);
-    const double scale = std::exp2((m_dragStartPos.y() - pos.y()) / kWindowPixelsPerDoubling);
-    TransferFunction tf = m_model->transferFunction();
-    std::vector<TfPoint> pts = tf.points();
-    if (pts.size() != m_dragStartValues.size())
-        return;
-    for (std::size_t i = 0; i < pts.size(); ++i)
-        pts[i].value = centre + shift + (m_dragStartValues[i] - centre) * scale;
-    tf.setPoints(std::move(pts));
-    m_model->updateInteraction(tf);
+    m_model->updateInteraction(m_drag->at(*this, m_model->transferFunction(), pos));
 }
 
 void TfCurveEditor::mouseDoubleClickEvent(QMouseEvent *event)
@@ -421,7 +365,7 @@ void TfCurveEditor::removeSelected()
 
 void TfCurveEditor::keyPressEvent(QKeyEvent *event)
 {
-    if ((event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) && m_drag == Drag::None
+    if ((event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) && !m_drag
         && m_selected >= 0) {
         removeSelected();
         event->accept();

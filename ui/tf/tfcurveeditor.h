@@ -7,6 +7,8 @@
 #include <QRectF>
 #include <QWidget>
 
+#include <memory>
+
 namespace palpate {
 
 class TfPointModel;
@@ -29,6 +31,7 @@ public:
     static constexpr double kOpacityGamma = 2.0;
 
     explicit TfCurveEditor(TfPointModel *model, QWidget *parent = nullptr);
+    ~TfCurveEditor() override;
 
     // The histogram is drawn behind the curve; [dataLo, dataHi] is the volume's value range, which
     // zoomToDataRange() shows. The view zooms to it.
@@ -78,7 +81,10 @@ protected:
     void wheelEvent(QWheelEvent *event) override;
 
 private:
-    enum class Drag { None, Point, ColorStop, StiffnessPoint, WindowLevel };
+    class Drag; // tfcurvedrags.h: one class per drag, chosen at the press
+    class PointDrag;
+    class StiffnessPointDrag;
+    class WindowLevelDrag;
 
     double valueToX(double v) const;
     double opacityToY(double opacity) const;
@@ -88,7 +94,6 @@ private:
     int hitStiffnessPoint(const QPointF &pos) const;
     int hitColorStop(const QPointF &pos) const;
     void dragTo(const QPointF &pos);
-    void windowLevelTo(const QPointF &pos);
     void removeSelected();
     void onModelChanged();
 
@@ -109,9 +114,7 @@ private:
     bool m_stiffnessEditing = false;
     int m_selected = -1;
 
-    Drag m_drag = Drag::None;
-    QPointF m_dragStartPos;
-    std::vector<double> m_dragStartValues; // window/level: the values at the press
+    std::unique_ptr<Drag> m_drag; // the drag under way, if any
 };
 
 } // namespace palpate

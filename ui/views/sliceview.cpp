@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "ui/views/sliceview.h"
+#include "ui/views/slicedrags.h"
 
 #include "core/deform/deformationgrid.h"
 #include "ui/views/crosshair.h"
@@ -245,15 +246,12 @@ void SliceView::ensureImage()
     m_dirty = {};
     if (r.isEmpty())
         return;
-    QElapsedTimer t;
-    t.start();
     SliceResampler(*v, field(), m_iterations)
         .render(m_image, r, frameFor(size()), m_style, m_interactive ? kInteractiveStep : 1);
     if (m_interactive)
         m_coarse = m_coarse.united(r);
     else
         m_coarse = m_coarse.intersected(r) == m_coarse ? QRect() : m_coarse; // a full exact pass clears it
-    m_lastRenderMs = double(t.nsecsElapsed()) * 1e-6;
     m_lastRenderedPixels = r.width() * r.height();
 }
 
@@ -366,64 +364,41 @@ void SliceView::moveCrosshairTo(const QPointF &pos)
     m_crosshair->setPosition(lps);
 }
 
-void SliceView::mousePressEvent(QMouseEvent *event)
+SliceView::~SliceView() = default;
+
+glm::dvec3 SliceView::restBoxMmAt(const QPointF &pos) const
 {
     const ConstVolumePtr v = m_workspace->volume();
-    m_dragStart = event->position();
-    if (!v)
+    const SliceResampler s(*v, field(), m_iterations);
+    return DeformationGrid::boxMmFromLps(v->geometry(), s.restPosition(widgetToLps(pos)));
+}
+
+void SliceView::mousePressEvent(QMouseEvent *event)
+{
+    if (!m_workspace->volume() || m_drag)
         return;
-    if (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ControlModifier)) {
-        const SliceResampler s(*v, field(), m_iterations);
-        const glm::dvec3 rest
-            = DeformationGrid::boxMmFromLps(v->geometry(), s.restPosition(widgetToLps(event->position())));
-        m_ruler = Ruler(rest, rest);
-        m_drag = Drag::Ruler;
-        update();
-    } else if (event->button() == Qt::LeftButton) {
-        m_drag = Drag::Crosshair;
-        moveCrosshairTo(event->position());
-    } else if (event->button() == Qt::RightButton) {
-        m_drag = Drag::WindowLevel;
-        m_startWindow = m_style.window;
-        m_startLevel = m_style.level;
-    }
+    const QPointF pos = event->position();
+    if (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ControlModifier))
+        m_drag = std::make_unique<RulerDrag>(*this, pos);
+    else if (event->button() == Qt::LeftButton)
+        m_drag = std::make_unique<CrosshairDrag>(*this, pos);
+    else if (event->button() == Qt::RightButton)
+        m_drag = std::make_unique<WindowLevelDrag>(*this, pos);
 }
 
 void SliceView::mouseMoveEvent(QMouseEvent *event)
 {
-    const ConstVolumePtr v = m_workspace->volume();
-    if (!v)
+    if (!m_workspace->volume())
         return;
     Q_EMIT cursorMoved(widgetToLps(event->position()));
-    switch (m_drag) {
-    case Drag::Crosshair:
-        moveCrosshairTo(event->position());
-        break;
-    case Drag::WindowLevel: {
-        // A full widget width doubles/halves the window; a full height moves the level by one window.
-        const QPointF d = event->position() - m_dragStart;
-        const double range = std::max(v->maxValue() - v->minValue(), 1e-6);
-        setWindowLevel(std::clamp(m_startWindow * std::exp2(d.x() / std::max(1, width())), range * 1e-4, range * 4.0),
-            m_startLevel - d.y() / std::max(1, height()) * m_startWindow);
-        break;
-    }
-    case Drag::Ruler: {
-        const SliceResampler s(*v, field(), m_iterations);
-        m_ruler.setRestB(DeformationGrid::boxMmFromLps(v->geometry(), s.restPosition(widgetToLps(event->position()))));
-        update();
-        Q_EMIT rulerChanged();
-        break;
-    }
-    case Drag::None:
-        break;
-    }
+    if (m_drag)
+        m_drag->move(*this, event->position());
 }
 
 void SliceView::mouseReleaseEvent(QMouseEvent *)
 {
-    if (m_drag == Drag::Ruler)
-        Q_EMIT rulerChanged();
-    m_drag = Drag::None;
+    if (const std::unique_ptr<Drag> drag = std::move(m_drag))
+        drag->release(*this);
 }
 
 void SliceView::mouseDoubleClickEvent(QMouseEvent *event)

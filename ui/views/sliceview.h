@@ -7,8 +7,10 @@
 
 #include <glm/glm.hpp>
 
-#include <QElapsedTimer>
+#include <memory>
+
 #include <QImage>
+#include <QPointF>
 #include <QTimer>
 #include <QWidget>
 
@@ -29,6 +31,7 @@ class SliceView : public QWidget
     Q_OBJECT
 public:
     SliceView(SliceOrientation orientation, Workspace *workspace, Crosshair *crosshair, QWidget *parent = nullptr);
+    ~SliceView() override;
 
     SliceOrientation orientation() const { return m_orientation; }
     const SliceAxes &axes() const { return m_axes; }
@@ -61,7 +64,6 @@ public:
     // The image as it is drawn now (rendered first if anything is pending), and one at another size for export.
     QImage sliceImage();
     QImage renderImage(const QSize &size) const;
-    double lastRenderMs() const { return m_lastRenderMs; }
     int lastRenderedPixels() const { return m_lastRenderedPixels; }
 
     const Ruler &ruler() const { return m_ruler; }
@@ -105,6 +107,12 @@ private:
     void moveCrosshairTo(const QPointF &pos);
     void drawOverlay(QPainter &p) const;
     const DisplacementField *field() const;
+    glm::dvec3 restBoxMmAt(const QPointF &pos) const; // the tissue's rest position under a widget point, box mm
+
+    class Drag; // slicedrags.h: one class per drag, chosen at the press
+    class CrosshairDrag;
+    class WindowLevelDrag;
+    class RulerDrag;
 
     SliceOrientation m_orientation;
     SliceAxes m_axes;
@@ -121,12 +129,9 @@ private:
     bool m_interactive = false;
     QRect m_coarse; // pixels drawn with the interactive step, to refine
     QTimer m_refineTimer;
-    double m_lastRenderMs = 0.0;
     int m_lastRenderedPixels = 0;
 
-    enum class Drag { None, Crosshair, WindowLevel, Ruler } m_drag = Drag::None;
-    QPointF m_dragStart;
-    double m_startWindow = 1.0, m_startLevel = 0.5;
+    std::unique_ptr<Drag> m_drag; // the drag under way, if any
     Ruler m_ruler;
 };
 
