@@ -45,23 +45,60 @@ TransferFunction windowRamp(double lo, double hi)
     return tf;
 }
 
-TransferFunction initialTransferFunction(const Volume &volume)
+double visibleFraction(const TransferFunction &tf, const Histogram &histogram)
+{
+    const std::uint64_t total = histogram.total();
+    if (total == 0)
+        return 0.0;
+    std::uint64_t visible = 0;
+    for (int b = 0; b < int(histogram.counts.size()); ++b)
+        if (tf.sample(histogram.binCentre(b)).a >= 1.0f / 255.0f)
+            visible += histogram.counts[std::size_t(b)];
+    return double(visible) / double(total);
+}
+
+InitialTransferFunction chooseInitialTransferFunction(const Volume &volume)
 {
     const Histogram &h = volume.histogram();
+    // The first choice that applies, and what to call it if it shows nothing.
+    std::optional<TransferFunction> first;
+    QString what;
     if (const QString id = metadataValue(volume, QStringLiteral("DefaultTransferFunction")); !id.isEmpty()) {
-        if (auto tf = TfPresets::load(id, h))
-            return *tf;
+        first = TfPresets::load(id, h);
+        what = QStringLiteral("The preset '%1'").arg(id);
     }
-    const auto centre = firstNumber(metadataValue(volume, QStringLiteral("WindowCenter")));
-    const auto width = firstNumber(metadataValue(volume, QStringLiteral("WindowWidth")));
-    if (centre && width && *width > 0.0)
-        return windowRamp(*centre - 0.5 * *width, *centre + 0.5 * *width);
-    if (metadataValue(volume, QStringLiteral("Modality")).compare(QStringLiteral("CT"), Qt::CaseInsensitive) == 0
+    if (!first) {
+        const auto centre = firstNumber(metadataValue(volume, QStringLiteral("WindowCenter")));
+        const auto width = firstNumber(metadataValue(volume, QStringLiteral("WindowWidth")));
+        if (centre && width && *width > 0.0) {
+            first = windowRamp(*centre - 0.5 * *width, *centre + 0.5 * *width);
+            what = QStringLiteral("The file's display window (%1 ± %2)").arg(*centre).arg(0.5 * *width);
+        }
+    }
+    if (!first && metadataValue(volume, QStringLiteral("Modality")).compare(QStringLiteral("CT"), Qt::CaseInsensitive) == 0
         && volume.minValue() < -500.0) {
-        if (auto tf = TfPresets::load(QStringLiteral("ct-soft-tissue"), h))
-            return *tf;
+        first = TfPresets::load(QStringLiteral("ct-soft-tissue"), h);
+        what = QStringLiteral("The CT soft-tissue preset");
     }
-    return TransferFunction::defaultRamp(h);
+    InitialTransferFunction out;
+    out.tf = TransferFunction::defaultRamp(h);
+    if (!first)
+        return out;
+    if (visibleFraction(*first, h) >= kMinVisibleFraction) {
+        out.tf = *first;
+        return out;
+    }
+    out.fallbackNote = QStringLiteral("%1 shows almost none of this volume (values %2 to %3): opened with a ramp over "
+                                      "its data instead.")
+                           .arg(what)
+                           .arg(volume.minValue())
+                           .arg(volume.maxValue());
+    return out;
+}
+
+TransferFunction initialTransferFunction(const Volume &volume)
+{
+    return chooseInitialTransferFunction(volume).tf;
 }
 
 } // namespace palpate

@@ -13,6 +13,7 @@
 #include <QComboBox>
 #include <QLabel>
 #include <QMessageBox>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTimer>
 
@@ -85,6 +86,28 @@ private Q_SLOTS:
         // A volume without one opens with the automatic ramp.
         QVERIFY(window.openVolumeQuietly(QStringLiteral("phantom:shell:24")).ok());
         QCOMPARE(combo->currentData().toString(), QLatin1String(TfPresets::kAutomaticId));
+    }
+
+    void ctOutsideItsPresetOpensWithTheRampAndSaysSo()
+    {
+        // Air and lung only (no window in the file): the soft-tissue preset would show a black picture.
+        VolumeGeometry g;
+        g.dims = glm::ivec3(16);
+        VolumePtr ct = Volume::create(g, VoxelType::Int16);
+        for (int k = 0; k < 16; ++k)
+            for (int j = 0; j < 16; ++j)
+                for (int i = 0; i < 16; ++i)
+                    ct->setValue(i, j, k, -1000.0 + 25.0 * ((i + j + k) % 16));
+        ct->markModified();
+        ct->metadata.insert(QStringLiteral("Modality"), QStringLiteral("CT"));
+        MainWindow window;
+        window.workspace()->setVolume(ct, QStringLiteral("lung.nrrd"), {});
+        QCOMPARE(window.workspace()->transferFunction(), TransferFunction::defaultRamp(ct->histogram()));
+        const QString message = window.statusBar()->currentMessage();
+        QVERIFY2(message.contains(QLatin1String("soft-tissue")) && message.contains(QLatin1String("ramp")), qPrintable(message));
+        // A volume its preset shows says nothing.
+        QVERIFY(window.openVolumeQuietly(QStringLiteral("phantom:shepp-logan:32")).ok());
+        QVERIFY2(window.statusBar()->currentMessage().isEmpty(), qPrintable(window.statusBar()->currentMessage()));
     }
 
     void failedOpenKeepsCurrentVolume()

@@ -59,6 +59,45 @@ private Q_SLOTS:
         QCOMPARE(initialTransferFunction(*v), *TfPresets::load(QStringLiteral("ct-soft-tissue"), v->histogram()));
     }
 
+    void firstChoiceShowingNothingFallsBackToTheRamp_data()
+    {
+        QTest::addColumn<double>("lo");
+        QTest::addColumn<double>("hi");
+        QTest::addColumn<QString>("window");
+        QTest::addColumn<QString>("named");
+        QTest::newRow("CT of air and lung, soft-tissue preset") << -1024.0 << -700.0 << QString() << QStringLiteral("soft-tissue");
+        QTest::newRow("a window beside the data") << 0.0 << 1000.0 << QStringLiteral("3000") << QStringLiteral("display window");
+    }
+    void firstChoiceShowingNothingFallsBackToTheRamp()
+    {
+        QFETCH(double, lo);
+        QFETCH(double, hi);
+        QFETCH(QString, window);
+        QFETCH(QString, named);
+        VolumePtr v = rampVolume(lo, hi);
+        v->metadata.insert(QStringLiteral("Modality"), QStringLiteral("CT"));
+        if (!window.isEmpty()) {
+            v->metadata.insert(QStringLiteral("WindowCenter"), window);
+            v->metadata.insert(QStringLiteral("WindowWidth"), QStringLiteral("400"));
+        }
+        const InitialTransferFunction chosen = chooseInitialTransferFunction(*v);
+        QCOMPARE(chosen.tf, TransferFunction::defaultRamp(v->histogram()));
+        QCOMPARE(initialTransferFunction(*v), chosen.tf);
+        QVERIFY2(chosen.fallbackNote.contains(named), qPrintable(chosen.fallbackNote));
+        QVERIFY(visibleFraction(chosen.tf, v->histogram()) > 0.5);
+    }
+
+    void presetThatShowsTheDataSaysNothing()
+    {
+        VolumePtr v = rampVolume(-1024, 2000);
+        v->metadata.insert(QStringLiteral("Modality"), QStringLiteral("CT"));
+        const InitialTransferFunction chosen = chooseInitialTransferFunction(*v);
+        QVERIFY(chosen.fallbackNote.isEmpty());
+        QVERIFY(visibleFraction(chosen.tf, v->histogram()) >= kMinVisibleFraction);
+        VolumePtr phantom = sheppLogan3D(24);
+        QVERIFY(chooseInitialTransferFunction(*phantom).fallbackNote.isEmpty());
+    }
+
     void otherwisePercentileRamp()
     {
         VolumePtr v = rampVolume(0, 1000);

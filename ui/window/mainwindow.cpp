@@ -3,17 +3,25 @@
 
 #include "core/io/volumeinfo.h"
 #include "core/io/volumeloader.h"
+#include "core/tf/initialtransferfunction.h"
 #include "ui/window/controlsdialog.h"
 #include "ui/deform/deformationactions.h"
 #include "ui/window/historydock.h"
-#include "ui/window/inspectioninstaller.h"
+#include "ui/window/inspectionmenus.h"
+#include "ui/files/filedrophandler.h"
 #include "ui/files/metadatapanel.h"
+#include "ui/files/recentfiles.h"
+#include "ui/files/screenshotaction.h"
+#include "ui/files/sessionactions.h"
+#include "ui/views/cursorinfo.h"
+#include "ui/views/sliceview.h"
+#include "ui/views/viewlayout.h"
+#include "ui/window/preferences.h"
 #include "ui/tf/transferfunctiondock.h"
 #include "ui/tools/toolcontroller.h"
 #include "ui/window/unsavedchangesguard.h"
 #include "ui/window/viewmenu.h"
 #include "ui/files/volumeopener.h"
-#include "ui/pacs/pacsqueryaction.h"
 #include "ui/views/volumeview.h"
 #include "ui/window/workspace.h"
 
@@ -37,10 +45,17 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), m_workspace(new W
     setObjectName(QStringLiteral("mainWindow"));
     m_view = new VolumeView(this);
     m_view->setObjectName(QStringLiteral("volumeView"));
-    setCentralWidget(m_view);
+    m_layout = new ViewLayout(m_view, m_workspace, this); // the 3D view and the three slices, 2×2
+    setCentralWidget(m_layout);
     resize(1280, 860);
 
     connect(m_workspace, &Workspace::volumeChanged, m_view, [this](ConstVolumePtr v) {
+        // A first choice of TF that would have shown almost nothing (initialTransferFunction fell back): say so.
+        const QString note = v ? chooseInitialTransferFunction(*v).fallbackNote : QString();
+        if (note.isEmpty())
+            statusBar()->clearMessage();
+        else
+            statusBar()->showMessage(note, 20000);
         m_view->setVolume(std::move(v));
         updateStatus();
         updateTitle();
@@ -57,8 +72,26 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), m_workspace(new W
     createDocks();
     createMenus();
     createStatusBar();
-    installInspection(this); // 2×2 slice/3D layout, sessions, recent files, export, preferences, drag and drop
+    connectFileSources();
+    applyPreferences(Preferences::load(), m_workspace, m_view);
     updateTitle();
+}
+
+void MainWindow::connectFileSources()
+{
+    // Recent files, dropped files and sessions open through the same paths as File ▸ Open.
+    auto openPath = [this](const QString &path) {
+        if (FileDropHandler::isSessionPath(path))
+            m_sessions->openSessionInteractively(path);
+        else
+            openVolume(path);
+    };
+    connect(m_recent, &RecentFiles::openRequested, this, openPath);
+    connect(m_workspace, &Workspace::volumeChanged, m_recent, [this] { m_recent->add(m_workspace->source()); });
+    connect(m_sessions, &SessionActions::sessionOpened, m_recent, &RecentFiles::add);
+    connect(m_sessions, &SessionActions::sessionSaved, m_recent, &RecentFiles::add);
+    new FileDropHandler(
+        this, [this](const QString &p) { openVolume(p); }, [this](const QString &p) { m_sessions->openSessionInteractively(p); });
 }
 
 void MainWindow::createDocks()
@@ -103,7 +136,6 @@ void MainWindow::createMenus()
     QAction *openFolder = file->addAction(tr("Open DICOM &Folder…"), this, &MainWindow::showOpenFolderDialog);
     openFolder->setObjectName(QStringLiteral("actionOpenFolder"));
     openFolder->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
-    file->addAction(new PacsQueryAction(this)); // File ▸ Query/Retrieve…: a series from a DICOM server
     QMenu *phantoms = file->addMenu(tr("Open &Phantom"));
     phantoms->setObjectName(QStringLiteral("phantomMenu"));
     const std::pair<QString, QString> builtins[] = {
@@ -119,6 +151,15 @@ void MainWindow::createMenus()
     m_deformActions->addFileActions(file);
     m_deformActions->addEditMenu(menuBar());
     file->addSeparator();
+    m_recent = new RecentFiles(this);
+    file->addMenu(m_recent->createMenu(file));
+    file->addSeparator();
+    m_sessions = new SessionActions(this, m_layout);
+    m_sessions->addTo(file, nullptr);
+    file->addSeparator();
+    file->addAction(new ScreenshotAction(m_layout, m_workspace, this));
+    file->addAction(createPreferencesAction(this, m_workspace, m_view));
+    file->addSeparator();
     QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setObjectName(QStringLiteral("actionQuit"));
     quit->setShortcut(QKeySequence::Quit);
@@ -129,6 +170,8 @@ void MainWindow::createMenus()
     panels->setObjectName(QStringLiteral("panelsMenu"));
     for (QDockWidget *dock : findChildren<QDockWidget *>())
         panels->addAction(dock->toggleViewAction());
+    viewMenu->addSeparator();
+    addLayoutMenu(viewMenu, m_layout);
     menuBar()->addMenu(viewMenu);
     m_deformActions->addDeformationMenu(menuBar());
 
@@ -153,6 +196,17 @@ void MainWindow::createStatusBar()
     m_noticeLabel = new QLabel(this);
     m_noticeLabel->setObjectName(QStringLiteral("noticeLabel"));
     m_noticeLabel->setStyleSheet(QStringLiteral("color: #c07000;"));
+    // The slice views' cursor read-out: position, voxel and value, displayed and at the tissue's rest position.
+    auto *info = new CursorInfo(this);
+    statusBar()->addWidget(info, 2);
+    for (SliceOrientation o : {SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal}) {
+        SliceView *s = m_layout->sliceView(o);
+        connect(s, &SliceView::cursorMoved, info, [this, s, info](const glm::dvec3 &lps) {
+            if (const ConstVolumePtr v = m_workspace->volume())
+                info->showSample(CursorInfo::sample(*v, &m_workspace->deformation().field(), s->inverseIterations(), lps));
+        });
+        connect(s, &SliceView::cursorLeft, info, &CursorInfo::clearSample);
+    }
     statusBar()->addWidget(m_volumeLabel, 1);
     statusBar()->addPermanentWidget(m_noticeLabel);
     connect(m_view, &VolumeView::noticeChanged, m_noticeLabel, &QLabel::setText);

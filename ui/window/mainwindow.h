@@ -13,13 +13,18 @@ namespace palpate {
 
 class DeformationActions;
 class MetadataPanel;
+class RecentFiles;
+class SessionActions;
 class ToolController;
 class TransferFunctionDock;
+class ViewLayout;
 class VolumeView;
 class Workspace;
 
-// The main window: a 3D volume view in the centre, docks around it, menus and a status bar. It owns the
-// Workspace; everything else observes it.
+// The main window: the 3D view and the axial, coronal and sagittal slices in a 2×2 layout in the centre, the
+// transfer function, metadata and history docks around it, menus (files, sessions, recent files, export,
+// preferences, editing, view, deformation, help), a tool bar and a status bar with the cursor read-out.
+// It owns the Workspace; everything else observes it.
 class MainWindow : public QMainWindow
 {
     Q_OBJECT
@@ -29,6 +34,8 @@ public:
 
     Workspace *workspace() const { return m_workspace; }
     VolumeView *volumeView() const { return m_view; }
+    ViewLayout *viewLayout() const { return m_layout; }
+    SessionActions *sessionActions() const { return m_sessions; }
     ToolController *toolController() const { return m_tools; }
     DeformationActions *deformationActions() const { return m_deformActions; }
 
@@ -52,12 +59,16 @@ private:
     void createDocks();
     void createMenus();
     void createStatusBar();
+    void connectFileSources();
     void applyLoadResult(const LoadResult &result, const QString &source, const LoadOptions &options);
     void updateTitle();
     void updateStatus();
 
     Workspace *m_workspace = nullptr;
     VolumeView *m_view = nullptr;
+    ViewLayout *m_layout = nullptr;
+    SessionActions *m_sessions = nullptr;
+    RecentFiles *m_recent = nullptr;
     TransferFunctionDock *m_tfDock = nullptr;
     MetadataPanel *m_metadataPanel = nullptr;
     QLabel *m_volumeLabel = nullptr;
