@@ -4,6 +4,7 @@
 #include "app/headlesscommands.h"
 #include "ui/window/mainwindow.h"
 #include "ui/window/recoverycontroller.h"
+#include "ui/window/terminationwatcher.h"
 #include "ui/files/sessionactions.h"
 #include "ui/window/workspace.h"
 
@@ -36,10 +37,8 @@ int runGui(int &argc, char **argv, const CommandLine &cl)
     // A session (--session FILE or FILE.palpate) restores volume, TF, camera, deformation and layout.
     const QString session = !cl.session.isEmpty() ? cl.session
                             : cl.input.endsWith(QStringLiteral(".palpate"), Qt::CaseInsensitive) ? cl.input : QString();
-    if (!session.isEmpty()) {
-        if (auto *sessions = window.findChild<SessionActions *>(QStringLiteral("sessionActions")))
-            sessions->openSessionInteractively(session);
-    }
+    if (!session.isEmpty())
+        window.sessionActions()->openSessionInteractively(session);
     // The window is never empty: a file that fails to load leaves the phantom in its place and says why.
     const QString phantom = QStringLiteral("phantom:shepp-logan");
     const QString input = session.isEmpty() ? cl.input : QString();
@@ -50,7 +49,8 @@ int runGui(int &argc, char **argv, const CommandLine &cl)
             qWarning("palpate: %s", qPrintable(window.lastError()));
         window.openVolumeQuietly(phantom);
     }
-    RecoveryController::install(&window); // offers to restore a crashed session, then autosaves this one
+    // Offers to restore a crashed session, then autosaves this one; SIGTERM (logout) keeps the work for the next start.
+    quitCleanlyOnTermination(RecoveryController::install(&window));
     return app.exec();
 }
 

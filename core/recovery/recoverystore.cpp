@@ -38,9 +38,6 @@ std::unique_ptr<QLockFile> tryLock(const QString &folder)
 
 QString RecoveryStore::defaultRoot()
 {
-    const QString env = qEnvironmentVariable("PALPATE_RECOVERY_DIR");
-    if (!env.isEmpty())
-        return env;
     return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath(QStringLiteral("recovery"));
 }
 
@@ -109,6 +106,15 @@ void RecoveryStore::discard()
     m_lock->unlock();
     m_lock.reset();
     QDir(m_folder).removeRecursively();
+    m_folder.clear();
+}
+
+void RecoveryStore::release()
+{
+    if (!m_lock)
+        return;
+    m_lock->unlock(); // removes the lock file
+    m_lock.reset();
     m_folder.clear();
 }
 

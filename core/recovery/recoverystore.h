@@ -20,7 +20,7 @@ namespace palpate {
 // leaves either the previous or the new snapshot, whole. A clean exit removes the folder. A folder whose lock
 // nobody holds (its process is gone: QLockFile checks the PID) is an orphan: the work of a crashed session.
 //
-// root is $PALPATE_RECOVERY_DIR when set (tests), else QStandardPaths::AppDataLocation/recovery.
+// The root is QStandardPaths::AppDataLocation/recovery unless the owner passes another (tests pass a temporary one).
 class RecoveryStore
 {
 public:
@@ -40,6 +40,9 @@ public:
     void clear();
     // Clean exit: removes the folder with everything in it.
     void discard();
+    // The session ends without a chance to ask the user (SIGTERM at logout): keeps the snapshot and removes the
+    // lock, so the next start finds the work as an orphan and offers it.
+    void release();
 
     // Folders of dead sessions that hold a snapshot, oldest first. Folders of dead sessions without one are
     // removed on the way.

@@ -1,25 +1,34 @@
 // SPDX-License-Identifier: MIT
 // Crash recovery: the work is autosaved after every stroke, a clean exit removes it, a crashed session's work is
-// offered at the next start ("recoveryPrompt") and restored exactly. The last case drives the real executable:
-// it makes strokes through the test-script hook, is killed with SIGKILL, and a second run restores the recovery
-// file; its field must be bit-identical to the same strokes made here in-process.
+// offered at the next start ("recoveryPrompt") and restored exactly, and nothing is offered when there was no
+// work. The strokes are a user's: mouse drags of the Grab and Push tools on the 3D view. Two cases run a second
+// process (this executable with --recovery-child, the app's own RecoveryController::install and
+// quitCleanlyOnTermination): one is killed with SIGKILL, one is sent SIGTERM as a logout would; both must leave
+// the recovery file bit-identical to the state the process had.
 #include "core/deform/deformationstatefile.h"
 #include "core/io/volumeloader.h"
 #include "core/recovery/recoverystore.h"
+#include "core/tf/initialtransferfunction.h"
+#include "ui/tools/toolcontroller.h"
+#include "ui/views/volumeview.h"
 #include "ui/window/mainwindow.h"
 #include "ui/window/recoverycontroller.h"
-#include "ui/window/recoverytestscript.h"
+#include "ui/window/terminationwatcher.h"
 #include "ui/window/workspace.h"
 
-#include "common/guitestmain.h"
-
+#include <QApplication>
 #include <QDir>
+#include <QDockWidget>
+#include <QElapsedTimer>
 #include <QMessageBox>
 #include <QProcess>
 #include <QPushButton>
+#include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QtTest>
 
+#include <cstdio>
 #include <cstring>
 
 using namespace palpate;
@@ -27,13 +36,6 @@ using namespace palpate;
 namespace {
 
 const QString kSource = QStringLiteral("phantom:shell:32");
-
-// The strokes both the in-process reference and the scripted app make, in box mm of the 32³ shell.
-const QStringList kStrokes = {
-    QStringLiteral("grab 16 16 16 6 2.5 -1.25 0.75"),
-    QStringLiteral("push 10 20 14 3"),
-    QStringLiteral("grab 20 12 18 5 -1 0.5 1.5"),
-};
 
 TransferFunction scriptedTf()
 {
@@ -48,16 +50,71 @@ bool bitIdentical(const DisplacementField &a, const DisplacementField &b)
         && std::memcmp(a.values().data(), b.values().data(), a.values().size() * sizeof(glm::vec3)) == 0;
 }
 
-// The reference: the same volume, TF and strokes through a Workspace in this process.
-DeformationState expectedState()
+// The window as a user has it, small (fast) with the docks out of the way, on the shell.
+bool openWindow(MainWindow &window, const QString &source = kSource)
 {
-    MainWindow window;
-    window.openVolumeQuietly(kSource);
-    window.workspace()->setTransferFunction(scriptedTf());
-    QString error;
-    if (!RecoveryTestScript::run(&window, kStrokes, &error))
-        qWarning("%s", qPrintable(error));
-    return window.workspace()->deformation().state();
+    window.resize(420, 380);
+    for (QDockWidget *dock : window.findChildren<QDockWidget *>())
+        dock->hide();
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window))
+        return false;
+    if (!window.openVolumeQuietly(source).ok())
+        return false;
+    window.workspace()->setDeformationResolution(glm::ivec3(16));
+    return true;
+}
+
+// Strokes as a user makes them, through the tools and the mouse: a grab across the shell's near wall, a push
+// pressed in with the wheel and moved sideways, another grab. Each release is one undo step. Returns how many
+// strokes landed on the undo stack.
+int makeStrokes(MainWindow &window, int count)
+{
+    VolumeView *view = window.volumeView();
+    ToolController *tools = window.toolController();
+    QUndoStack *undo = window.workspace()->undoStack();
+    const int before = undo->count();
+    const QPoint centre = view->rect().center();
+    // Where a user would press: the nearest pixel to `near` that shows tissue (the TF decides what is visible).
+    auto onTissue = [view](QPoint near) {
+        for (int r = 0; r < 40; r += 2)
+            for (int dy = -r; dy <= r; dy += 2)
+                for (int dx = -r; dx <= r; dx += 2)
+                    if ((std::abs(dx) == r || std::abs(dy) == r) && view->pickFirstVisible(near + QPoint(dx, dy)))
+                        return near + QPoint(dx, dy);
+        return near;
+    };
+    auto grab = [&](QPoint from, QPoint by) {
+        from = onTissue(from);
+        tools->setTool(ToolController::Tool::Grab);
+        tools->setRadiusMm(7.0);
+        QTest::mousePress(view, Qt::LeftButton, {}, from);
+        for (int i = 1; i <= 5; ++i)
+            QTest::mouseMove(view, from + by * i / 5);
+        QTest::mouseRelease(view, Qt::LeftButton, {}, from + by);
+    };
+    auto push = [&](QPoint at) {
+        at = onTissue(at);
+        tools->setTool(ToolController::Tool::Push);
+        tools->setRadiusMm(4.0);
+        QTest::mousePress(view, Qt::LeftButton, {}, at);
+        QWheelEvent wheel(QPointF(at), view->mapToGlobal(QPointF(at)), QPoint(), QPoint(0, 240), Qt::LeftButton,
+                          Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(view, &wheel);
+        for (int i = 1; i <= 4; ++i)
+            QTest::mouseMove(view, at + QPoint(4 * i, 2 * i));
+        QTest::mouseRelease(view, Qt::LeftButton, {}, at + QPoint(16, 8));
+    };
+    for (int n = 0; n < count; ++n) {
+        if (n % 3 == 0)
+            grab(centre, QPoint(30, -20));
+        else if (n % 3 == 1)
+            push(centre + QPoint(-15, 10));
+        else
+            grab(centre + QPoint(10, 15), QPoint(-20, 12));
+    }
+    tools->setTool(ToolController::Tool::Rotate);
+    return undo->count() - before;
 }
 
 QStringList sessionFolders(const QString &root)
@@ -80,21 +137,40 @@ void answerPrompt(const QString &button, bool *seen)
     });
 }
 
-QProcessEnvironment appEnvironment(const QString &root, const QString &script)
+// A state with real strokes in it, made in this process.
+DeformationState strokedState(int strokes)
 {
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("PALPATE_RECOVERY_DIR"), root);
-    env.insert(QStringLiteral("PALPATE_TEST_SCRIPT"), script);
-    env.remove(QStringLiteral("PALPATE_RECOVERY_ANSWER"));
-    return env;
+    MainWindow window;
+    if (!openWindow(window) || makeStrokes(window, strokes) != strokes)
+        qWarning("the strokes for the reference state did not all land");
+    return window.workspace()->deformation().state();
 }
 
-QString writeScript(const QString &path, const QStringList &lines)
+// The second process: the app's recovery set-up on `root`, a TF edit and three strokes, then its own state into
+// `stateOut` and `done` written; it then runs until it is killed ("kill") or sent SIGTERM ("term").
+int runChild(const QString &mode, const QString &root, const QString &stateOut, const QString &done)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(lines.join(QLatin1Char('\n')).toUtf8() + '\n') <= 0)
-        return {};
-    return path;
+    MainWindow window;
+    if (!openWindow(window))
+        return 3;
+    RecoveryController *recovery = RecoveryController::install(&window, root);
+    if (mode == u"term")
+        quitCleanlyOnTermination(recovery);
+    window.workspace()->setTransferFunction(scriptedTf());
+    if (makeStrokes(window, 3) != 3) {
+        std::fprintf(stderr, "recovery child: the strokes did not all land\n");
+        return 4;
+    }
+    QString why;
+    if (!DeformationStateFile::save(stateOut, window.workspace()->deformation().state(), &why)) {
+        std::fprintf(stderr, "recovery child: %s\n", qPrintable(why));
+        return 5;
+    }
+    QFile f(done);
+    if (!f.open(QIODevice::WriteOnly) || f.write("done\n") != 5)
+        return 6;
+    f.close();
+    return QApplication::exec();
 }
 
 } // namespace
@@ -103,13 +179,26 @@ class TestRecovery : public QObject
 {
     Q_OBJECT
 
+private:
+    // Runs this executable as the second process and waits until its strokes are made and saved.
+    bool startChild(QProcess &child, const QString &mode, const QString &stateOut, const QString &done)
+    {
+        child.setProcessChannelMode(QProcess::ForwardedChannels);
+        child.start(QCoreApplication::applicationFilePath(), {QStringLiteral("--recovery-child"), mode, m_root, stateOut, done});
+        if (!child.waitForStarted(10000))
+            return false;
+        QElapsedTimer t;
+        t.start();
+        while (!QFileInfo::exists(done) && child.state() == QProcess::Running && t.elapsed() < 120000)
+            QTest::qWait(50);
+        return QFileInfo::exists(done) && child.state() == QProcess::Running;
+    }
+
 private Q_SLOTS:
     void init()
     {
         QVERIFY(m_dir.isValid());
         m_root = m_dir.filePath(QStringLiteral("recovery-%1").arg(++m_case));
-        qputenv("PALPATE_RECOVERY_DIR", m_root.toUtf8());
-        qunsetenv("PALPATE_RECOVERY_ANSWER");
     }
 
     void snapshotRoundTrip()
@@ -146,7 +235,7 @@ private Q_SLOTS:
         QVERIFY2(live.open(&error), qPrintable(error));
         RecoverySnapshot s;
         s.source = kSource;
-        s.deformation = expectedState();
+        s.deformation = strokedState(1);
         QVERIFY2(live.save(s, &error), qPrintable(error));
         RecoveryStore other(m_root);
         QVERIFY(other.orphans().isEmpty()); // its lock is held: a running session, not a crashed one
@@ -154,21 +243,42 @@ private Q_SLOTS:
         QVERIFY(sessionFolders(m_root).isEmpty());
     }
 
+    void nothingToKeepWithoutWork()
+    {
+        // The head phantom opens with its own preset, not the percentile ramp: that alone is no work to recover.
+        MainWindow window;
+        QVERIFY(openWindow(window, QStringLiteral("phantom:shepp-logan:48")));
+        const ConstVolumePtr v = window.workspace()->volume();
+        QVERIFY(!(window.workspace()->transferFunction() == TransferFunction::defaultRamp(v->histogram())));
+        auto *c = new RecoveryController(&window, m_root);
+        QVERIFY(!c->hasWorkToKeep());
+        QVERIFY2(c->saveNow(), qPrintable(c->lastError()));
+        QVERIFY(!QFileInfo::exists(QDir(c->folder()).filePath(QStringLiteral("session.json"))));
+        // A TF changed from the one it opened with is work; changed back, it is not.
+        window.workspace()->setTransferFunction(scriptedTf());
+        QVERIFY(c->hasWorkToKeep());
+        window.workspace()->setTransferFunction(initialTransferFunction(*v));
+        QVERIFY(!c->hasWorkToKeep());
+        // And so is a stroke.
+        QCOMPARE(makeStrokes(window, 1), 1);
+        QVERIFY(c->hasWorkToKeep());
+    }
+
     void autosavesEveryStrokeAndCleansUpOnExit()
     {
         QString folder;
         {
             MainWindow window;
-            window.openVolumeQuietly(kSource);
+            QVERIFY(openWindow(window));
             auto *c = new RecoveryController(&window, m_root);
             folder = c->folder();
             QVERIFY(QFileInfo(folder).isDir());
             QVERIFY2(c->saveNow(), qPrintable(c->lastError()));
             QVERIFY(!QFileInfo::exists(QDir(folder).filePath(QStringLiteral("session.json")))); // nothing to lose yet
-            QString error;
-            QVERIFY2(RecoveryTestScript::run(&window, {kStrokes[0]}, &error), qPrintable(error));
+            QCOMPARE(makeStrokes(window, 1), 1);
             // Saved at once by the stroke (the undo index moved), not by the timer.
             QVERIFY(QFileInfo::exists(QDir(folder).filePath(QStringLiteral("session.json"))));
+            QString error;
             const auto s = RecoveryStore::load(folder, &error);
             QVERIFY2(s, qPrintable(error));
             QVERIFY(bitIdentical(s->deformation.field, window.workspace()->deformation().field()));
@@ -190,7 +300,7 @@ private Q_SLOTS:
 
     void promptsAndRestoresInProcess()
     {
-        const DeformationState expected = expectedState();
+        const DeformationState expected = strokedState(2);
         {
             // A session that died: its folder holds a snapshot and nobody holds its lock.
             RecoveryStore dead(m_root);
@@ -208,7 +318,7 @@ private Q_SLOTS:
         window.openVolumeQuietly(QStringLiteral("phantom:orbital:16"));
         auto *c = new RecoveryController(&window, m_root);
         bool seen = false;
-        answerPrompt(QStringLiteral("recoveryRestoreButton"), &seen);
+        answerPrompt(QStringLiteral("recoveryRestoreButton"), &seen); // the real message box, clicked
         QVERIFY(c->offerRestore());
         QVERIFY(seen);
         QCOMPARE(window.workspace()->source(), kSource);
@@ -226,75 +336,90 @@ private Q_SLOTS:
             QVERIFY(dead.open(&error));
             RecoverySnapshot s;
             s.source = kSource;
-            s.deformation = expectedState();
+            s.deformation = strokedState(1);
             QVERIFY(dead.save(s, &error));
         }
         MainWindow window;
         window.openVolumeQuietly(QStringLiteral("phantom:orbital:16"));
         auto *c = new RecoveryController(&window, m_root);
-        bool seen = false;
-        answerPrompt(QStringLiteral("recoveryDiscardButton"), &seen);
+        int asked = 0;
+        c->setPrompt([&asked](const RecoverySnapshot &s, const QString &) {
+            ++asked;
+            return s.deformation.strokes.size() == 1 ? RecoveryController::Answer::Discard : RecoveryController::Answer::Restore;
+        });
         QVERIFY(!c->offerRestore());
-        QVERIFY(seen);
+        QCOMPARE(asked, 1);
         QCOMPARE(window.workspace()->source(), QStringLiteral("phantom:orbital:16"));
         QVERIFY(RecoveryStore(m_root).orphans().isEmpty());
     }
 
     void killedAppIsRestoredExactly()
     {
-        const QString app = qEnvironmentVariable("PALPATE_APP");
-        if (app.isEmpty() || !QFileInfo(app).isExecutable())
-            QSKIP("PALPATE_APP does not name the palpate executable (CTest sets it)");
-        const QString tfPath = m_dir.filePath(QStringLiteral("scripted-tf.json"));
-        QVERIFY(scriptedTf().saveToFile(tfPath));
-        const QString done = m_dir.filePath(QStringLiteral("strokes-done"));
-        const QString script1 = writeScript(m_dir.filePath(QStringLiteral("strokes.txt")),
-                                            QStringList{QStringLiteral("tf ") + tfPath} + kStrokes + QStringList{QStringLiteral("touch ") + done});
-        QVERIFY(!script1.isEmpty());
+        const QString state = m_dir.filePath(QStringLiteral("killed-state.nrrd"));
+        const QString done = m_dir.filePath(QStringLiteral("killed-done"));
+        QProcess child;
+        QVERIFY2(startChild(child, QStringLiteral("kill"), state, done), "the second process did not make its strokes");
+        child.kill(); // SIGKILL: no clean-up code runs
+        QVERIFY(child.waitForFinished(10000));
+        QCOMPARE(child.exitStatus(), QProcess::CrashExit);
 
-        // Run 1: strokes, then SIGKILL (no clean-up code runs).
-        QProcess first;
-        first.setProcessEnvironment(appEnvironment(m_root, script1));
-        first.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-        first.start(app, {kSource});
-        QVERIFY2(first.waitForStarted(10000), qPrintable(first.errorString()));
-        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(done) || first.state() == QProcess::NotRunning, 120000);
-        QVERIFY2(first.state() == QProcess::Running, "the app exited before its strokes were done");
-        first.kill(); // SIGKILL
-        QVERIFY(first.waitForFinished(10000));
-        QCOMPARE(first.exitStatus(), QProcess::CrashExit);
-
+        QString error;
+        const auto before = DeformationStateFile::load(state, &error); // what the process had when it died
+        QVERIFY2(before, qPrintable(error));
+        QVERIFY(before->strokes.size() >= 3); // three undo steps; the push logs its follow-up moves as well
+        QVERIFY(!before->field.isZero());
         const QStringList orphans = RecoveryStore(m_root).orphans();
         QCOMPARE(orphans.size(), 1);
-        const DeformationState expected = expectedState();
-        QString error;
         const auto snapshot = RecoveryStore::load(orphans.front(), &error);
         QVERIFY2(snapshot, qPrintable(error));
         QCOMPARE(snapshot->source, kSource);
         QVERIFY(snapshot->transferFunction == scriptedTf());
-        QVERIFY2(bitIdentical(snapshot->deformation.field, expected.field), "the recovery file differs from the strokes made");
+        QCOMPARE(snapshot->deformation.strokes.size(), before->strokes.size());
+        QVERIFY2(bitIdentical(snapshot->deformation.field, before->field), "the recovery file differs from the strokes made");
 
-        // Run 2: a different start volume; the prompt is answered "restore"; the restored field is saved and the
-        // app quits cleanly.
-        const QString restored = m_dir.filePath(QStringLiteral("restored.nrrd"));
-        const QString script2 = writeScript(m_dir.filePath(QStringLiteral("after.txt")),
-                                            {QStringLiteral("save-state ") + restored, QStringLiteral("quit")});
-        QProcess second;
-        QProcessEnvironment env = appEnvironment(m_root, script2);
-        env.insert(QStringLiteral("PALPATE_RECOVERY_ANSWER"), QStringLiteral("restore"));
-        second.setProcessEnvironment(env);
-        second.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-        second.start(app, {QStringLiteral("phantom:orbital:16")});
-        QVERIFY2(second.waitForStarted(10000), qPrintable(second.errorString()));
-        QVERIFY(second.waitForFinished(120000));
-        QCOMPARE(second.exitStatus(), QProcess::NormalExit);
-        QCOMPARE(second.exitCode(), 0);
-        const auto state = DeformationStateFile::load(restored, &error);
-        QVERIFY2(state, qPrintable(error));
-        QVERIFY2(state->volume.dims == expected.volume.dims, "restore did not load the volume from its source");
-        QVERIFY2(bitIdentical(state->field, expected.field), "the restored field differs from the one before the kill");
-        QCOMPARE(state->strokes.size(), expected.strokes.size());
-        QVERIFY2(sessionFolders(m_root).isEmpty(), "restored and clean exit: no recovery files may remain");
+        // The next start, on another volume: the prompt is answered "restore" and the work is back, exactly.
+        MainWindow window;
+        window.openVolumeQuietly(QStringLiteral("phantom:orbital:16"));
+        auto *c = new RecoveryController(&window, m_root);
+        c->setPrompt([](const RecoverySnapshot &, const QString &) { return RecoveryController::Answer::Restore; });
+        c->setErrorReport([](const QString &message) { QFAIL(qPrintable(message)); });
+        QVERIFY(c->offerRestore());
+        QCOMPARE(window.workspace()->source(), kSource);
+        QVERIFY2(window.workspace()->deformation().volumeGeometry().dims == before->volume.dims,
+                 "restore did not load the volume from its source");
+        QVERIFY2(bitIdentical(window.workspace()->deformation().field(), before->field),
+                 "the restored field differs from the one before the kill");
+        QCOMPARE(window.workspace()->deformation().strokes().size(), before->strokes.size());
+        QVERIFY(window.workspace()->transferFunction() == scriptedTf());
+    }
+
+    void terminatedAppKeepsItsWork()
+    {
+        // SIGTERM (a desktop logout) ends the app as a quit does, but keeps the work no one was asked about.
+        const QString state = m_dir.filePath(QStringLiteral("terminated-state.nrrd"));
+        const QString done = m_dir.filePath(QStringLiteral("terminated-done"));
+        QProcess child;
+        QVERIFY2(startChild(child, QStringLiteral("term"), state, done), "the second process did not make its strokes");
+        const QStringList running = sessionFolders(m_root);
+        QCOMPARE(running.size(), 1);
+        const QString folder = QDir(m_root).filePath(running.front());
+        QVERIFY(QFileInfo::exists(QDir(folder).filePath(QStringLiteral("lock"))));
+        child.terminate(); // SIGTERM
+        QVERIFY(child.waitForFinished(30000));
+        QCOMPARE(child.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(child.exitCode(), 0);
+        QVERIFY2(!QFileInfo::exists(QDir(folder).filePath(QStringLiteral("lock"))), "the lock must go, as on a quit");
+
+        QString error;
+        const auto before = DeformationStateFile::load(state, &error);
+        QVERIFY2(before, qPrintable(error));
+        const QStringList orphans = RecoveryStore(m_root).orphans();
+        QCOMPARE(orphans.size(), 1);
+        const auto snapshot = RecoveryStore::load(orphans.front(), &error);
+        QVERIFY2(snapshot, qPrintable(error));
+        QVERIFY(snapshot->transferFunction == scriptedTf());
+        QCOMPARE(snapshot->deformation.strokes.size(), before->strokes.size());
+        QVERIFY2(bitIdentical(snapshot->deformation.field, before->field), "the kept work differs from the strokes made");
     }
 
 private:
@@ -303,5 +428,22 @@ private:
     int m_case = 0;
 };
 
-PALPATE_GUI_TEST_MAIN(TestRecovery)
+int main(int argc, char **argv)
+{
+    // As PALPATE_GUI_TEST_MAIN (common/guitestmain.h), and the second process's entry point.
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    QSurfaceFormat::setDefaultFormat(format);
+    if (qgetenv("QT_QPA_PLATFORM") == "offscreen" && !qgetenv("DISPLAY").isEmpty())
+        qputenv("QT_QPA_PLATFORM", "xcb");
+    QApplication app(argc, argv);
+    const QStringList args = QCoreApplication::arguments();
+    if (args.size() == 6 && args[1] == u"--recovery-child")
+        return runChild(args[2], args[3], args[4], args[5]);
+    TestRecovery test;
+    QTEST_SET_MAIN_SOURCE_PATH
+    return QTest::qExec(&test, argc, argv);
+}
 #include "tst_recovery.moc"

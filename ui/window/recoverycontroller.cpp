@@ -2,8 +2,9 @@
 #include "ui/window/recoverycontroller.h"
 
 #include "ui/window/mainwindow.h"
-#include "ui/window/recoverytestscript.h"
 #include "ui/window/workspace.h"
+
+#include "core/tf/initialtransferfunction.h"
 
 #include <QDateTime>
 #include <QFileInfo>
@@ -15,12 +16,11 @@ namespace palpate {
 
 Q_LOGGING_CATEGORY(lcRecoveryUi, "palpate.recovery.ui")
 
-RecoveryController *RecoveryController::install(MainWindow *window)
+RecoveryController *RecoveryController::install(MainWindow *window, const QString &root)
 {
-    auto *c = new RecoveryController(window);
+    auto *c = new RecoveryController(window, root);
     c->offerRestore();
     c->saveNow();
-    RecoveryTestScript::runFromEnvironment(window);
     return c;
 }
 
@@ -28,6 +28,12 @@ RecoveryController::RecoveryController(MainWindow *window, const QString &root)
     : QObject(window), m_window(window), m_store(root)
 {
     setObjectName(QStringLiteral("recoveryController"));
+    m_prompt = [this](const RecoverySnapshot &s, const QString &folder) { return askWithMessageBox(s, folder); };
+    m_errorReport = [this](const QString &message) {
+        QMessageBox fail(QMessageBox::Warning, tr("Cannot restore"), message, QMessageBox::Ok, m_window);
+        fail.setObjectName(QStringLiteral("recoveryErrorBox"));
+        fail.exec();
+    };
     QString error;
     if (!m_store.open(&error)) {
         m_lastError = error;
@@ -48,7 +54,16 @@ RecoveryController::RecoveryController(MainWindow *window, const QString &root)
 
 RecoveryController::~RecoveryController()
 {
-    m_store.discard();
+    if (m_keep)
+        m_store.release();
+    else
+        m_store.discard();
+}
+
+void RecoveryController::keepForNextStart()
+{
+    saveNow();
+    m_keep = true;
 }
 
 void RecoveryController::scheduleSave()
@@ -63,8 +78,9 @@ bool RecoveryController::hasWorkToKeep() const
     const ConstVolumePtr v = ws->volume();
     if (!v)
         return false;
+    // The workspace opens a volume with initialTransferFunction(): only a TF edited since then is work.
     return !ws->deformation().field().isZero() || !ws->deformation().strokes().isEmpty()
-        || !(ws->transferFunction() == TransferFunction::defaultRamp(v->histogram()));
+        || !(ws->transferFunction() == initialTransferFunction(*v));
 }
 
 bool RecoveryController::saveNow(QString *error)
@@ -96,10 +112,29 @@ bool RecoveryController::saveNow(QString *error)
     return true;
 }
 
+RecoveryController::Answer RecoveryController::askWithMessageBox(const RecoverySnapshot &s, const QString &folder)
+{
+    const QString name = s.source.startsWith(u"phantom:") ? s.source : QFileInfo(s.source).fileName();
+    QMessageBox box(QMessageBox::Question, tr("Restore unsaved work?"),
+                    tr("Palpate did not exit cleanly. Restore the work on %1 (%2 strokes) from %3?")
+                        .arg(name)
+                        .arg(s.deformation.strokes.size())
+                        .arg(QFileInfo(folder).lastModified().toString(Qt::TextDate)),
+                    QMessageBox::NoButton, m_window);
+    box.setObjectName(QStringLiteral("recoveryPrompt"));
+    box.setInformativeText(tr("The volume is loaded again from %1.").arg(s.source));
+    QPushButton *restoreButton = box.addButton(tr("&Restore"), QMessageBox::AcceptRole);
+    restoreButton->setObjectName(QStringLiteral("recoveryRestoreButton"));
+    QPushButton *discardButton = box.addButton(tr("&Discard"), QMessageBox::DestructiveRole);
+    discardButton->setObjectName(QStringLiteral("recoveryDiscardButton"));
+    box.setDefaultButton(restoreButton);
+    box.exec();
+    return box.clickedButton() == restoreButton ? Answer::Restore : Answer::Discard;
+}
+
 bool RecoveryController::offerRestore()
 {
     const QStringList orphans = m_store.orphans();
-    const QString answer = qEnvironmentVariable("PALPATE_RECOVERY_ANSWER");
     for (auto it = orphans.rbegin(); it != orphans.rend(); ++it) {
         QString error;
         const std::optional<RecoverySnapshot> s = RecoveryStore::load(*it, &error);
@@ -108,39 +143,14 @@ bool RecoveryController::offerRestore()
             RecoveryStore::remove(*it);
             continue;
         }
-        const QString name = s->source.startsWith(u"phantom:") ? s->source : QFileInfo(s->source).fileName();
-        QMessageBox box(QMessageBox::Question, tr("Restore unsaved work?"),
-                        tr("Palpate did not exit cleanly. Restore the work on %1 (%2 strokes) from %3?")
-                            .arg(name)
-                            .arg(s->deformation.strokes.size())
-                            .arg(QFileInfo(*it).lastModified().toString(Qt::TextDate)),
-                        QMessageBox::NoButton, m_window);
-        box.setObjectName(QStringLiteral("recoveryPrompt"));
-        box.setInformativeText(tr("The volume is loaded again from %1.").arg(s->source));
-        QPushButton *restoreButton = box.addButton(tr("&Restore"), QMessageBox::AcceptRole);
-        restoreButton->setObjectName(QStringLiteral("recoveryRestoreButton"));
-        QPushButton *discardButton = box.addButton(tr("&Discard"), QMessageBox::DestructiveRole);
-        discardButton->setObjectName(QStringLiteral("recoveryDiscardButton"));
-        box.setDefaultButton(restoreButton);
-        bool accepted = false;
-        if (answer == u"restore" || answer == u"discard") {
-            accepted = answer == u"restore";
-        } else {
-            box.exec();
-            accepted = box.clickedButton() == restoreButton;
-        }
-        if (!accepted) {
+        if (m_prompt(*s, *it) != Answer::Restore) {
             RecoveryStore::remove(*it);
             continue;
         }
         if (!restore(*s, &error)) {
             m_lastError = error;
             qCWarning(lcRecoveryUi).noquote() << "restore failed:" << error;
-            if (answer.isEmpty()) {
-                QMessageBox fail(QMessageBox::Warning, tr("Cannot restore"), error, QMessageBox::Ok, m_window);
-                fail.setObjectName(QStringLiteral("recoveryErrorBox"));
-                fail.exec();
-            }
+            m_errorReport(error);
             continue; // kept: the volume may be reachable next time (an unmounted disk)
         }
         RecoveryStore::remove(*it);
