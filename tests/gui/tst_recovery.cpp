@@ -422,6 +422,34 @@ private Q_SLOTS:
         QVERIFY2(bitIdentical(snapshot->deformation.field, before->field), "the kept work differs from the strokes made");
     }
 
+    void appQuitsCleanlyOnSigterm()
+    {
+        // The real executable, as a desktop logout ends it: a normal exit with status 0 and no lock left behind.
+        const QString app = qEnvironmentVariable("PALPATE_APP");
+        if (!QFileInfo(app).isExecutable())
+            QSKIP("PALPATE_APP does not name the palpate executable (CTest sets it)");
+        const QString data = m_dir.filePath(QStringLiteral("xdg-data-%1").arg(m_case));
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("XDG_DATA_HOME"), data); // RecoveryStore::defaultRoot() below this, not the user's
+        QProcess p;
+        p.setProcessEnvironment(env);
+        p.setProcessChannelMode(QProcess::ForwardedChannels);
+        p.start(app, {QStringLiteral("phantom:shell:32")});
+        QVERIFY2(p.waitForStarted(10000), qPrintable(p.errorString()));
+        const QString root = QDir(data).filePath(QStringLiteral("Palpate/Palpate/recovery"));
+        auto lock = [&root] {
+            const QStringList s = sessionFolders(root);
+            return s.isEmpty() ? QString() : QDir(root).filePath(s.front() + QStringLiteral("/lock"));
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(!lock().isEmpty() && QFileInfo::exists(lock()), 60000); // running, recovery on
+        const QString held = lock();
+        p.terminate(); // SIGTERM
+        QVERIFY(p.waitForFinished(30000));
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(p.exitCode(), 0);
+        QVERIFY2(!QFileInfo::exists(held), "the lock must go, as on a quit");
+    }
+
 private:
     QTemporaryDir m_dir;
     QString m_root;
