@@ -9,8 +9,7 @@ namespace palpate {
 
 // Trilinear interpolation of a scalar voxel grid (x fastest, dims n) at a continuous voxel index, clamped to the
 // border voxels: the one definition that Volume::sampleLinear and the slice resampler's pixel loop share.
-template <typename T>
-inline double trilinearClamped(const T *d, const glm::ivec3 &n, const glm::dvec3 &index)
+template<typename T> inline double trilinearClamped(const T *d, const glm::ivec3 &n, const glm::dvec3 &index)
 {
     const glm::dvec3 p = glm::clamp(index, glm::dvec3(0.0), glm::dvec3(n - 1));
     const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(p)), n - 1);

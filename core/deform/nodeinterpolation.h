@@ -15,7 +15,8 @@ class NodeInterpolation
 {
 public:
     NodeInterpolation(const glm::ivec3 &nodes, const glm::dvec3 &spacingMm)
-        : m_n(nodes), m_spacing(spacingMm), m_hi(glm::dvec3(nodes - 1)), m_sy(nodes.x), m_sz(std::int64_t(nodes.x) * nodes.y)
+        : m_n(nodes), m_spacing(spacingMm), m_hi(glm::dvec3(nodes - 1)), m_sy(nodes.x),
+          m_sz(std::int64_t(nodes.x) * nodes.y)
     {
     }
 
@@ -38,7 +39,7 @@ public:
     // iteration 1 is y + s(y), iterations 2..k the fixed-point step X <- y - u(X); 0 gives y. lastArg, if given:
     // where the last iteration read its field.
     glm::dvec3 inverse(const glm::vec3 *u, const glm::vec3 *s, const glm::dvec3 &y, int iterations,
-                       glm::dvec3 *lastArg = nullptr) const
+        glm::dvec3 *lastArg = nullptr) const
     {
         glm::dvec3 x = y;
         glm::dvec3 arg = y;

@@ -29,9 +29,15 @@ constexpr double kRoundingLevels = 1.5;
 const glm::vec3 kColour(1.0f, 0.5f, 0.25f);
 
 // Opacity of a path of length l through a medium of opacity a per unit length u (the TF's convention).
-double pathOpacity(double a, double l, double u) { return 1.0 - std::pow(1.0 - a, std::max(l, 0.0) / u); }
+double pathOpacity(double a, double l, double u)
+{
+    return 1.0 - std::pow(1.0 - a, std::max(l, 0.0) / u);
+}
 
-glm::dvec3 boxCentre(const VolumeGeometry &g) { return g.indexToPhysical(glm::dvec3(g.dims - 1) * 0.5); }
+glm::dvec3 boxCentre(const VolumeGeometry &g)
+{
+    return g.indexToPhysical(glm::dvec3(g.dims - 1) * 0.5);
+}
 
 Camera orthographicView(const VolumeGeometry &g, StandardView view)
 {
@@ -51,7 +57,7 @@ Ray pixelRay(const Camera &c, int x, int y)
 struct Expected
 {
     bool checked = false; // pixels near edges, where the closed form does not hold to a pixel, are not
-    glm::dvec3 rgb{0.0};  // 0..255
+    glm::dvec3 rgb { 0.0 }; // 0..255
     double tolerance = kRoundingLevels;
 };
 
@@ -83,12 +89,13 @@ Scene constantSlab(StandardView view)
                 s.volume->setValue(i, j, k, (i + 3 * j + 7 * k) % 200); // the TF is constant: values do not matter
     s.volume->markModified();
     const double a = 0.04;
-    s.tf.setPoints({{0.0, kColour, a}, {255.0, kColour, a}});
+    s.tf.setPoints({ { 0.0, kColour, a }, { 255.0, kColour, a } });
     s.settings.sampleDistance = kStep;
     s.settings.opacityUnitDistance = 1.0; // opacity a per 1 mm (the smallest spacing)
     s.camera = orthographicView(g, view);
     const int depthAxis = view == StandardView::Left || view == StandardView::Right ? 0
-                          : view == StandardView::Anterior || view == StandardView::Posterior ? 1 : 2;
+        : view == StandardView::Anterior || view == StandardView::Posterior         ? 1
+                                                                                    : 2;
     const double depth = g.dims[depthAxis] * g.spacing[depthAxis];
     s.expected = [g, depthAxis, depth, a](const Ray &ray) {
         Expected e;
@@ -136,7 +143,7 @@ Scene sphereChord()
     const double radius = 14.0, a = 0.03;
     Scene s;
     s.volume = sphereVolume(centreIndex, radius);
-    s.tf.setPoints({{-0.5, kColour, 0.0}, {0.5, kColour, a}});
+    s.tf.setPoints({ { -0.5, kColour, 0.0 }, { 0.5, kColour, a } });
     s.settings.sampleDistance = kStep;
     s.camera = orthographicView(s.volume->geometry(), StandardView::Anterior);
     const glm::dvec3 centre = s.volume->geometry().indexToPhysical(centreIndex);
@@ -148,7 +155,8 @@ Scene sphereChord()
         e.checked = true;
         const double chord = d < radius ? 2.0 * std::sqrt(radius * radius - d * d) : 0.0;
         e.rgb = glm::dvec3(kColour) * pathOpacity(a, chord, 1.0) * 255.0;
-        const double sampling = chord > 0.0 ? pathOpacity(a, chord + 2 * kStep, 1.0) - pathOpacity(a, chord - 2 * kStep, 1.0) : 0.0;
+        const double sampling
+            = chord > 0.0 ? pathOpacity(a, chord + 2 * kStep, 1.0) - pathOpacity(a, chord - 2 * kStep, 1.0) : 0.0;
         e.tolerance = kRoundingLevels + 255.0 * sampling;
         return e;
     };
@@ -162,7 +170,7 @@ Scene sphereIso()
     const double radius = 12.5;
     Scene s;
     s.volume = sphereVolume(centreIndex, radius);
-    s.tf.setPoints({{-3000.0, kColour, 1.0}, {3000.0, kColour, 1.0}});
+    s.tf.setPoints({ { -3000.0, kColour, 1.0 }, { 3000.0, kColour, 1.0 } });
     s.settings.blendMode = BlendMode::Isosurface;
     s.settings.isoValue = 0.0;
     s.settings.sampleDistance = kStep;
@@ -196,7 +204,7 @@ Scene rampMip()
                 s.volume->setValue(i, j, k, ramp(glm::dvec3(i, j, k)));
     s.volume->markModified();
     const double top = ramp(glm::dvec3(g.dims - 1));
-    s.tf.setPoints({{0.0, glm::vec3(0.0f), 1.0}, {top, glm::vec3(1.0f), 1.0}});
+    s.tf.setPoints({ { 0.0, glm::vec3(0.0f), 1.0 }, { top, glm::vec3(1.0f), 1.0 } });
     s.settings.blendMode = BlendMode::Maximum;
     s.settings.sampleDistance = kStep;
     s.glFilterLevels = 255.0 / top; // one uint8 step of the value, shown on a grey ramp over [0, top]
@@ -250,8 +258,8 @@ private Q_SLOTS:
     {
         QTest::addColumn<QString>("scene");
         QTest::addColumn<bool>("gl");
-        for (const char *scene : {"slab-x", "slab-y", "slab-z", "sphere-chord", "sphere-iso", "ramp-mip"})
-            for (const bool gl : {false, true})
+        for (const char *scene : { "slab-x", "slab-y", "slab-z", "sphere-chord", "sphere-iso", "ramp-mip" })
+            for (const bool gl : { false, true })
                 QTest::addRow("%s %s", scene, gl ? "gl" : "cpu") << QString::fromLatin1(scene) << gl;
     }
 
@@ -287,12 +295,20 @@ private Q_SLOTS:
                 ++checked;
                 const QRgb p = image.pixel(x, y);
                 const glm::dvec3 got(qRed(p), qGreen(p), qBlue(p));
-                const double err = std::max({std::abs(got.r - e.rgb.r), std::abs(got.g - e.rgb.g), std::abs(got.b - e.rgb.b)});
+                const double err
+                    = std::max({ std::abs(got.r - e.rgb.r), std::abs(got.g - e.rgb.g), std::abs(got.b - e.rgb.b) });
                 if (err - e.tolerance > worstExcess) {
                     worstExcess = err - e.tolerance;
                     worst = QStringLiteral("pixel (%1, %2): (%3, %4, %5), expected (%6, %7, %8) within %9")
-                                .arg(x).arg(y).arg(got.r).arg(got.g).arg(got.b)
-                                .arg(e.rgb.r, 0, 'f', 1).arg(e.rgb.g, 0, 'f', 1).arg(e.rgb.b, 0, 'f', 1).arg(e.tolerance, 0, 'f', 2);
+                                .arg(x)
+                                .arg(y)
+                                .arg(got.r)
+                                .arg(got.g)
+                                .arg(got.b)
+                                .arg(e.rgb.r, 0, 'f', 1)
+                                .arg(e.rgb.g, 0, 'f', 1)
+                                .arg(e.rgb.b, 0, 'f', 1)
+                                .arg(e.tolerance, 0, 'f', 2);
                 }
             }
         QVERIFY2(checked > kSize * kSize / 8, qPrintable(QStringLiteral("only %1 pixels checked").arg(checked)));

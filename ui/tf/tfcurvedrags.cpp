@@ -10,17 +10,17 @@ namespace palpate {
 namespace {
 
 // The open interval a point may move in without passing a neighbour.
-template <typename Points>
-std::pair<double, double> betweenNeighbours(const Points &pts, int index)
+template<typename Points> std::pair<double, double> betweenNeighbours(const Points &pts, int index)
 {
     const int n = int(pts.size());
-    return {index > 0 ? pts[std::size_t(index - 1)].value : -std::numeric_limits<double>::max(),
-            index < n - 1 ? pts[std::size_t(index + 1)].value : std::numeric_limits<double>::max()};
+    return { index > 0 ? pts[std::size_t(index - 1)].value : -std::numeric_limits<double>::max(),
+        index < n - 1 ? pts[std::size_t(index + 1)].value : std::numeric_limits<double>::max() };
 }
 
 } // namespace
 
-TransferFunction TfCurveEditor::PointDrag::at(const TfCurveEditor &editor, TransferFunction tf, const QPointF &pos) const
+TransferFunction TfCurveEditor::PointDrag::at(
+    const TfCurveEditor &editor, TransferFunction tf, const QPointF &pos) const
 {
     const auto &pts = tf.points();
     if (m_index < 0 || m_index >= int(pts.size()))
@@ -39,13 +39,14 @@ QString TfCurveEditor::PointDrag::undoText() const
     return TfCurveEditor::tr("Move transfer function point");
 }
 
-TransferFunction TfCurveEditor::StiffnessPointDrag::at(const TfCurveEditor &editor, TransferFunction tf, const QPointF &pos) const
+TransferFunction TfCurveEditor::StiffnessPointDrag::at(
+    const TfCurveEditor &editor, TransferFunction tf, const QPointF &pos) const
 {
     std::vector<StiffnessPoint> curve = tf.stiffnessCurve();
     if (m_index < 0 || m_index >= int(curve.size()))
         return tf;
     const auto [lo, hi] = betweenNeighbours(curve, m_index);
-    curve[std::size_t(m_index)] = {std::clamp(editor.valueAt(pos.x()), lo, hi), editor.yToStiffness(pos.y())};
+    curve[std::size_t(m_index)] = { std::clamp(editor.valueAt(pos.x()), lo, hi), editor.yToStiffness(pos.y()) };
     tf.setStiffnessCurve(std::move(curve));
     return tf;
 }
@@ -61,7 +62,8 @@ TfCurveEditor::WindowLevelDrag::WindowLevelDrag(const TransferFunction &tf, cons
         m_startValues.push_back(p.value);
 }
 
-TransferFunction TfCurveEditor::WindowLevelDrag::at(const TfCurveEditor &editor, TransferFunction tf, const QPointF &pos) const
+TransferFunction TfCurveEditor::WindowLevelDrag::at(
+    const TfCurveEditor &editor, TransferFunction tf, const QPointF &pos) const
 {
     std::vector<TfPoint> pts = tf.points();
     if (pts.size() != m_startValues.size() || pts.empty())

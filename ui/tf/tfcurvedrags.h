@@ -28,7 +28,7 @@ public:
 class TfCurveEditor::PointDrag : public Drag
 {
 public:
-    PointDrag(int index, bool valueOnly) : m_index(index), m_valueOnly(valueOnly) {}
+    PointDrag(int index, bool valueOnly) : m_index(index), m_valueOnly(valueOnly) { }
     TransferFunction at(const TfCurveEditor &editor, TransferFunction tf, const QPointF &pos) const override;
     QString undoText() const override;
 
@@ -41,7 +41,7 @@ private:
 class TfCurveEditor::StiffnessPointDrag : public Drag
 {
 public:
-    explicit StiffnessPointDrag(int index) : m_index(index) {}
+    explicit StiffnessPointDrag(int index) : m_index(index) { }
     TransferFunction at(const TfCurveEditor &editor, TransferFunction tf, const QPointF &pos) const override;
     QString undoText() const override;
 

@@ -32,7 +32,7 @@ void SliceView::WindowLevelDrag::move(SliceView &view, const QPointF &pos)
     const QPointF d = pos - m_start;
     const double range = std::max(v->maxValue() - v->minValue(), 1e-6);
     view.setWindowLevel(std::clamp(m_window * std::exp2(d.x() / std::max(1, view.width())), range * 1e-4, range * 4.0),
-                        m_level - d.y() / std::max(1, view.height()) * m_window);
+        m_level - d.y() / std::max(1, view.height()) * m_window);
 }
 
 SliceView::RulerDrag::RulerDrag(SliceView &view, const QPointF &pos)

@@ -14,7 +14,7 @@ class SliceView::Drag
 public:
     virtual ~Drag() = default;
     virtual void move(SliceView &view, const QPointF &pos) = 0;
-    virtual void release(SliceView &) {}
+    virtual void release(SliceView &) { }
 };
 
 // Left drag: the crosshair follows within the plane.
