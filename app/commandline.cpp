@@ -37,6 +37,8 @@ CommandLine parseCommandLine(const QStringList &arguments)
     const QCommandLineOption rawSpacing(QStringLiteral("raw-spacing"), QStringLiteral("Headerless RAW: voxel spacing in mm."), QStringLiteral("SX,SY,SZ"));
     const QCommandLineOption series(QStringLiteral("series"), QStringLiteral("DICOM: the series to load when a folder holds several."), QStringLiteral("ID"));
     p.addOptions({help, version, info, json, render, size, view, blend, tf, convert, session, rawDims, rawType, rawEndian, rawSkip, rawSpacing, series});
+    const PacsOptions pacs;
+    pacs.addTo(p);
     // Without a Q*Application (none exists yet) Qt writes "<executable_name>" in the usage line: name the real one.
     const QString exe = arguments.isEmpty() ? QStringLiteral("palpate") : QFileInfo(arguments.front()).fileName();
     cl.helpText = p.helpText().replace(QStringLiteral("<executable_name>"), exe);
@@ -84,8 +86,13 @@ CommandLine parseCommandLine(const QStringList &arguments)
     }
 
     const int modes = int(p.isSet(info)) + int(p.isSet(render)) + int(p.isSet(convert));
-    if (modes > 1)
-        return fail(QStringLiteral("--info, --render and --convert cannot be combined"));
+    if (modes > 1 || (modes == 1 && pacs.anySet(p)))
+        return fail(QStringLiteral("--info, --render, --convert and the PACS commands cannot be combined"));
+    if (pacs.anySet(p)) {
+        if (const QString why = pacs.apply(p, cl); !why.isEmpty())
+            return fail(why);
+        return cl;
+    }
     if (p.isSet(info)) {
         cl.mode = CommandLine::Mode::Info;
         if (cl.input.isEmpty())

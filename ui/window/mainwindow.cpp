@@ -22,6 +22,7 @@
 #include "ui/window/unsavedchangesguard.h"
 #include "ui/window/viewmenu.h"
 #include "ui/files/volumeopener.h"
+#include "ui/pacs/pacsqueryaction.h"
 #include "ui/views/volumeview.h"
 #include "ui/window/workspace.h"
 
@@ -136,6 +137,7 @@ void MainWindow::createMenus()
     QAction *openFolder = file->addAction(tr("Open DICOM &Folder…"), this, &MainWindow::showOpenFolderDialog);
     openFolder->setObjectName(QStringLiteral("actionOpenFolder"));
     openFolder->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+    file->addAction(new PacsQueryAction(this)); // File ▸ Query/Retrieve…: a series from a DICOM server
     QMenu *phantoms = file->addMenu(tr("Open &Phantom"));
     phantoms->setObjectName(QStringLiteral("phantomMenu"));
     const std::pair<QString, QString> builtins[] = {
