@@ -16,6 +16,7 @@
 #include <arpa/inet.h>
 #include <csignal>
 #include <netinet/in.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -128,6 +129,8 @@ QString OrthancServer::start()
     m_process->setProcessChannelMode(QProcess::MergedChannels);
     m_process->setStandardOutputFile(m_dir.filePath(QStringLiteral("orthanc.log")));
     m_process->setWorkingDirectory(m_dir.path());
+    // A test that crashes must not leave its Orthanc running: the kernel kills it with its parent.
+    m_process->setChildProcessModifier([] { ::prctl(PR_SET_PDEATHSIG, SIGKILL); });
     m_process->start(kOrthanc, {configPath});
     if (!m_process->waitForStarted(10000))
         return QStringLiteral("%1 did not start: %2").arg(kOrthanc, m_process->errorString());

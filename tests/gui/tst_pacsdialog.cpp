@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // File ▸ Query/Retrieve and Preferences ▸ DICOM servers driven with real key and mouse events against Orthanc:
 // open the dialog by its shortcut, type a patient name, search, expand the study, pick its series, retrieve it, and
-// the volume opens (and lands in File ▸ Open Recent); an unreachable server says so and keeps the current volume;
+// the volume opens (and lands in File ▸ Open Recent); Cancel in the middle of a C-MOVE leaves no series and opens
+// nothing; an unreachable server says so and keeps the current volume;
 // the Test button answers in words within 5 s. PALPATE_PACS_SCREENSHOT=FILE.png saves the dialog after the
 // retrieve (docs/pacs-dialog.png).
 #include "common/guitestmain.h"
@@ -19,12 +20,14 @@
 #include "ui/window/workspace.h"
 
 #include <QAbstractItemModelTester>
+#include <QAction>
 #include <QComboBox>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
@@ -173,6 +176,48 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(status->text().contains(QStringLiteral("cannot connect")), 10000);
         QCOMPARE(dialog->model()->rowCount(), 0);
         QCOMPARE(window.workspace()->volume(), opened);
+        dialog->reject();
+    }
+
+    void cancelLeavesNoSeries()
+    {
+        PacsServerSettings::save({m_orthanc->server(PacsServer::RetrieveMethod::Move)});
+        QDir(PacsCache::defaultRoot()).removeRecursively();
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto *action = window.findChild<QAction *>(QStringLiteral("actionQueryRetrieve"));
+        QVERIFY(action);
+        action->trigger();
+        auto *dialog = window.findChild<PacsQueryDialog *>(QStringLiteral("pacsQueryDialog"));
+        QVERIFY(dialog && dialog->isVisible());
+        auto *name = dialog->findChild<QLineEdit *>(QStringLiteral("pacsPatientNameEdit"));
+        auto *view = dialog->findChild<QTreeView *>(QStringLiteral("pacsStudyView"));
+        auto *retrieve = dialog->findChild<QPushButton *>(QStringLiteral("pacsRetrieveButton"));
+        auto *cancel = dialog->findChild<QPushButton *>(QStringLiteral("pacsCancelButton"));
+        auto *progress = dialog->findChild<QProgressBar *>(QStringLiteral("pacsProgressBar"));
+        auto *status = dialog->findChild<QLabel *>(QStringLiteral("pacsStatusLabel"));
+        QVERIFY(name && view && retrieve && cancel && progress && status);
+        click(name);
+        QTest::keyClicks(name, QStringLiteral("Palpate*"));
+        QTest::keyClick(name, Qt::Key_Return);
+        QTRY_COMPARE_WITH_TIMEOUT(dialog->model()->rowCount(), 1, 20000);
+        QTRY_VERIFY(retrieve->isEnabled());
+        clickIndex(view, view->model()->index(0, 0)); // the study: all its series
+        click(retrieve);
+        // Orthanc sends about 20 instances a second here: Cancel lands in the middle of the series.
+        QTRY_VERIFY_WITH_TIMEOUT(progress->isVisible() && progress->value() >= 2, 20000);
+        click(cancel);
+        QMessageBox *box = nullptr;
+        QTRY_VERIFY_WITH_TIMEOUT((box = dialog->findChild<QMessageBox *>(QStringLiteral("pacsRetrieveErrorBox"))), 20000);
+        QVERIFY2(box->text().contains(QStringLiteral("cancelled")), qPrintable(box->text()));
+        box->accept();
+        QVERIFY(!window.workspace()->volume());
+        const PacsCache cache;
+        QVERIFY(!QDir(cache.seriesFolder(m_set.ctSeriesUid)).exists());
+        QVERIFY(!QDir(cache.partialFolder(m_set.ctSeriesUid)).exists());
+        QVERIFY(!progress->isVisible());
+        QVERIFY(retrieve->isEnabled());
         dialog->reject();
     }
 
