@@ -13,6 +13,8 @@
 
 #include <cstdio>
 
+#include <unistd.h>
+
 namespace palpate {
 
 namespace {
@@ -96,11 +98,18 @@ int runPacsCommand(const CommandLine &cl)
         PacsRetrieveRequest request;
         request.seriesUid = cl.load.seriesId;
         request.cacheRoot = cl.pacs.outDir;
-        const PacsRetrieveResult r = PacsRetriever(server).retrieveSeries(request, [](int received, int expected) {
-            std::fprintf(stderr, "\rreceived %d of %s instances", received,
-                         expected >= 0 ? qPrintable(QString::number(expected)) : "?");
-        });
-        std::fputc('\n', stderr);
+        // Progress on a terminal only: a script reading stderr gets the outcome, not a line per instance.
+        const bool tty = ::isatty(STDERR_FILENO) == 1;
+        PacsRetriever::Progress progress;
+        if (tty) {
+            progress = [](int received, int expected) {
+                std::fprintf(stderr, "\rreceived %d of %s instances", received,
+                             expected >= 0 ? qPrintable(QString::number(expected)) : "?");
+            };
+        }
+        const PacsRetrieveResult r = PacsRetriever(server).retrieveSeries(request, progress);
+        if (tty)
+            std::fputc('\n', stderr);
         if (!r.ok())
             return fail(r.error);
         std::printf("%s\n", qPrintable(r.folder));

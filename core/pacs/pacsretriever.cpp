@@ -140,6 +140,10 @@ PacsRetrieveResult PacsRetriever::retrieveSeries(const PacsRetrieveRequest &requ
     } else if (result.received == 0 || result.received < result.expected
                || result.received < counts.completed + counts.warning) {
         result.error = QStringLiteral("only %1 arrived from %2; nothing was kept").arg(got, server);
+    } else if (result.received != counts.completed + counts.warning) {
+        // More than the server sent: something else stored into the C-MOVE port meanwhile.
+        result.error = QStringLiteral("%1 instances arrived but %2 sent %3; nothing was kept")
+                           .arg(result.received).arg(server).arg(counts.completed + counts.warning);
     }
 
     if (result.error.isEmpty()) {
