@@ -43,6 +43,7 @@ QList<QPair<QString, QString>> ControlsDialog::controls()
         {tr("Ctrl+Alt+H / Ctrl+Alt+J"), tr("Displacement heat map / fold-over warning (det J ≤ 0) on the slices")},
         {tr("Files"), {}},
         {tr("Ctrl+O / Ctrl+Shift+O"), tr("Open a volume file / a DICOM folder")},
+        {tr("Ctrl+Alt+R"), tr("Query/Retrieve: a series from a DICOM server (PACS)")},
         {tr("Drop a file or folder"), tr("Open it (a .palpate file opens as a session)")},
         {tr("Ctrl+Alt+O / Ctrl+Alt+S"), tr("Open / save a session (Ctrl+Alt+Shift+S: save as)")},
         {tr("Ctrl+Shift+E"), tr("Export a view as PNG at a chosen resolution")},
