@@ -25,19 +25,15 @@ QJsonArray studiesJson(const QList<PacsStudy> &studies)
     for (const PacsStudy &s : studies) {
         QJsonArray series;
         for (const PacsSeries &r : s.series) {
-            series.append(QJsonObject{{QStringLiteral("series_uid"), r.seriesUid},
-                                      {QStringLiteral("modality"), r.modality},
-                                      {QStringLiteral("series_description"), r.seriesDescription},
-                                      {QStringLiteral("series_number"), r.seriesNumber},
-                                      {QStringLiteral("instances"), r.instances}});
+            series.append(QJsonObject { { QStringLiteral("series_uid"), r.seriesUid },
+                { QStringLiteral("modality"), r.modality },
+                { QStringLiteral("series_description"), r.seriesDescription },
+                { QStringLiteral("series_number"), r.seriesNumber }, { QStringLiteral("instances"), r.instances } });
         }
-        out.append(QJsonObject{{QStringLiteral("patient_name"), s.patientName},
-                               {QStringLiteral("patient_id"), s.patientId},
-                               {QStringLiteral("study_uid"), s.studyUid},
-                               {QStringLiteral("study_date"), s.studyDate},
-                               {QStringLiteral("study_description"), s.studyDescription},
-                               {QStringLiteral("accession_number"), s.accessionNumber},
-                               {QStringLiteral("series"), series}});
+        out.append(QJsonObject { { QStringLiteral("patient_name"), s.patientName },
+            { QStringLiteral("patient_id"), s.patientId }, { QStringLiteral("study_uid"), s.studyUid },
+            { QStringLiteral("study_date"), s.studyDate }, { QStringLiteral("study_description"), s.studyDescription },
+            { QStringLiteral("accession_number"), s.accessionNumber }, { QStringLiteral("series"), series } });
     }
     return out;
 }
@@ -46,12 +42,13 @@ QString studiesText(const QList<PacsStudy> &studies)
 {
     QString out;
     for (const PacsStudy &s : studies) {
-        out += QStringLiteral("%1  %2  %3  %4  %5\n").arg(s.studyDate, s.patientName, s.patientId, s.studyDescription, s.studyUid);
+        out += QStringLiteral("%1  %2  %3  %4  %5\n")
+                   .arg(s.studyDate, s.patientName, s.patientId, s.studyDescription, s.studyUid);
         for (const PacsSeries &r : s.series) {
             out += QStringLiteral("    %1  %2  %3 instances  %4  %5\n")
                        .arg(r.modality, r.seriesNumber,
-                            r.instances >= 0 ? QString::number(r.instances) : QStringLiteral("?"), r.seriesDescription,
-                            r.seriesUid);
+                           r.instances >= 0 ? QString::number(r.instances) : QStringLiteral("?"), r.seriesDescription,
+                           r.seriesUid);
         }
     }
     return out;
@@ -104,7 +101,7 @@ int runPacsCommand(const CommandLine &cl)
         if (tty) {
             progress = [](int received, int expected) {
                 std::fprintf(stderr, "\rreceived %d of %s instances", received,
-                             expected >= 0 ? qPrintable(QString::number(expected)) : "?");
+                    expected >= 0 ? qPrintable(QString::number(expected)) : "?");
             };
         }
         const PacsRetrieveResult r = PacsRetriever(server).retrieveSeries(request, progress);

@@ -41,14 +41,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
             if (const std::optional<palpate::PacsStudy> s = palpate::PacsFindResponse::study(copy)) {
                 if (!palpate::PacsFindResponse::isValidUid(s->studyUid))
                     std::abort();
-                for (const QString *t : {&s->patientName, &s->patientId, &s->studyDate, &s->studyTime,
-                                         &s->studyDescription, &s->accessionNumber, &s->modalitiesInStudy})
+                for (const QString *t : { &s->patientName, &s->patientId, &s->studyDate, &s->studyTime,
+                         &s->studyDescription, &s->accessionNumber, &s->modalitiesInStudy })
                     checkText(*t);
             }
         } else if (const std::optional<palpate::PacsSeries> s = palpate::PacsFindResponse::series(copy)) {
             if (!palpate::PacsFindResponse::isValidUid(s->seriesUid) || s->instances < -1)
                 std::abort();
-            for (const QString *t : {&s->modality, &s->seriesDescription, &s->seriesNumber})
+            for (const QString *t : { &s->modality, &s->seriesDescription, &s->seriesNumber })
                 checkText(*t);
         }
     }

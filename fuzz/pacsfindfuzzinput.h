@@ -21,11 +21,11 @@ namespace palpate::fuzz {
 
 inline const std::array<DcmTagKey, 18> &pacsFindAttributes()
 {
-    static const std::array<DcmTagKey, 18> tags = {
-        DCM_SpecificCharacterSet, DCM_QueryRetrieveLevel, DCM_StudyInstanceUID, DCM_SeriesInstanceUID,
-        DCM_PatientName, DCM_PatientID, DCM_StudyDate, DCM_StudyTime, DCM_StudyDescription, DCM_AccessionNumber,
-        DCM_ModalitiesInStudy, DCM_Modality, DCM_SeriesDescription, DCM_SeriesNumber,
-        DCM_NumberOfSeriesRelatedInstances, DCM_RetrieveAETitle, DCM_InstitutionName, DCM_ReferringPhysicianName};
+    static const std::array<DcmTagKey, 18> tags = { DCM_SpecificCharacterSet, DCM_QueryRetrieveLevel,
+        DCM_StudyInstanceUID, DCM_SeriesInstanceUID, DCM_PatientName, DCM_PatientID, DCM_StudyDate, DCM_StudyTime,
+        DCM_StudyDescription, DCM_AccessionNumber, DCM_ModalitiesInStudy, DCM_Modality, DCM_SeriesDescription,
+        DCM_SeriesNumber, DCM_NumberOfSeriesRelatedInstances, DCM_RetrieveAETitle, DCM_InstitutionName,
+        DCM_ReferringPhysicianName };
     return tags;
 }
 

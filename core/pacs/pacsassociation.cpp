@@ -68,11 +68,12 @@ QString PacsAssociation::describe(const OFCondition &c, const QString &doing) co
                               "accepts the calling AE title \"%3\"")
             .arg(where, m_server.calledAeTitle, m_server.callingAeTitle);
     if (c.code() == DULC_TCPINITERROR || detail.contains(u"TCP Initialization Error"))
-        return QStringLiteral("cannot connect to %1: %2").arg(where, detail.section(u':', 1).trimmed().isEmpty()
-                                                                      ? detail
-                                                                      : detail.section(u':', 1).trimmed());
+        return QStringLiteral("cannot connect to %1: %2")
+            .arg(where, detail.section(u':', 1).trimmed().isEmpty() ? detail : detail.section(u':', 1).trimmed());
     if (c == DIMSE_NODATAAVAILABLE || detail.contains(u"timeout", Qt::CaseInsensitive))
-        return QStringLiteral("%1 stopped answering while %2 (no reply within %3 s)").arg(where, doing).arg(kDimseTimeoutSeconds);
+        return QStringLiteral("%1 stopped answering while %2 (no reply within %3 s)")
+            .arg(where, doing)
+            .arg(kDimseTimeoutSeconds);
     if (c == DUL_PEERABORTEDASSOCIATION || c == DUL_PEERREQUESTEDRELEASE || c == DUL_NETWORKCLOSED
         || c == DUL_READTIMEOUT || detail.contains(u"closed", Qt::CaseInsensitive))
         return QStringLiteral("the connection to %1 was lost while %2 (%3)").arg(where, doing, detail);
@@ -120,13 +121,13 @@ QString PacsAssociation::open(Purpose purpose)
     if (c.bad())
         return describe(c, QStringLiteral("connecting"));
     const char *needed = purpose == Purpose::Echo ? UID_VerificationSOPClass
-                         : purpose == Purpose::Get ? UID_GETStudyRootQueryRetrieveInformationModel
-                         : purpose == Purpose::Move ? UID_MOVEStudyRootQueryRetrieveInformationModel
-                                                    : UID_FINDStudyRootQueryRetrieveInformationModel;
+        : purpose == Purpose::Get                 ? UID_GETStudyRootQueryRetrieveInformationModel
+        : purpose == Purpose::Move                ? UID_MOVEStudyRootQueryRetrieveInformationModel
+                                                  : UID_FINDStudyRootQueryRetrieveInformationModel;
     if (contextFor(needed) == 0) {
         abort();
-        return QStringLiteral("%1 does not offer %2").arg(m_server.displayName(),
-                                                          QString::fromLatin1(dcmFindNameOfUID(needed, needed)));
+        return QStringLiteral("%1 does not offer %2")
+            .arg(m_server.displayName(), QString::fromLatin1(dcmFindNameOfUID(needed, needed)));
     }
     return {};
 }
@@ -157,7 +158,8 @@ QString PacsAssociation::echo()
 QString PacsAssociation::find(DcmDataset &keys, const std::function<bool(DcmDataset &)> &onMatch)
 {
     OFList<QRResponse *> responses;
-    const OFCondition c = sendFINDRequest(contextFor(UID_FINDStudyRootQueryRetrieveInformationModel), &keys, &responses);
+    const OFCondition c
+        = sendFINDRequest(contextFor(UID_FINDStudyRootQueryRetrieveInformationModel), &keys, &responses);
     QString error = c.good() ? QString() : describe(c, QStringLiteral("answering the query"));
     bool wanted = true;
     for (QRResponse *r : responses) {
@@ -169,7 +171,7 @@ QString PacsAssociation::find(DcmDataset &keys, const std::function<bool(DcmData
                 r->m_statusDetail->findAndGetOFString(DCM_ErrorComment, comment);
             error = QStringLiteral("%1 answered the query with status %2%3")
                         .arg(m_server.displayName(), PacsStatus::text(r->m_status),
-                             comment.empty() ? QString() : QStringLiteral(": ") + QString::fromLatin1(comment.c_str()));
+                            comment.empty() ? QString() : QStringLiteral(": ") + QString::fromLatin1(comment.c_str()));
         }
         delete r;
     }
@@ -207,18 +209,18 @@ QString PacsAssociation::get(DcmDataset &keys, std::function<bool(const Retrieve
     return c.good() || m_cancelled ? QString() : describe(c, QStringLiteral("sending the series (C-GET)"));
 }
 
-QString PacsAssociation::move(DcmDataset &keys, const QString &destinationAeTitle,
-                              std::function<bool(const RetrieveCounts &)> onResponse)
+QString PacsAssociation::move(
+    DcmDataset &keys, const QString &destinationAeTitle, std::function<bool(const RetrieveCounts &)> onResponse)
 {
     m_onResponse = std::move(onResponse);
     m_counts = {};
     const OFCondition c = sendMOVERequest(contextFor(UID_MOVEStudyRootQueryRetrieveInformationModel),
-                                          destinationAeTitle.toLatin1().constData(), &keys, nullptr);
+        destinationAeTitle.toLatin1().constData(), &keys, nullptr);
     return c.good() || m_cancelled ? QString() : describe(c, QStringLiteral("sending the series (C-MOVE)"));
 }
 
-OFCondition PacsAssociation::handleCGETResponse(const T_ASC_PresentationContextID presID, RetrieveResponse *response,
-                                                OFBool &continueCGETSession)
+OFCondition PacsAssociation::handleCGETResponse(
+    const T_ASC_PresentationContextID presID, RetrieveResponse *response, OFBool &continueCGETSession)
 {
     const OFCondition c = DcmSCU::handleCGETResponse(presID, response, continueCGETSession);
     if (response) {
@@ -231,8 +233,8 @@ OFCondition PacsAssociation::handleCGETResponse(const T_ASC_PresentationContextI
     return c;
 }
 
-OFCondition PacsAssociation::handleMOVEResponse(const T_ASC_PresentationContextID presID, RetrieveResponse *response,
-                                                OFBool &waitForNextResponse)
+OFCondition PacsAssociation::handleMOVEResponse(
+    const T_ASC_PresentationContextID presID, RetrieveResponse *response, OFBool &waitForNextResponse)
 {
     const OFCondition c = DcmSCU::handleMOVEResponse(presID, response, waitForNextResponse);
     if (response) {
@@ -246,7 +248,7 @@ OFCondition PacsAssociation::handleMOVEResponse(const T_ASC_PresentationContextI
 }
 
 OFCondition PacsAssociation::handleSTORERequest(const T_ASC_PresentationContextID, DcmDataset *incomingObject,
-                                                OFBool &continueCGETSession, Uint16 &cStoreReturnStatus)
+    OFBool &continueCGETSession, Uint16 &cStoreReturnStatus)
 {
     // We own incomingObject (DcmSCU's contract); DcmFileFormat takes it over without a copy.
     if (!incomingObject) {
@@ -261,8 +263,10 @@ OFCondition PacsAssociation::handleSTORERequest(const T_ASC_PresentationContextI
     }
     const E_TransferSyntax xfer = incomingObject->getOriginalXfer();
     DcmFileFormat file(incomingObject, OFFalse);
-    const QString path = QDir(m_folder).filePath(QStringLiteral("IM%1.dcm").arg(m_received + 1, 5, 10, QLatin1Char('0')));
-    const OFCondition c = file.saveFile(OFFilename(QFile::encodeName(path).constData()), xfer == EXS_Unknown ? EXS_LittleEndianExplicit : xfer);
+    const QString path
+        = QDir(m_folder).filePath(QStringLiteral("IM%1.dcm").arg(m_received + 1, 5, 10, QLatin1Char('0')));
+    const OFCondition c = file.saveFile(
+        OFFilename(QFile::encodeName(path).constData()), xfer == EXS_Unknown ? EXS_LittleEndianExplicit : xfer);
     if (c.bad()) {
         cStoreReturnStatus = STATUS_STORE_Refused_OutOfResources;
         continueCGETSession = OFFalse;

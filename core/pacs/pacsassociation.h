@@ -58,8 +58,8 @@ public:
     void setIncomingFolder(const QString &folder, std::function<bool(int received)> onStored);
     // onResponse is told the server's counts after each response and returns false to cancel.
     QString get(DcmDataset &keys, std::function<bool(const RetrieveCounts &)> onResponse);
-    QString move(DcmDataset &keys, const QString &destinationAeTitle,
-                 std::function<bool(const RetrieveCounts &)> onResponse);
+    QString move(
+        DcmDataset &keys, const QString &destinationAeTitle, std::function<bool(const RetrieveCounts &)> onResponse);
     const RetrieveCounts &counts() const { return m_counts; }
     int received() const { return m_received; }
     bool cancelled() const { return m_cancelled; }
@@ -70,12 +70,12 @@ public:
     static void quietDcmtkLog();
 
 protected:
-    OFCondition handleCGETResponse(const T_ASC_PresentationContextID presID, RetrieveResponse *response,
-                                   OFBool &continueCGETSession) override;
+    OFCondition handleCGETResponse(
+        const T_ASC_PresentationContextID presID, RetrieveResponse *response, OFBool &continueCGETSession) override;
     OFCondition handleSTORERequest(const T_ASC_PresentationContextID presID, DcmDataset *incomingObject,
-                                   OFBool &continueCGETSession, Uint16 &cStoreReturnStatus) override;
-    OFCondition handleMOVEResponse(const T_ASC_PresentationContextID presID, RetrieveResponse *response,
-                                   OFBool &waitForNextResponse) override;
+        OFBool &continueCGETSession, Uint16 &cStoreReturnStatus) override;
+    OFCondition handleMOVEResponse(
+        const T_ASC_PresentationContextID presID, RetrieveResponse *response, OFBool &waitForNextResponse) override;
 
 private:
     void record(const RetrieveResponse &response);

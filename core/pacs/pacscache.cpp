@@ -8,7 +8,7 @@
 
 namespace palpate {
 
-PacsCache::PacsCache(QString root) : m_root(std::move(root)) {}
+PacsCache::PacsCache(QString root) : m_root(std::move(root)) { }
 
 QString PacsCache::defaultRoot()
 {

@@ -60,9 +60,8 @@ PacsFindResult PacsClient::findStudies(const PacsQuery &query) const
                 result.warnings.append(why);
             return true;
         });
-        std::stable_sort(study.series.begin(), study.series.end(), [](const PacsSeries &x, const PacsSeries &y) {
-            return x.seriesNumber.toInt() < y.seriesNumber.toInt();
-        });
+        std::stable_sort(study.series.begin(), study.series.end(),
+            [](const PacsSeries &x, const PacsSeries &y) { return x.seriesNumber.toInt() < y.seriesNumber.toInt(); });
     }
     if (result.error.isEmpty())
         a.release();
@@ -91,7 +90,8 @@ PacsSeriesLookup PacsClient::lookupSeries(const QString &seriesUid) const
         OFString study;
         identifier.findAndGetOFString(DCM_StudyInstanceUID, study);
         std::optional<PacsSeries> s = PacsFindResponse::series(identifier);
-        if (s && s->seriesUid == seriesUid && PacsFindResponse::isValidUid(QString::fromLatin1(study.c_str()).trimmed())) {
+        if (s && s->seriesUid == seriesUid
+            && PacsFindResponse::isValidUid(QString::fromLatin1(study.c_str()).trimmed())) {
             result.series = *s;
             result.studyUid = QString::fromLatin1(study.c_str()).trimmed();
             found = true;

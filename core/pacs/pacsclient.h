@@ -12,8 +12,8 @@ namespace palpate {
 struct PacsFindResult
 {
     QList<PacsStudy> studies; // each with its series
-    QString error;            // empty on success: a sentence naming the server and what went wrong
-    QStringList warnings;     // responses that were dropped, and why
+    QString error; // empty on success: a sentence naming the server and what went wrong
+    QStringList warnings; // responses that were dropped, and why
     bool ok() const { return error.isEmpty(); }
 };
 
@@ -31,7 +31,7 @@ struct PacsSeriesLookup
 class PacsClient
 {
 public:
-    explicit PacsClient(PacsServer server) : m_server(std::move(server)) {}
+    explicit PacsClient(PacsServer server) : m_server(std::move(server)) { }
 
     QString echo() const; // empty when the server answered
     // Study-root C-FIND at STUDY level, then at SERIES level for each study found, on one association.

@@ -35,8 +35,8 @@ QString text(DcmDataset &ds, const DcmTagKey &tag, bool utf8)
 bool toUtf8(DcmDataset &ds)
 {
     OFString charset;
-    if (ds.findAndGetOFStringArray(DCM_SpecificCharacterSet, charset).bad() || charset.empty()
-        || charset == "ISO_IR 6" || charset == "ISO_IR 192")
+    if (ds.findAndGetOFStringArray(DCM_SpecificCharacterSet, charset).bad() || charset.empty() || charset == "ISO_IR 6"
+        || charset == "ISO_IR 192")
         return true;
     return ds.convertToUTF8().good();
 }
@@ -50,8 +50,7 @@ QString uid(DcmDataset &ds, const DcmTagKey &tag)
     return QString::fromLatin1(value.c_str()).trimmed();
 }
 
-template <typename T>
-std::optional<T> drop(QString *why, const QString &reason)
+template<typename T> std::optional<T> drop(QString *why, const QString &reason)
 {
     if (why)
         *why = reason;
@@ -62,7 +61,8 @@ std::optional<T> drop(QString *why, const QString &reason)
 
 bool PacsFindResponse::isValidUid(const QString &uid)
 {
-    if (uid.isEmpty() || uid.size() > 64 || uid.startsWith(u'.') || uid.endsWith(u'.') || uid.contains(QStringLiteral("..")))
+    if (uid.isEmpty() || uid.size() > 64 || uid.startsWith(u'.') || uid.endsWith(u'.')
+        || uid.contains(QStringLiteral("..")))
         return false;
     for (QChar c : uid) {
         if (!(c.isDigit() && c.unicode() < 0x80) && c != u'.')

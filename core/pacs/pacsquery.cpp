@@ -45,7 +45,7 @@ QString PacsQuery::validationError() const
     if (!studyDateFrom.isEmpty() && !studyDateTo.isEmpty() && studyDateFrom > studyDateTo)
         return QStringLiteral("the study date range ends before it starts");
     // A backslash separates values in DICOM: a key with one would be sent as several keys.
-    for (const QString *key : {&patientName, &patientId, &modality, &accessionNumber}) {
+    for (const QString *key : { &patientName, &patientId, &modality, &accessionNumber }) {
         if (key->contains(u'\\'))
             return QStringLiteral("a search field may not contain a backslash");
     }

@@ -29,8 +29,8 @@ QString ofExpected(int received, int expected)
 
 } // namespace
 
-PacsRetrieveResult PacsRetriever::retrieveSeries(const PacsRetrieveRequest &request, const Progress &progress,
-                                                 const Cancelled &cancelled) const
+PacsRetrieveResult PacsRetriever::retrieveSeries(
+    const PacsRetrieveRequest &request, const Progress &progress, const Cancelled &cancelled) const
 {
     PacsRetrieveResult result;
     result.expected = request.expectedInstances;
@@ -57,8 +57,8 @@ PacsRetrieveResult PacsRetriever::retrieveSeries(const PacsRetrieveRequest &requ
     if (partial.isEmpty())
         return result;
 
-    std::atomic<int> expected{result.expected};
-    std::atomic<bool> stop{false};
+    std::atomic<int> expected { result.expected };
+    std::atomic<bool> stop { false };
     auto wantsStop = [&] {
         if (!stop && cancelled && cancelled())
             stop = true;
@@ -132,18 +132,23 @@ PacsRetrieveResult PacsRetriever::retrieveSeries(const PacsRetrieveRequest &requ
     } else if (!error.isEmpty()) {
         result.error = QStringLiteral("%1; %2 had arrived, nothing was kept").arg(error, got);
     } else if (!counts.final) {
-        result.error = QStringLiteral("%1 ended the retrieve without a final response after %2; nothing was kept").arg(server, got);
+        result.error = QStringLiteral("%1 ended the retrieve without a final response after %2; nothing was kept")
+                           .arg(server, got);
     } else if (counts.finalStatus != PacsStatus::kSuccess || counts.failed > 0) {
-        result.error = QStringLiteral("%1 ended the retrieve with status %2 (%3 failed%4) after %5; nothing was kept")
-                           .arg(server, PacsStatus::text(counts.finalStatus)).arg(counts.failed)
-                           .arg(counts.errorComment.isEmpty() ? QString() : QStringLiteral(": ") + counts.errorComment, got);
+        result.error
+            = QStringLiteral("%1 ended the retrieve with status %2 (%3 failed%4) after %5; nothing was kept")
+                  .arg(server, PacsStatus::text(counts.finalStatus))
+                  .arg(counts.failed)
+                  .arg(counts.errorComment.isEmpty() ? QString() : QStringLiteral(": ") + counts.errorComment, got);
     } else if (result.received == 0 || result.received < result.expected
-               || result.received < counts.completed + counts.warning) {
+        || result.received < counts.completed + counts.warning) {
         result.error = QStringLiteral("only %1 arrived from %2; nothing was kept").arg(got, server);
     } else if (result.received != counts.completed + counts.warning) {
         // More than the server sent: something else stored into the C-MOVE port meanwhile.
         result.error = QStringLiteral("%1 instances arrived but %2 sent %3; nothing was kept")
-                           .arg(result.received).arg(server).arg(counts.completed + counts.warning);
+                           .arg(result.received)
+                           .arg(server)
+                           .arg(counts.completed + counts.warning);
     }
 
     if (result.error.isEmpty()) {

@@ -12,18 +12,18 @@ namespace palpate {
 struct PacsRetrieveRequest
 {
     QString seriesUid;
-    QString studyUid;          // looked up by a SERIES-level C-FIND when empty
+    QString studyUid; // looked up by a SERIES-level C-FIND when empty
     int expectedInstances = -1; // from the query's NumberOfSeriesRelatedInstances; looked up when unknown
-    QString cacheRoot;         // empty: PacsCache::defaultRoot()
+    QString cacheRoot; // empty: PacsCache::defaultRoot()
 };
 
 struct PacsRetrieveResult
 {
-    QString folder;  // the complete series folder; empty unless ok()
+    QString folder; // the complete series folder; empty unless ok()
     int received = 0;
     int expected = -1;
     bool cancelled = false;
-    QString error;   // names what happened and how many instances had arrived
+    QString error; // names what happened and how many instances had arrived
     bool ok() const { return error.isEmpty() && !cancelled; }
 };
 
@@ -37,12 +37,13 @@ public:
     // Called from a worker thread (for C-MOVE, the storage SCP's) after each instance and each response; expected
     // is -1 while unknown.
     using Progress = std::function<void(int received, int expected)>;
-    using Cancelled = std::function<bool()>; // polled after each instance and each response
+    // Polled after each instance and each response; for C-MOVE from both the SCP's thread and the caller's.
+    using Cancelled = std::function<bool()>;
 
-    explicit PacsRetriever(PacsServer server) : m_server(std::move(server)) {}
+    explicit PacsRetriever(PacsServer server) : m_server(std::move(server)) { }
 
-    PacsRetrieveResult retrieveSeries(const PacsRetrieveRequest &request, const Progress &progress = {},
-                                      const Cancelled &cancelled = {}) const;
+    PacsRetrieveResult retrieveSeries(
+        const PacsRetrieveRequest &request, const Progress &progress = {}, const Cancelled &cancelled = {}) const;
 
 private:
     PacsServer m_server;

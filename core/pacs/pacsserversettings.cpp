@@ -31,7 +31,7 @@ QList<PacsServer> load(QSettings &s)
         p.port = s.value(QStringLiteral("port"), d.port).toInt();
         p.callingAeTitle = s.value(QStringLiteral("callingAeTitle"), d.callingAeTitle).toString();
         p.retrieveMethod = s.value(QStringLiteral("retrieve")).toString() == u"move" ? PacsServer::RetrieveMethod::Move
-                                                                                        : PacsServer::RetrieveMethod::Get;
+                                                                                     : PacsServer::RetrieveMethod::Get;
         p.moveAeTitle = s.value(QStringLiteral("moveAeTitle"), d.moveAeTitle).toString();
         p.movePort = s.value(QStringLiteral("movePort"), d.movePort).toInt();
         if (p.validationError().isEmpty())
@@ -54,7 +54,7 @@ void save(QSettings &s, const QList<PacsServer> &servers)
         s.setValue(QStringLiteral("port"), p.port);
         s.setValue(QStringLiteral("callingAeTitle"), p.callingAeTitle);
         s.setValue(QStringLiteral("retrieve"),
-                   p.retrieveMethod == PacsServer::RetrieveMethod::Move ? QStringLiteral("move") : QStringLiteral("get"));
+            p.retrieveMethod == PacsServer::RetrieveMethod::Move ? QStringLiteral("move") : QStringLiteral("get"));
         s.setValue(QStringLiteral("moveAeTitle"), p.moveAeTitle);
         s.setValue(QStringLiteral("movePort"), p.movePort);
     }

@@ -20,7 +20,8 @@ QString text(std::uint16_t status)
     else if (status == 0xA700 || status == 0xA701 || status == 0xA702)
         what = QStringLiteral("refused: out of resources");
     else if (status == 0xA801)
-        what = QStringLiteral("refused: move destination unknown (the server does not know Palpate's storage AE title)");
+        what
+            = QStringLiteral("refused: move destination unknown (the server does not know Palpate's storage AE title)");
     else if (status == 0xA900)
         what = QStringLiteral("identifier does not match the SOP class");
     else if (status == 0x0122)

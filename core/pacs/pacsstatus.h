@@ -15,7 +15,7 @@ constexpr std::uint16_t kCancel = 0xFE00;
 constexpr std::uint16_t kSubOperationsWithFailures = 0xB000;
 
 bool isPending(std::uint16_t status); // 0xFF00, 0xFF01
-QString text(std::uint16_t status);   // "0xA801 (refused: move destination unknown)"
+QString text(std::uint16_t status); // "0xA801 (refused: move destination unknown)"
 
 } // namespace PacsStatus
 

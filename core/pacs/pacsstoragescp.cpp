@@ -41,8 +41,11 @@ QString PacsStorageScp::openPort()
         return {};
     const QString detail = QString::fromLatin1(c.text());
     if (c == NET_EC_InsufficientPortPrivileges)
-        return QStringLiteral("Palpate may not listen on port %1 for C-MOVE (ports below 1024 need privileges)").arg(m_port);
-    return QStringLiteral("Palpate cannot listen on port %1 for C-MOVE; is another program using it? (%2)").arg(m_port).arg(detail);
+        return QStringLiteral("Palpate may not listen on port %1 for C-MOVE (ports below 1024 need privileges)")
+            .arg(m_port);
+    return QStringLiteral("Palpate cannot listen on port %1 for C-MOVE; is another program using it? (%2)")
+        .arg(m_port)
+        .arg(detail);
 }
 
 void PacsStorageScp::run()
@@ -69,10 +72,12 @@ Uint16 PacsStorageScp::checkAndProcessSTORERequest(const T_DIMSE_C_StoreRQ &reqM
     generateSTORERequestFilename(reqMessage, filename);
     DcmDataset *ds = fileformat.getDataset();
     const E_TransferSyntax xfer = ds ? ds->getOriginalXfer() : EXS_Unknown;
-    const OFCondition c = fileformat.saveFile(OFFilename(filename), xfer == EXS_Unknown ? EXS_LittleEndianExplicit : xfer);
+    const OFCondition c
+        = fileformat.saveFile(OFFilename(filename), xfer == EXS_Unknown ? EXS_LittleEndianExplicit : xfer);
     if (c.bad()) {
         if (m_writeError.isEmpty())
-            m_writeError = QStringLiteral("cannot write %1: %2").arg(QFile::decodeName(filename.c_str()), QString::fromLatin1(c.text()));
+            m_writeError = QStringLiteral("cannot write %1: %2")
+                               .arg(QFile::decodeName(filename.c_str()), QString::fromLatin1(c.text()));
         return STATUS_STORE_Refused_OutOfResources;
     }
     const int n = ++m_received;

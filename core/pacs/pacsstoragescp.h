@@ -49,10 +49,10 @@ private:
     int m_port;
     QString m_folder;
     std::function<void(int)> m_onStored;
-    std::atomic<bool> m_stop{false};
-    std::atomic<bool> m_refuse{false};
-    std::atomic<bool> m_inAssociation{false};
-    std::atomic<int> m_received{0};
+    std::atomic<bool> m_stop { false };
+    std::atomic<bool> m_refuse { false };
+    std::atomic<bool> m_inAssociation { false };
+    std::atomic<int> m_received { 0 };
     int m_named = 0;
     QString m_writeError;
 };

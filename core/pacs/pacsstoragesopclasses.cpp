@@ -13,18 +13,37 @@ namespace palpate::PacsStorageSopClasses {
 const std::vector<const char *> &forGet()
 {
     static const std::vector<const char *> classes = {
-        UID_CTImageStorage, UID_EnhancedCTImageStorage, UID_LegacyConvertedEnhancedCTImageStorage,
-        UID_MRImageStorage, UID_EnhancedMRImageStorage, UID_LegacyConvertedEnhancedMRImageStorage,
-        UID_EnhancedMRColorImageStorage, UID_PositronEmissionTomographyImageStorage, UID_EnhancedPETImageStorage,
-        UID_LegacyConvertedEnhancedPETImageStorage, UID_NuclearMedicineImageStorage, UID_RTDoseStorage,
-        UID_UltrasoundImageStorage, UID_UltrasoundMultiframeImageStorage, UID_SecondaryCaptureImageStorage,
-        UID_MultiframeGrayscaleByteSecondaryCaptureImageStorage, UID_MultiframeGrayscaleWordSecondaryCaptureImageStorage,
-        UID_MultiframeTrueColorSecondaryCaptureImageStorage, UID_ComputedRadiographyImageStorage,
-        UID_DigitalXRayImageStorageForPresentation, UID_DigitalXRayImageStorageForProcessing,
-        UID_XRayAngiographicImageStorage, UID_EnhancedXAImageStorage, UID_XRayRadiofluoroscopicImageStorage,
-        UID_EnhancedXRFImageStorage, UID_XRay3DAngiographicImageStorage, UID_XRay3DCraniofacialImageStorage,
-        UID_BreastTomosynthesisImageStorage, UID_DigitalMammographyXRayImageStorageForPresentation,
-        UID_OphthalmicTomographyImageStorage, UID_VLPhotographicImageStorage,
+        UID_CTImageStorage,
+        UID_EnhancedCTImageStorage,
+        UID_LegacyConvertedEnhancedCTImageStorage,
+        UID_MRImageStorage,
+        UID_EnhancedMRImageStorage,
+        UID_LegacyConvertedEnhancedMRImageStorage,
+        UID_EnhancedMRColorImageStorage,
+        UID_PositronEmissionTomographyImageStorage,
+        UID_EnhancedPETImageStorage,
+        UID_LegacyConvertedEnhancedPETImageStorage,
+        UID_NuclearMedicineImageStorage,
+        UID_RTDoseStorage,
+        UID_UltrasoundImageStorage,
+        UID_UltrasoundMultiframeImageStorage,
+        UID_SecondaryCaptureImageStorage,
+        UID_MultiframeGrayscaleByteSecondaryCaptureImageStorage,
+        UID_MultiframeGrayscaleWordSecondaryCaptureImageStorage,
+        UID_MultiframeTrueColorSecondaryCaptureImageStorage,
+        UID_ComputedRadiographyImageStorage,
+        UID_DigitalXRayImageStorageForPresentation,
+        UID_DigitalXRayImageStorageForProcessing,
+        UID_XRayAngiographicImageStorage,
+        UID_EnhancedXAImageStorage,
+        UID_XRayRadiofluoroscopicImageStorage,
+        UID_EnhancedXRFImageStorage,
+        UID_XRay3DAngiographicImageStorage,
+        UID_XRay3DCraniofacialImageStorage,
+        UID_BreastTomosynthesisImageStorage,
+        UID_DigitalMammographyXRayImageStorageForPresentation,
+        UID_OphthalmicTomographyImageStorage,
+        UID_VLPhotographicImageStorage,
     };
     return classes;
 }
@@ -42,21 +61,18 @@ std::vector<const char *> forMove()
 
 QStringList uncompressedTransferSyntaxes()
 {
-    return {QStringLiteral(UID_LittleEndianExplicitTransferSyntax), QStringLiteral(UID_LittleEndianImplicitTransferSyntax),
-            QStringLiteral(UID_BigEndianExplicitTransferSyntax)};
+    return { QStringLiteral(UID_LittleEndianExplicitTransferSyntax),
+        QStringLiteral(UID_LittleEndianImplicitTransferSyntax), QStringLiteral(UID_BigEndianExplicitTransferSyntax) };
 }
 
 QStringList acceptedTransferSyntaxes()
 {
     return uncompressedTransferSyntaxes()
-           + QStringList{QStringLiteral(UID_DeflatedExplicitVRLittleEndianTransferSyntax),
-                         QStringLiteral(UID_RLELosslessTransferSyntax),
-                         QStringLiteral(UID_JPEGProcess14SV1TransferSyntax),
-                         QStringLiteral(UID_JPEGProcess14TransferSyntax),
-                         QStringLiteral(UID_JPEGProcess1TransferSyntax),
-                         QStringLiteral(UID_JPEGProcess2_4TransferSyntax),
-                         QStringLiteral(UID_JPEGLSLosslessTransferSyntax),
-                         QStringLiteral(UID_JPEGLSLossyTransferSyntax)};
+        + QStringList { QStringLiteral(UID_DeflatedExplicitVRLittleEndianTransferSyntax),
+              QStringLiteral(UID_RLELosslessTransferSyntax), QStringLiteral(UID_JPEGProcess14SV1TransferSyntax),
+              QStringLiteral(UID_JPEGProcess14TransferSyntax), QStringLiteral(UID_JPEGProcess1TransferSyntax),
+              QStringLiteral(UID_JPEGProcess2_4TransferSyntax), QStringLiteral(UID_JPEGLSLosslessTransferSyntax),
+              QStringLiteral(UID_JPEGLSLossyTransferSyntax) };
 }
 
 } // namespace palpate::PacsStorageSopClasses

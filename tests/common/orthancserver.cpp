@@ -28,9 +28,9 @@ const QString kOrthanc = QStringLiteral("/usr/sbin/Orthanc");
 
 } // namespace
 
-OrthancServer::OrthancServer() : OrthancServer(Options{}) {}
+OrthancServer::OrthancServer() : OrthancServer(Options {}) { }
 
-OrthancServer::OrthancServer(const Options &options) : m_options(options) {}
+OrthancServer::OrthancServer(const Options &options) : m_options(options) { }
 
 OrthancServer::~OrthancServer()
 {
@@ -57,7 +57,7 @@ int OrthancServer::freePort()
     const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
     if (fd < 0)
         return 0;
-    sockaddr_in addr{};
+    sockaddr_in addr {};
     addr.sin_family = AF_INET;
     addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
     addr.sin_port = 0;
@@ -98,26 +98,27 @@ QString OrthancServer::start()
         return QStringLiteral("no free loopback port");
     const QString storage = m_dir.filePath(QStringLiteral("storage"));
     QDir().mkpath(storage);
-    const QJsonObject config{
-        {QStringLiteral("Name"), QStringLiteral("PalpateTest")},
-        {QStringLiteral("StorageDirectory"), storage},
-        {QStringLiteral("IndexDirectory"), storage},
-        {QStringLiteral("DicomAet"), QString::fromLatin1(kAeTitle)},
-        {QStringLiteral("DicomPort"), m_dicomPort},
-        {QStringLiteral("HttpPort"), m_httpPort},
-        {QStringLiteral("RemoteAccessAllowed"), false},
-        {QStringLiteral("AuthenticationEnabled"), false},
-        {QStringLiteral("DicomCheckCalledAet"), m_options.checkCalledAet},
-        {QStringLiteral("DicomAlwaysAllowEcho"), true},
-        {QStringLiteral("DicomAlwaysAllowStore"), true},
-        {QStringLiteral("DicomAlwaysAllowFind"), true},
-        {QStringLiteral("DicomAlwaysAllowGet"), true},
-        {QStringLiteral("DicomAlwaysAllowMove"), true},
-        {QStringLiteral("DicomCheckModalityHost"), false},
-        {QStringLiteral("DicomModalities"),
-         QJsonObject{{QStringLiteral("palpate"), QJsonArray{QString::fromLatin1(kMoveAeTitle), QStringLiteral("127.0.0.1"), m_movePort}}}},
-        {QStringLiteral("Plugins"), QJsonArray{}},
-        {QStringLiteral("ConcurrentJobs"), 1},
+    const QJsonObject config {
+        { QStringLiteral("Name"), QStringLiteral("PalpateTest") },
+        { QStringLiteral("StorageDirectory"), storage },
+        { QStringLiteral("IndexDirectory"), storage },
+        { QStringLiteral("DicomAet"), QString::fromLatin1(kAeTitle) },
+        { QStringLiteral("DicomPort"), m_dicomPort },
+        { QStringLiteral("HttpPort"), m_httpPort },
+        { QStringLiteral("RemoteAccessAllowed"), false },
+        { QStringLiteral("AuthenticationEnabled"), false },
+        { QStringLiteral("DicomCheckCalledAet"), m_options.checkCalledAet },
+        { QStringLiteral("DicomAlwaysAllowEcho"), true },
+        { QStringLiteral("DicomAlwaysAllowStore"), true },
+        { QStringLiteral("DicomAlwaysAllowFind"), true },
+        { QStringLiteral("DicomAlwaysAllowGet"), true },
+        { QStringLiteral("DicomAlwaysAllowMove"), true },
+        { QStringLiteral("DicomCheckModalityHost"), false },
+        { QStringLiteral("DicomModalities"),
+            QJsonObject { { QStringLiteral("palpate"),
+                QJsonArray { QString::fromLatin1(kMoveAeTitle), QStringLiteral("127.0.0.1"), m_movePort } } } },
+        { QStringLiteral("Plugins"), QJsonArray {} },
+        { QStringLiteral("ConcurrentJobs"), 1 },
     };
     const QString configPath = m_dir.filePath(QStringLiteral("orthanc.json"));
     QFile f(configPath);
@@ -131,7 +132,7 @@ QString OrthancServer::start()
     m_process->setWorkingDirectory(m_dir.path());
     // A test that crashes must not leave its Orthanc running: the kernel kills it with its parent.
     m_process->setChildProcessModifier([] { ::prctl(PR_SET_PDEATHSIG, SIGKILL); });
-    m_process->start(kOrthanc, {configPath});
+    m_process->start(kOrthanc, { configPath });
     if (!m_process->waitForStarted(10000))
         return QStringLiteral("%1 did not start: %2").arg(kOrthanc, m_process->errorString());
     m_pid = m_process->processId();
@@ -164,15 +165,17 @@ QString OrthancServer::store(const QStringList &paths) const
 {
     QProcess p;
     p.setProcessChannelMode(QProcess::MergedChannels);
-    QStringList args{QStringLiteral("-aet"), QStringLiteral("TESTSTORESCU"), QStringLiteral("-aec"),
-                     QString::fromLatin1(kAeTitle), QStringLiteral("--required"), QStringLiteral("+sd"),
-                     QStringLiteral("+r"), QStringLiteral("127.0.0.1"), QString::number(m_dicomPort)};
+    QStringList args { QStringLiteral("-aet"), QStringLiteral("TESTSTORESCU"), QStringLiteral("-aec"),
+        QString::fromLatin1(kAeTitle), QStringLiteral("--required"), QStringLiteral("+sd"), QStringLiteral("+r"),
+        QStringLiteral("127.0.0.1"), QString::number(m_dicomPort) };
     args += paths;
     p.start(QStandardPaths::findExecutable(QStringLiteral("storescu")), args);
     if (!p.waitForFinished(120000))
         return QStringLiteral("storescu did not finish within 120 s");
     if (p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0)
-        return QStringLiteral("storescu failed (exit %1):\n%2").arg(p.exitCode()).arg(QString::fromLocal8Bit(p.readAll()));
+        return QStringLiteral("storescu failed (exit %1):\n%2")
+            .arg(p.exitCode())
+            .arg(QString::fromLocal8Bit(p.readAll()));
     return {};
 }
 

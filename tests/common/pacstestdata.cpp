@@ -13,7 +13,7 @@ namespace palpate::test {
 QStringList PacsTestData::pydicomFiles()
 {
     QStringList out;
-    for (const char *name : {"CT_small.dcm", "MR_small.dcm", "rtdose.dcm"})
+    for (const char *name : { "CT_small.dcm", "MR_small.dcm", "rtdose.dcm" })
         out << pydicomTestFiles() + QLatin1Char('/') + QLatin1String(name);
     return out;
 }
@@ -27,7 +27,7 @@ QString PacsTestData::generate(const QString &script, const QString &folder, int
         return QStringLiteral("%1 is not installed").arg(python);
     }
     QProcess p;
-    p.start(python, {script, folder, QString::number(instances)});
+    p.start(python, { script, folder, QString::number(instances) });
     if (!p.waitForFinished(120000))
         return QStringLiteral("%1 did not finish within 120 s").arg(script);
     const QString err = QString::fromLocal8Bit(p.readAllStandardError());

@@ -84,7 +84,7 @@ private Q_SLOTS:
         m_orthanc = std::make_unique<OrthancServer>();
         const QString started = m_orthanc->start();
         QVERIFY2(started.isEmpty(), qPrintable(started));
-        const QString stored = m_orthanc->store(QStringList{ct} + PacsTestData::pydicomFiles());
+        const QString stored = m_orthanc->store(QStringList { ct } + PacsTestData::pydicomFiles());
         QVERIFY2(stored.isEmpty(), qPrintable(stored));
     }
 
@@ -93,7 +93,7 @@ private Q_SLOTS:
         PacsServer unreachable = m_orthanc->server();
         unreachable.name = QStringLiteral("Nobody home");
         unreachable.port = OrthancServer::freePort();
-        PacsServerSettings::save({m_orthanc->server(), unreachable});
+        PacsServerSettings::save({ m_orthanc->server(), unreachable });
 
         MainWindow window;
         window.show();
@@ -102,7 +102,8 @@ private Q_SLOTS:
         QVERIFY(QTest::qWaitForWindowActive(&window));
         QTest::keyClick(&window, Qt::Key_R, Qt::ControlModifier | Qt::AltModifier); // File ▸ Query/Retrieve…
         PacsQueryDialog *dialog = nullptr;
-        QTRY_VERIFY((dialog = window.findChild<PacsQueryDialog *>(QStringLiteral("pacsQueryDialog"))) && dialog->isVisible());
+        QTRY_VERIFY(
+            (dialog = window.findChild<PacsQueryDialog *>(QStringLiteral("pacsQueryDialog"))) && dialog->isVisible());
         QVERIFY(QTest::qWaitForWindowExposed(dialog));
         QAbstractItemModelTester tester(dialog->model(), QAbstractItemModelTester::FailureReportingMode::QtTest);
 
@@ -148,8 +149,8 @@ private Q_SLOTS:
         QCOMPARE(opened->dims(), fromDisk.volume->dims());
         QCOMPARE(opened->byteSize(), fromDisk.volume->byteSize());
         QVERIFY(std::equal(static_cast<const char *>(opened->data()),
-                           static_cast<const char *>(opened->data()) + opened->byteSize(),
-                           static_cast<const char *>(fromDisk.volume->data())));
+            static_cast<const char *>(opened->data()) + opened->byteSize(),
+            static_cast<const char *>(fromDisk.volume->data())));
         QVERIFY(RecentFiles().files().contains(folder));
         QVERIFY(status->text().contains(QStringLiteral("Retrieved")));
         if (const QString shot = qEnvironmentVariable("PALPATE_PACS_SCREENSHOT"); !shot.isEmpty()) {
@@ -159,7 +160,7 @@ private Q_SLOTS:
             QTRY_COMPARE_WITH_TIMEOUT(dialog->model()->rowCount(), 4, 20000);
             view->expandAll();
             const QModelIndexList hits = view->model()->match(view->model()->index(0, 0), PacsStudyModel::SeriesUidRole,
-                                                              m_set.ctSeriesUid, 1, Qt::MatchExactly | Qt::MatchRecursive);
+                m_set.ctSeriesUid, 1, Qt::MatchExactly | Qt::MatchRecursive);
             QCOMPARE(hits.size(), 1);
             view->setCurrentIndex(hits.front());
             QVERIFY(dialog->grab().save(shot));
@@ -181,7 +182,7 @@ private Q_SLOTS:
 
     void cancelLeavesNoSeries()
     {
-        PacsServerSettings::save({m_orthanc->server(PacsServer::RetrieveMethod::Move)});
+        PacsServerSettings::save({ m_orthanc->server(PacsServer::RetrieveMethod::Move) });
         QDir(PacsCache::defaultRoot()).removeRecursively();
         MainWindow window;
         window.show();
@@ -209,7 +210,8 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(progress->isVisible() && progress->value() >= 2, 20000);
         click(cancel);
         QMessageBox *box = nullptr;
-        QTRY_VERIFY_WITH_TIMEOUT((box = dialog->findChild<QMessageBox *>(QStringLiteral("pacsRetrieveErrorBox"))), 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            (box = dialog->findChild<QMessageBox *>(QStringLiteral("pacsRetrieveErrorBox"))), 20000);
         QVERIFY2(box->text().contains(QStringLiteral("cancelled")), qPrintable(box->text()));
         box->accept();
         QVERIFY(!window.workspace()->volume());
@@ -226,7 +228,7 @@ private Q_SLOTS:
         PacsServer bad = m_orthanc->server();
         bad.name = QStringLiteral("Wrong port");
         bad.port = OrthancServer::freePort();
-        PacsServersPage page({m_orthanc->server(), bad});
+        PacsServersPage page({ m_orthanc->server(), bad });
         page.show();
         QVERIFY(QTest::qWaitForWindowExposed(&page));
         auto *list = page.findChild<QWidget *>(QStringLiteral("pacsServerList"));

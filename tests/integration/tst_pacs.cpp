@@ -84,7 +84,7 @@ class TestPacs : public QObject
     {
         if (QString e = orthanc.start(); !e.isEmpty())
             return e;
-        return orthanc.store({m_set.ctFolder});
+        return orthanc.store({ m_set.ctFolder });
     }
 
 private Q_SLOTS:
@@ -103,14 +103,11 @@ private Q_SLOTS:
         m_orthanc = std::make_unique<OrthancServer>();
         const QString started = m_orthanc->start();
         QVERIFY2(started.isEmpty(), qPrintable(started));
-        const QString stored = m_orthanc->store(QStringList{ct} + PacsTestData::pydicomFiles());
+        const QString stored = m_orthanc->store(QStringList { ct } + PacsTestData::pydicomFiles());
         QVERIFY2(stored.isEmpty(), qPrintable(stored));
     }
 
-    void echo()
-    {
-        QCOMPARE(PacsClient(m_orthanc->server()).echo(), QString());
-    }
+    void echo() { QCOMPARE(PacsClient(m_orthanc->server()).echo(), QString()); }
 
     void unreachablePortFailsQuickly()
     {
@@ -133,11 +130,12 @@ private Q_SLOTS:
         q.patientName = QStringLiteral("Compressed*");
         PacsFindResult r = PacsClient(m_orthanc->server()).findStudies(q);
         QVERIFY2(r.ok(), qPrintable(r.error));
-        QCOMPARE(patientNames(r), (QStringList{QStringLiteral("CompressedSamples^CT1"), QStringLiteral("CompressedSamples^MR1")}));
+        QCOMPARE(patientNames(r),
+            (QStringList { QStringLiteral("CompressedSamples^CT1"), QStringLiteral("CompressedSamples^MR1") }));
         q.patientName = QStringLiteral("Palpate^Phan?om");
         r = PacsClient(m_orthanc->server()).findStudies(q);
         QVERIFY2(r.ok(), qPrintable(r.error));
-        QCOMPARE(patientNames(r), QStringList{QStringLiteral("Palpate^Phantom")});
+        QCOMPARE(patientNames(r), QStringList { QStringLiteral("Palpate^Phantom") });
         QCOMPARE(r.studies.front().studyUid, m_set.ctStudyUid);
         QCOMPARE(r.studies.front().studyDescription, QStringLiteral("Generated phantom"));
         QCOMPARE(r.studies.front().accessionNumber, QStringLiteral("ACC-PALP-1"));
@@ -161,15 +159,16 @@ private Q_SLOTS:
         QVERIFY(q.setStudyDateRange(QStringLiteral("20040101-20041231")));
         PacsFindResult r = PacsClient(m_orthanc->server()).findStudies(q);
         QVERIFY2(r.ok(), qPrintable(r.error));
-        QCOMPARE(patientNames(r), (QStringList{QStringLiteral("CompressedSamples^CT1"), QStringLiteral("CompressedSamples^MR1")}));
+        QCOMPARE(patientNames(r),
+            (QStringList { QStringLiteral("CompressedSamples^CT1"), QStringLiteral("CompressedSamples^MR1") }));
         QVERIFY(q.setStudyDateRange(QStringLiteral("20260301-")));
         r = PacsClient(m_orthanc->server()).findStudies(q);
         QVERIFY2(r.ok(), qPrintable(r.error));
-        QCOMPARE(patientNames(r), QStringList{QStringLiteral("Palpate^Phantom")});
+        QCOMPARE(patientNames(r), QStringList { QStringLiteral("Palpate^Phantom") });
         QVERIFY(q.setStudyDateRange(QStringLiteral("-20031231")));
         r = PacsClient(m_orthanc->server()).findStudies(q);
         QVERIFY2(r.ok(), qPrintable(r.error));
-        QCOMPARE(patientNames(r), QStringList{QStringLiteral("Lastname^Firstname")});
+        QCOMPARE(patientNames(r), QStringList { QStringLiteral("Lastname^Firstname") });
     }
 
     void findByModality()
@@ -178,11 +177,12 @@ private Q_SLOTS:
         q.modality = QStringLiteral("MR");
         PacsFindResult r = PacsClient(m_orthanc->server()).findStudies(q);
         QVERIFY2(r.ok(), qPrintable(r.error));
-        QCOMPARE(patientNames(r), QStringList{QStringLiteral("CompressedSamples^MR1")});
+        QCOMPARE(patientNames(r), QStringList { QStringLiteral("CompressedSamples^MR1") });
         q.modality = QStringLiteral("CT");
         r = PacsClient(m_orthanc->server()).findStudies(q);
         QVERIFY2(r.ok(), qPrintable(r.error));
-        QCOMPARE(patientNames(r), (QStringList{QStringLiteral("CompressedSamples^CT1"), QStringLiteral("Palpate^Phantom")}));
+        QCOMPARE(patientNames(r),
+            (QStringList { QStringLiteral("CompressedSamples^CT1"), QStringLiteral("Palpate^Phantom") }));
     }
 
     void seriesAndInstanceCounts()
@@ -217,7 +217,8 @@ private Q_SLOTS:
     {
         QFETCH(bool, move);
         QTemporaryDir cache;
-        const PacsServer server = m_orthanc->server(move ? PacsServer::RetrieveMethod::Move : PacsServer::RetrieveMethod::Get);
+        const PacsServer server
+            = m_orthanc->server(move ? PacsServer::RetrieveMethod::Move : PacsServer::RetrieveMethod::Get);
         int lastReceived = 0, lastExpected = -1;
         PacsRetrieveRequest request;
         request.seriesUid = m_set.ctSeriesUid;
@@ -248,11 +249,12 @@ private Q_SLOTS:
     {
         QFETCH(bool, move);
         QTemporaryDir cache;
-        const PacsServer server = m_orthanc->server(move ? PacsServer::RetrieveMethod::Move : PacsServer::RetrieveMethod::Get);
+        const PacsServer server
+            = m_orthanc->server(move ? PacsServer::RetrieveMethod::Move : PacsServer::RetrieveMethod::Get);
         PacsRetrieveRequest request;
         request.seriesUid = m_set.ctSeriesUid;
         request.cacheRoot = cache.path();
-        std::atomic<int> seen{0};
+        std::atomic<int> seen { 0 };
         const PacsRetrieveResult r = PacsRetriever(server).retrieveSeries(
             request, [&](int received, int) { seen = received; }, [&] { return seen >= 3; });
         QVERIFY(r.cancelled);
@@ -260,7 +262,7 @@ private Q_SLOTS:
         QVERIFY(r.folder.isEmpty());
         QVERIFY2(r.received >= 3 && r.received < m_set.ctInstances, qPrintable(QString::number(r.received)));
         QVERIFY2(r.error.contains(QStringLiteral("cancelled")) && r.error.contains(QString::number(r.received)),
-                 qPrintable(r.error));
+            qPrintable(r.error));
         verifyNothingKept(cache.path(), m_set.ctSeriesUid);
         // The server is fine afterwards and the next retrieve is complete.
         const PacsRetrieveResult again = PacsRetriever(server).retrieveSeries(request);
@@ -276,7 +278,8 @@ private Q_SLOTS:
         const QString started = startCtOnly(orthanc);
         QVERIFY2(started.isEmpty(), qPrintable(started));
         QTemporaryDir cache;
-        const PacsServer server = orthanc.server(move ? PacsServer::RetrieveMethod::Move : PacsServer::RetrieveMethod::Get);
+        const PacsServer server
+            = orthanc.server(move ? PacsServer::RetrieveMethod::Move : PacsServer::RetrieveMethod::Get);
         PacsRetrieveRequest request;
         request.seriesUid = m_set.ctSeriesUid;
         request.cacheRoot = cache.path();
@@ -290,7 +293,8 @@ private Q_SLOTS:
         QVERIFY(!r.ok());
         QVERIFY(!r.cancelled);
         QVERIFY2(r.received >= 3 && r.received < m_set.ctInstances, qPrintable(r.error));
-        QVERIFY2(r.error.contains(QStringLiteral("%1 of %2").arg(r.received).arg(m_set.ctInstances)), qPrintable(r.error));
+        QVERIFY2(
+            r.error.contains(QStringLiteral("%1 of %2").arg(r.received).arg(m_set.ctInstances)), qPrintable(r.error));
         verifyNothingKept(cache.path(), m_set.ctSeriesUid);
     }
 
@@ -307,8 +311,9 @@ private Q_SLOTS:
         t.start();
         const QString error = PacsClient(wrong).echo();
         QVERIFY2(t.elapsed() < 10000, qPrintable(QString::number(t.elapsed())));
-        QVERIFY2(error.contains(QStringLiteral("refused the association")) && error.contains(QStringLiteral("NOTORTHANC")),
-                 qPrintable(error));
+        QVERIFY2(
+            error.contains(QStringLiteral("refused the association")) && error.contains(QStringLiteral("NOTORTHANC")),
+            qPrintable(error));
         const PacsFindResult r = PacsClient(wrong).findStudies({});
         QVERIFY(!r.ok());
         // The right title still works with the check on: the refusal was the title's.
@@ -328,7 +333,8 @@ private Q_SLOTS:
         const PacsRetrieveResult r = PacsRetriever(server).retrieveSeries(request);
         QVERIFY2(t.elapsed() < 10000, qPrintable(QString::number(t.elapsed())));
         QVERIFY(!r.ok());
-        QVERIFY2(r.error.contains(QStringLiteral("cannot listen on port %1").arg(server.movePort)), qPrintable(r.error));
+        QVERIFY2(
+            r.error.contains(QStringLiteral("cannot listen on port %1").arg(server.movePort)), qPrintable(r.error));
         verifyNothingKept(cache.path(), m_set.ctSeriesUid);
     }
 
@@ -343,8 +349,9 @@ private Q_SLOTS:
         const PacsRetrieveResult r = PacsRetriever(server).retrieveSeries(request);
         QVERIFY(!r.ok());
         // Orthanc answers 0xC000 (unable to process) rather than 0xA801; either way the status is said in words.
-        QVERIFY2(r.error.contains(QStringLiteral("ended the retrieve with status 0x")) && r.error.contains(QStringLiteral("0 of 24")),
-                 qPrintable(r.error));
+        QVERIFY2(r.error.contains(QStringLiteral("ended the retrieve with status 0x"))
+                && r.error.contains(QStringLiteral("0 of 24")),
+            qPrintable(r.error));
         verifyNothingKept(cache.path(), m_set.ctSeriesUid);
     }
 

@@ -52,7 +52,7 @@ Run runApp(const QStringList &args)
 
 QJsonArray findJson(const QStringList &args)
 {
-    const Run r = runApp(QStringList{QStringLiteral("--json")} + args);
+    const Run r = runApp(QStringList { QStringLiteral("--json") } + args);
     if (r.exitCode != 0) {
         qWarning("exit %d: %s", r.exitCode, qPrintable(r.err));
         return {};
@@ -100,19 +100,20 @@ private Q_SLOTS:
         m_orthanc = std::make_unique<OrthancServer>();
         const QString started = m_orthanc->start();
         QVERIFY2(started.isEmpty(), qPrintable(started));
-        const QString stored = m_orthanc->store(QStringList{ct} + PacsTestData::pydicomFiles());
+        const QString stored = m_orthanc->store(QStringList { ct } + PacsTestData::pydicomFiles());
         QVERIFY2(stored.isEmpty(), qPrintable(stored));
         m_address = m_orthanc->server().address();
     }
 
     void echo()
     {
-        Run r = runApp({QStringLiteral("--pacs-echo"), m_address});
+        Run r = runApp({ QStringLiteral("--pacs-echo"), m_address });
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
-        r = runApp({QStringLiteral("--pacs-echo"), m_address, QStringLiteral("--calling-aet"), QStringLiteral("SOMEONE")});
+        r = runApp(
+            { QStringLiteral("--pacs-echo"), m_address, QStringLiteral("--calling-aet"), QStringLiteral("SOMEONE") });
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
-        r = runApp({QStringLiteral("--pacs-echo"),
-                     QStringLiteral("ORTHANCTEST@127.0.0.1:%1").arg(OrthancServer::freePort())});
+        r = runApp({ QStringLiteral("--pacs-echo"),
+            QStringLiteral("ORTHANCTEST@127.0.0.1:%1").arg(OrthancServer::freePort()) });
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains(QStringLiteral("cannot connect")), qPrintable(r.err));
     }
@@ -120,22 +121,23 @@ private Q_SLOTS:
     void badArgumentsExitTwo_data()
     {
         QTest::addColumn<QStringList>("args");
-        QTest::newRow("no address") << QStringList{QStringLiteral("--pacs-echo"), QStringLiteral("127.0.0.1:104")};
-        QTest::newRow("bad port") << QStringList{QStringLiteral("--pacs-echo"), QStringLiteral("A@h:0")};
-        QTest::newRow("long AE title") << QStringList{QStringLiteral("--pacs-echo"), QStringLiteral("ABCDEFGHIJKLMNOPQ@h:104")};
-        QTest::newRow("get without series") << QStringList{QStringLiteral("--pacs-get"), QStringLiteral("A@h:104")};
-        QTest::newRow("series not a UID") << QStringList{QStringLiteral("--pacs-get"), QStringLiteral("A@h:104"),
-                                                         QStringLiteral("--series"), QStringLiteral("../../etc")};
-        QTest::newRow("bad date") << QStringList{QStringLiteral("--pacs-find"), QStringLiteral("A@h:104"),
-                                                 QStringLiteral("--study-date"), QStringLiteral("2026-03-15")};
-        QTest::newRow("find with --out") << QStringList{QStringLiteral("--pacs-find"), QStringLiteral("A@h:104"),
-                                                        QStringLiteral("--out"), QStringLiteral("/tmp")};
-        QTest::newRow("two modes") << QStringList{QStringLiteral("--pacs-echo"), QStringLiteral("A@h:104"),
-                                                  QStringLiteral("--pacs-find"), QStringLiteral("A@h:104")};
-        QTest::newRow("move-port range") << QStringList{QStringLiteral("--pacs-get"), QStringLiteral("A@h:104"),
-                                                        QStringLiteral("--series"), QStringLiteral("1.2.3"),
-                                                        QStringLiteral("--move-port"), QStringLiteral("70000")};
-        QTest::newRow("patient alone") << QStringList{QStringLiteral("--patient"), QStringLiteral("X*")};
+        QTest::newRow("no address") << QStringList { QStringLiteral("--pacs-echo"), QStringLiteral("127.0.0.1:104") };
+        QTest::newRow("bad port") << QStringList { QStringLiteral("--pacs-echo"), QStringLiteral("A@h:0") };
+        QTest::newRow("long AE title") << QStringList { QStringLiteral("--pacs-echo"),
+            QStringLiteral("ABCDEFGHIJKLMNOPQ@h:104") };
+        QTest::newRow("get without series") << QStringList { QStringLiteral("--pacs-get"), QStringLiteral("A@h:104") };
+        QTest::newRow("series not a UID") << QStringList { QStringLiteral("--pacs-get"), QStringLiteral("A@h:104"),
+            QStringLiteral("--series"), QStringLiteral("../../etc") };
+        QTest::newRow("bad date") << QStringList { QStringLiteral("--pacs-find"), QStringLiteral("A@h:104"),
+            QStringLiteral("--study-date"), QStringLiteral("2026-03-15") };
+        QTest::newRow("find with --out") << QStringList { QStringLiteral("--pacs-find"), QStringLiteral("A@h:104"),
+            QStringLiteral("--out"), QStringLiteral("/tmp") };
+        QTest::newRow("two modes") << QStringList { QStringLiteral("--pacs-echo"), QStringLiteral("A@h:104"),
+            QStringLiteral("--pacs-find"), QStringLiteral("A@h:104") };
+        QTest::newRow("move-port range") << QStringList { QStringLiteral("--pacs-get"), QStringLiteral("A@h:104"),
+            QStringLiteral("--series"), QStringLiteral("1.2.3"), QStringLiteral("--move-port"),
+            QStringLiteral("70000") };
+        QTest::newRow("patient alone") << QStringList { QStringLiteral("--patient"), QStringLiteral("X*") };
     }
 
     void badArgumentsExitTwo()
@@ -148,7 +150,8 @@ private Q_SLOTS:
 
     void findJsonByNameDateAndModality()
     {
-        QJsonArray studies = findJson({QStringLiteral("--pacs-find"), m_address, QStringLiteral("--patient"), QStringLiteral("Palpate*")});
+        QJsonArray studies = findJson(
+            { QStringLiteral("--pacs-find"), m_address, QStringLiteral("--patient"), QStringLiteral("Palpate*") });
         QCOMPARE(studies.size(), 1);
         const QJsonObject s = studies.at(0).toObject();
         QCOMPARE(s.value(QStringLiteral("patient_name")).toString(), QStringLiteral("Palpate^Phantom"));
@@ -164,19 +167,25 @@ private Q_SLOTS:
         QCOMPARE(r.value(QStringLiteral("series_description")).toString(), QStringLiteral("Generated CT ball"));
         QCOMPARE(r.value(QStringLiteral("instances")).toInt(), 12);
 
-        studies = findJson({QStringLiteral("--pacs-find"), m_address, QStringLiteral("--study-date"), QStringLiteral("20040101-20041231")});
-        QCOMPARE(patients(studies), (QStringList{QStringLiteral("CompressedSamples^CT1"), QStringLiteral("CompressedSamples^MR1")}));
-        studies = findJson({QStringLiteral("--pacs-find"), m_address, QStringLiteral("--modality"), QStringLiteral("RTDOSE")});
-        QCOMPARE(patients(studies), QStringList{QStringLiteral("Lastname^Firstname")});
-        studies = findJson({QStringLiteral("--pacs-find"), m_address, QStringLiteral("--patient-id"), QStringLiteral("4MR1")});
-        QCOMPARE(patients(studies), QStringList{QStringLiteral("CompressedSamples^MR1")});
-        studies = findJson({QStringLiteral("--pacs-find"), m_address, QStringLiteral("--patient"), QStringLiteral("Nobody*")});
+        studies = findJson({ QStringLiteral("--pacs-find"), m_address, QStringLiteral("--study-date"),
+            QStringLiteral("20040101-20041231") });
+        QCOMPARE(patients(studies),
+            (QStringList { QStringLiteral("CompressedSamples^CT1"), QStringLiteral("CompressedSamples^MR1") }));
+        studies = findJson(
+            { QStringLiteral("--pacs-find"), m_address, QStringLiteral("--modality"), QStringLiteral("RTDOSE") });
+        QCOMPARE(patients(studies), QStringList { QStringLiteral("Lastname^Firstname") });
+        studies = findJson(
+            { QStringLiteral("--pacs-find"), m_address, QStringLiteral("--patient-id"), QStringLiteral("4MR1") });
+        QCOMPARE(patients(studies), QStringList { QStringLiteral("CompressedSamples^MR1") });
+        studies = findJson(
+            { QStringLiteral("--pacs-find"), m_address, QStringLiteral("--patient"), QStringLiteral("Nobody*") });
         QVERIFY(studies.isEmpty());
     }
 
     void findText()
     {
-        const Run r = runApp({QStringLiteral("--pacs-find"), m_address, QStringLiteral("--patient"), QStringLiteral("Palpate*")});
+        const Run r = runApp(
+            { QStringLiteral("--pacs-find"), m_address, QStringLiteral("--patient"), QStringLiteral("Palpate*") });
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QVERIFY(r.out.contains(m_set.ctSeriesUid.toLatin1()));
         QVERIFY(r.out.contains("12 instances"));
@@ -193,18 +202,18 @@ private Q_SLOTS:
     {
         QFETCH(bool, move);
         QTemporaryDir out;
-        QStringList args{QStringLiteral("--pacs-get"), m_address, QStringLiteral("--series"), m_set.ctSeriesUid,
-                         QStringLiteral("--out"), out.path()};
+        QStringList args { QStringLiteral("--pacs-get"), m_address, QStringLiteral("--series"), m_set.ctSeriesUid,
+            QStringLiteral("--out"), out.path() };
         if (move)
-            args << QStringLiteral("--move-port") << QString::number(m_orthanc->movePort()) << QStringLiteral("--move-aet")
-                 << QString::fromLatin1(OrthancServer::kMoveAeTitle);
+            args << QStringLiteral("--move-port") << QString::number(m_orthanc->movePort())
+                 << QStringLiteral("--move-aet") << QString::fromLatin1(OrthancServer::kMoveAeTitle);
         const Run r = runApp(args);
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         const QString folder = QDir(out.path()).filePath(m_set.ctSeriesUid);
         QCOMPARE(QString::fromLocal8Bit(r.out).trimmed(), folder);
         QCOMPARE(QDir(folder).entryList(QDir::Files).size(), 12);
         // The retrieved folder opens like any folder.
-        const Run info = runApp({QStringLiteral("--info"), folder});
+        const Run info = runApp({ QStringLiteral("--info"), folder });
         QVERIFY2(info.exitCode == 0, qPrintable(info.err));
         QVERIFY2(info.out.contains("48") && info.out.contains("12"), info.out.constData());
     }
@@ -212,14 +221,14 @@ private Q_SLOTS:
     void getFailuresExitOne()
     {
         QTemporaryDir out;
-        Run r = runApp({QStringLiteral("--pacs-get"), m_address, QStringLiteral("--series"), QStringLiteral("1.2.3.4.5"),
-                         QStringLiteral("--out"), out.path()});
+        Run r = runApp({ QStringLiteral("--pacs-get"), m_address, QStringLiteral("--series"),
+            QStringLiteral("1.2.3.4.5"), QStringLiteral("--out"), out.path() });
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains(QStringLiteral("has no series")), qPrintable(r.err));
         // C-MOVE to a destination Orthanc does not know.
-        r = runApp({QStringLiteral("--pacs-get"), m_address, QStringLiteral("--series"), m_set.ctSeriesUid,
-                     QStringLiteral("--out"), out.path(), QStringLiteral("--move-port"),
-                     QString::number(OrthancServer::freePort()), QStringLiteral("--move-aet"), QStringLiteral("STRANGER")});
+        r = runApp({ QStringLiteral("--pacs-get"), m_address, QStringLiteral("--series"), m_set.ctSeriesUid,
+            QStringLiteral("--out"), out.path(), QStringLiteral("--move-port"),
+            QString::number(OrthancServer::freePort()), QStringLiteral("--move-aet"), QStringLiteral("STRANGER") });
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains(QStringLiteral("ended the retrieve with status")), qPrintable(r.err));
         QVERIFY(QDir(out.path()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot).isEmpty());

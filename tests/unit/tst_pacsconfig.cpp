@@ -22,7 +22,8 @@ private Q_SLOTS:
     void addresses()
     {
         QString error;
-        const std::optional<PacsServer> s = PacsServer::fromAddress(QStringLiteral("ORTHANC@pacs.example.org:4242"), &error);
+        const std::optional<PacsServer> s
+            = PacsServer::fromAddress(QStringLiteral("ORTHANC@pacs.example.org:4242"), &error);
         QVERIFY2(s, qPrintable(error));
         QCOMPARE(s->calledAeTitle, QStringLiteral("ORTHANC"));
         QCOMPARE(s->host, QStringLiteral("pacs.example.org"));
@@ -30,8 +31,8 @@ private Q_SLOTS:
         QCOMPARE(s->callingAeTitle, QStringLiteral("PALPATE"));
         QCOMPARE(s->address(), QStringLiteral("ORTHANC@pacs.example.org:4242"));
         QCOMPARE(PacsServer::fromAddress(QStringLiteral("A@::1:104"))->host, QStringLiteral("::1"));
-        for (const char *bad : {"", "ORTHANC", "@host:104", "A@:104", "A@host", "A@host:", "A@host:0", "A@host:65536",
-                                "A@host:x", "ABCDEFGHIJKLMNOPQ@host:104", "A\\B@host:104"}) {
+        for (const char *bad : { "", "ORTHANC", "@host:104", "A@:104", "A@host", "A@host:", "A@host:0", "A@host:65536",
+                 "A@host:x", "ABCDEFGHIJKLMNOPQ@host:104", "A\\B@host:104" }) {
             QVERIFY2(!PacsServer::fromAddress(QString::fromLatin1(bad), &error), bad);
             QVERIFY(error.contains(QStringLiteral("AET@HOST:PORT")));
         }
@@ -66,7 +67,7 @@ private Q_SLOTS:
         QCOMPARE(q.studyDateRange(), QStringLiteral("-20031231"));
         QVERIFY(q.setStudyDateRange(QStringLiteral("20260315")));
         QCOMPARE(q.studyDateRange(), QStringLiteral("20260315"));
-        for (const char *bad : {"", "-", "2026-03-15", "20261301", "20260230-", "2026031", "20260315--20260316"})
+        for (const char *bad : { "", "-", "2026-03-15", "20261301", "20260230-", "2026031", "20260315--20260316" })
             QVERIFY2(!q.setStudyDateRange(QString::fromLatin1(bad)), bad);
         q.studyDateFrom = QStringLiteral("20260316");
         q.studyDateTo = QStringLiteral("20260315");
@@ -88,13 +89,13 @@ private Q_SLOTS:
         b.retrieveMethod = PacsServer::RetrieveMethod::Move;
         b.moveAeTitle = QStringLiteral("WS12STORE");
         b.movePort = 11113;
-        PacsServerSettings::save(settings, {a, b});
-        QCOMPARE(PacsServerSettings::load(settings), (QList<PacsServer>{a, b}));
-        PacsServerSettings::save(settings, {b});
-        QCOMPARE(PacsServerSettings::load(settings), QList<PacsServer>{b});
+        PacsServerSettings::save(settings, { a, b });
+        QCOMPARE(PacsServerSettings::load(settings), (QList<PacsServer> { a, b }));
+        PacsServerSettings::save(settings, { b });
+        QCOMPARE(PacsServerSettings::load(settings), QList<PacsServer> { b });
         // A hand-edited entry that cannot be used is dropped, not offered.
         settings.setValue(QStringLiteral("pacs/servers/1/port"), 0);
-        QCOMPARE(PacsServerSettings::load(settings), QList<PacsServer>{});
+        QCOMPARE(PacsServerSettings::load(settings), QList<PacsServer> {});
     }
 
     void cacheIsAllOrNothing()

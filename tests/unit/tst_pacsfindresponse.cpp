@@ -27,7 +27,8 @@ void writeSeed(const char *name, DcmDataset &ds)
     const QByteArray bytes = fuzz::encodePacsFindInput(ds);
     QVERIFY2(!bytes.isEmpty() && f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size(), name);
     DcmDataset decoded;
-    fuzz::decodePacsFindInput(reinterpret_cast<const std::uint8_t *>(bytes.constData()), std::size_t(bytes.size()), decoded);
+    fuzz::decodePacsFindInput(
+        reinterpret_cast<const std::uint8_t *>(bytes.constData()), std::size_t(bytes.size()), decoded);
     DcmDataset a(ds), b(decoded);
     QCOMPARE(PacsFindResponse::study(b), PacsFindResponse::study(a));
     DcmDataset c(ds), d(decoded);
@@ -134,7 +135,9 @@ private Q_SLOTS:
         DcmDataset study, series;
         studyKeys(study, uid.toLatin1().constData());
         seriesKeys(series, uid.toLatin1().constData(), "2");
-        writeSeed(qPrintable(QStringLiteral("bad-uid-") + QString::fromLatin1(QTest::currentDataTag()).replace(u' ', u'-')), study);
+        writeSeed(
+            qPrintable(QStringLiteral("bad-uid-") + QString::fromLatin1(QTest::currentDataTag()).replace(u' ', u'-')),
+            study);
         QString why;
         QVERIFY(!PacsFindResponse::study(study, &why));
         QVERIFY(why.contains(QStringLiteral("Study Instance UID")));

@@ -25,9 +25,8 @@ void PacsQueryAction::showDialog()
 {
     if (!m_dialog) {
         m_dialog = new PacsQueryDialog(m_window);
-        connect(m_dialog, &PacsQueryDialog::seriesRetrieved, m_window, [this](const QString &folder) {
-            m_window->openVolume(folder);
-        });
+        connect(m_dialog, &PacsQueryDialog::seriesRetrieved, m_window,
+            [this](const QString &folder) { m_window->openVolume(folder); });
     }
     // The servers may have changed in Preferences since the dialog was last shown.
     if (!m_dialog->isBusy())

@@ -40,9 +40,10 @@ PacsQueryDialog::PacsQueryDialog(QWidget *parent)
     : QDialog(parent), m_serverCombo(new QComboBox(this)), m_patientName(new QLineEdit(this)),
       m_patientId(new QLineEdit(this)), m_dateFrom(dateEdit(this, QStringLiteral("pacsDateFromEdit"), tr("YYYYMMDD"))),
       m_dateTo(dateEdit(this, QStringLiteral("pacsDateToEdit"), tr("YYYYMMDD"))), m_modality(new QComboBox(this)),
-      m_accession(new QLineEdit(this)), m_searchButton(new QPushButton(tr("&Search"), this)), m_view(new QTreeView(this)),
-      m_model(new PacsStudyModel(this)), m_proxy(new QSortFilterProxyModel(this)), m_status(new QLabel(this)),
-      m_progress(new QProgressBar(this)), m_retrieveButton(new QPushButton(tr("&Retrieve"), this)),
+      m_accession(new QLineEdit(this)), m_searchButton(new QPushButton(tr("&Search"), this)),
+      m_view(new QTreeView(this)), m_model(new PacsStudyModel(this)), m_proxy(new QSortFilterProxyModel(this)),
+      m_status(new QLabel(this)), m_progress(new QProgressBar(this)),
+      m_retrieveButton(new QPushButton(tr("&Retrieve"), this)),
       m_cancelButton(new QPushButton(tr("Cancel Retrieve"), this)), m_job(new PacsRetrieveJob(this))
 {
     setObjectName(QStringLiteral("pacsQueryDialog"));
@@ -54,9 +55,9 @@ PacsQueryDialog::PacsQueryDialog(QWidget *parent)
     m_patientId->setObjectName(QStringLiteral("pacsPatientIdEdit"));
     m_modality->setObjectName(QStringLiteral("pacsModalityCombo"));
     m_modality->setEditable(true);
-    m_modality->addItems({QString(), QStringLiteral("CT"), QStringLiteral("MR"), QStringLiteral("PT"), QStringLiteral("NM"),
-                          QStringLiteral("US"), QStringLiteral("CR"), QStringLiteral("DX"), QStringLiteral("XA"),
-                          QStringLiteral("RTDOSE")});
+    m_modality->addItems({ QString(), QStringLiteral("CT"), QStringLiteral("MR"), QStringLiteral("PT"),
+        QStringLiteral("NM"), QStringLiteral("US"), QStringLiteral("CR"), QStringLiteral("DX"), QStringLiteral("XA"),
+        QStringLiteral("RTDOSE") });
     m_accession->setObjectName(QStringLiteral("pacsAccessionEdit"));
     m_searchButton->setObjectName(QStringLiteral("pacsSearchButton"));
     m_searchButton->setDefault(true);
@@ -113,7 +114,7 @@ PacsQueryDialog::PacsQueryDialog(QWidget *parent)
     layout->addLayout(bottom);
 
     connect(m_searchButton, &QPushButton::clicked, this, &PacsQueryDialog::search);
-    for (QLineEdit *e : {m_patientName, m_patientId, m_dateFrom, m_dateTo, m_accession})
+    for (QLineEdit *e : { m_patientName, m_patientId, m_dateFrom, m_dateTo, m_accession })
         connect(e, &QLineEdit::returnPressed, this, &PacsQueryDialog::search);
     connect(m_retrieveButton, &QPushButton::clicked, this, &PacsQueryDialog::retrieveSelected);
     connect(m_cancelButton, &QPushButton::clicked, this, &PacsQueryDialog::cancelRetrieve);
@@ -123,14 +124,15 @@ PacsQueryDialog::PacsQueryDialog(QWidget *parent)
     });
     connect(m_view->selectionModel(), &QItemSelectionModel::currentChanged, this, &PacsQueryDialog::updateButtons);
     connect(&m_findWatcher, &QFutureWatcher<PacsFindResult>::finished, this,
-            [this] { showFindResult(m_findWatcher.result()); });
+        [this] { showFindResult(m_findWatcher.result()); });
     connect(m_job, &PacsRetrieveJob::progress, this,
-            [this](int item, int items, const QString &label, int received, int expected) {
-                m_progress->setMaximum(std::max(expected, 0)); // 0: busy indicator while the count is unknown
-                m_progress->setValue(std::max(received, 0));
-                m_progress->setFormat(items > 1 ? tr("%1 (%2 of %3): %v of %m instances").arg(label).arg(item + 1).arg(items)
-                                                : tr("%1: %v of %m instances").arg(label));
-            });
+        [this](int item, int items, const QString &label, int received, int expected) {
+            m_progress->setMaximum(std::max(expected, 0)); // 0: busy indicator while the count is unknown
+            m_progress->setValue(std::max(received, 0));
+            m_progress->setFormat(items > 1
+                    ? tr("%1 (%2 of %3): %v of %m instances").arg(label).arg(item + 1).arg(items)
+                    : tr("%1: %v of %m instances").arg(label));
+        });
     connect(m_job, &PacsRetrieveJob::finished, this, &PacsQueryDialog::retrieveFinished);
     updateButtons();
 }
@@ -218,11 +220,13 @@ void PacsQueryDialog::showFindResult(const PacsFindResult &result)
     m_model->setStudies(result.studies);
     const qsizetype n = result.studies.size();
     QString text = n == 0 ? tr("No studies match.")
-                   : n == 1 ? tr("1 study found: expand it for its series.")
-                            : tr("%1 studies found: expand a study for its series.").arg(n);
+        : n == 1          ? tr("1 study found: expand it for its series.")
+                          : tr("%1 studies found: expand a study for its series.").arg(n);
     if (!result.warnings.isEmpty())
-        text += QLatin1Char(' ') + tr("Skipped %1 response(s) from the server, e.g. %2.")
-                                       .arg(result.warnings.size()).arg(result.warnings.front());
+        text += QLatin1Char(' ')
+            + tr("Skipped %1 response(s) from the server, e.g. %2.")
+                  .arg(result.warnings.size())
+                  .arg(result.warnings.front());
     setStatus(text);
     if (!result.studies.isEmpty())
         m_view->setCurrentIndex(m_proxy->index(0, 0));
@@ -258,8 +262,8 @@ void PacsQueryDialog::retrieveSelected()
     m_progress->setRange(0, 0);
     m_progress->setFormat(items.front().label);
     setStatus(tr("Retrieving from %1 by %2…")
-                  .arg(server->displayName(), server->retrieveMethod == PacsServer::RetrieveMethod::Move ? tr("C-MOVE")
-                                                                                                         : tr("C-GET")));
+                  .arg(server->displayName(),
+                      server->retrieveMethod == PacsServer::RetrieveMethod::Move ? tr("C-MOVE") : tr("C-GET")));
     m_job->start(*server, items);
     updateButtons();
 }
@@ -290,11 +294,11 @@ void PacsQueryDialog::retrieveFinished(const QList<PacsRetrieveResult> &results)
     if (!last.ok()) {
         QString text = last.error;
         if (complete > 0)
-            text += QLatin1Char(' ') + tr("(The %1 series before it arrived complete and stay in the cache.)").arg(complete);
+            text += QLatin1Char(' ')
+                + tr("(The %1 series before it arrived complete and stay in the cache.)").arg(complete);
         setStatus(text, true);
         auto *box = new QMessageBox(last.cancelled ? QMessageBox::Information : QMessageBox::Warning,
-                                    last.cancelled ? tr("Retrieve cancelled") : tr("Retrieve failed"), text,
-                                    QMessageBox::Ok, this);
+            last.cancelled ? tr("Retrieve cancelled") : tr("Retrieve failed"), text, QMessageBox::Ok, this);
         box->setObjectName(QStringLiteral("pacsRetrieveErrorBox"));
         box->setAttribute(Qt::WA_DeleteOnClose);
         box->open();

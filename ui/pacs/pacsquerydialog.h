@@ -46,7 +46,6 @@ public Q_SLOTS:
 Q_SIGNALS:
     void seriesRetrieved(const QString &folder);
 
-
 private:
     void showFindResult(const PacsFindResult &result);
     void retrieveFinished(const QList<PacsRetrieveResult> &results);

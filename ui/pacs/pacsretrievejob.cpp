@@ -9,7 +9,7 @@ namespace palpate {
 PacsRetrieveJob::PacsRetrieveJob(QObject *parent) : QObject(parent)
 {
     connect(&m_watcher, &QFutureWatcher<QList<PacsRetrieveResult>>::finished, this,
-            [this] { Q_EMIT finished(m_watcher.result()); });
+        [this] { Q_EMIT finished(m_watcher.result()); });
 }
 
 PacsRetrieveJob::~PacsRetrieveJob()
@@ -46,12 +46,16 @@ void PacsRetrieveJob::start(const PacsServer &server, QList<Item> items)
             const Item &item = items[i];
             auto onProgress = [&](int received, int expected) {
                 // Queued to the GUI thread; the job may be gone by then, which QPointer notices there.
-                QMetaObject::invokeMethod(qApp, [=, label = item.label, n = int(items.size())] {
-                    if (self)
-                        Q_EMIT self->progress(i, n, label, received, expected);
-                }, Qt::QueuedConnection);
+                QMetaObject::invokeMethod(
+                    qApp,
+                    [=, label = item.label, n = int(items.size())] {
+                        if (self)
+                            Q_EMIT self->progress(i, n, label, received, expected);
+                    },
+                    Qt::QueuedConnection);
             };
-            results.append(PacsRetriever(server).retrieveSeries(item.request, onProgress, [&] { return cancel->load(); }));
+            results.append(
+                PacsRetriever(server).retrieveSeries(item.request, onProgress, [&] { return cancel->load(); }));
             if (!results.back().ok())
                 break;
         }

@@ -40,10 +40,12 @@ QLineEdit *aetEdit(QWidget *parent, const QString &name)
 PacsServersPage::PacsServersPage(const QList<PacsServer> &servers, QWidget *parent)
     : QWidget(parent), m_servers(servers), m_list(new QListWidget(this)), m_name(new QLineEdit(this)),
       m_calledAet(aetEdit(this, QStringLiteral("pacsCalledAetEdit"))), m_host(new QLineEdit(this)),
-      m_port(portSpin(this, QStringLiteral("pacsPortSpin"))), m_callingAet(aetEdit(this, QStringLiteral("pacsCallingAetEdit"))),
-      m_method(new QComboBox(this)), m_moveAet(aetEdit(this, QStringLiteral("pacsMoveAetEdit"))),
+      m_port(portSpin(this, QStringLiteral("pacsPortSpin"))),
+      m_callingAet(aetEdit(this, QStringLiteral("pacsCallingAetEdit"))), m_method(new QComboBox(this)),
+      m_moveAet(aetEdit(this, QStringLiteral("pacsMoveAetEdit"))),
       m_movePort(portSpin(this, QStringLiteral("pacsMovePortSpin"))), m_add(new QPushButton(tr("&Add"), this)),
-      m_remove(new QPushButton(tr("&Remove"), this)), m_test(new QPushButton(tr("&Test"), this)), m_testResult(new QLabel(this))
+      m_remove(new QPushButton(tr("&Remove"), this)), m_test(new QPushButton(tr("&Test"), this)),
+      m_testResult(new QLabel(this))
 {
     setObjectName(QStringLiteral("pacsServersPage"));
     m_list->setObjectName(QStringLiteral("pacsServerList"));
@@ -102,7 +104,8 @@ PacsServersPage::PacsServersPage(const QList<PacsServer> &servers, QWidget *pare
         const QString error = m_echo.result();
         m_test->setEnabled(true);
         m_testResult->setText(error.isEmpty() ? tr("The server answered C-ECHO.") : error);
-        m_testResult->setStyleSheet(error.isEmpty() ? QStringLiteral("color: #207020;") : QStringLiteral("color: #b00020;"));
+        m_testResult->setStyleSheet(
+            error.isEmpty() ? QStringLiteral("color: #207020;") : QStringLiteral("color: #b00020;"));
     });
     if (!m_servers.isEmpty())
         m_list->setCurrentRow(0);
@@ -119,9 +122,9 @@ void PacsServersPage::showServer(int row)
 {
     m_shown = row;
     const bool valid = row >= 0 && row < m_servers.size();
-    const PacsServer s = valid ? m_servers[row] : PacsServer{};
-    for (QWidget *w : std::initializer_list<QWidget *>{m_name, m_calledAet, m_host, m_port, m_callingAet, m_method,
-                                                       m_moveAet, m_movePort, m_remove, m_test})
+    const PacsServer s = valid ? m_servers[row] : PacsServer {};
+    for (QWidget *w : std::initializer_list<QWidget *> {
+             m_name, m_calledAet, m_host, m_port, m_callingAet, m_method, m_moveAet, m_movePort, m_remove, m_test })
         w->setEnabled(valid);
     m_name->setText(s.name);
     m_calledAet->setText(s.calledAeTitle);
@@ -145,7 +148,8 @@ void PacsServersPage::storeEdits()
     s.host = m_host->text().trimmed();
     s.port = m_port->value();
     s.callingAeTitle = m_callingAet->text().trimmed();
-    s.retrieveMethod = m_method->currentIndex() == 1 ? PacsServer::RetrieveMethod::Move : PacsServer::RetrieveMethod::Get;
+    s.retrieveMethod
+        = m_method->currentIndex() == 1 ? PacsServer::RetrieveMethod::Move : PacsServer::RetrieveMethod::Get;
     s.moveAeTitle = m_moveAet->text().trimmed();
     s.movePort = m_movePort->value();
 }

@@ -28,7 +28,7 @@ QString instancesText(int n)
 
 } // namespace
 
-PacsStudyModel::PacsStudyModel(QObject *parent) : QAbstractItemModel(parent) {}
+PacsStudyModel::PacsStudyModel(QObject *parent) : QAbstractItemModel(parent) { }
 
 void PacsStudyModel::setStudies(QList<PacsStudy> studies)
 {
@@ -178,14 +178,22 @@ QVariant PacsStudyModel::headerData(int section, Qt::Orientation orientation, in
     if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
         return {};
     switch (section) {
-    case Patient: return tr("Patient / series");
-    case PatientId: return tr("Patient ID");
-    case StudyDate: return tr("Date");
-    case Description: return tr("Description");
-    case Modality: return tr("Modality");
-    case Instances: return tr("Instances");
-    case Accession: return tr("Accession");
-    default: return {};
+    case Patient:
+        return tr("Patient / series");
+    case PatientId:
+        return tr("Patient ID");
+    case StudyDate:
+        return tr("Date");
+    case Description:
+        return tr("Description");
+    case Modality:
+        return tr("Modality");
+    case Instances:
+        return tr("Instances");
+    case Accession:
+        return tr("Accession");
+    default:
+        return {};
     }
 }
 

@@ -19,7 +19,7 @@ public:
         StudyUidRole = Qt::UserRole + 1,
         SeriesUidRole, // empty on a study row
         InstancesRole, // int, -1 when the server did not say
-        SortRole,      // numbers as numbers, text as text
+        SortRole, // numbers as numbers, text as text
     };
 
     explicit PacsStudyModel(QObject *parent = nullptr);
