@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // File ▸ Query/Retrieve and Preferences ▸ DICOM servers driven with real key and mouse events against Orthanc:
 // open the dialog by its shortcut, type a patient name, search, expand the study, pick its series, retrieve it, and
-// the volume opens (and lands in File ▸ Open Recent); Cancel in the middle of a C-MOVE leaves no series and opens
-// nothing; an unreachable server says so and keeps the current volume;
+// the volume opens (and lands in File ▸ Open Recent); Cancel or Escape in the middle of a C-MOVE leaves no series
+// and opens nothing; an unreachable server says so and keeps the current volume;
 // the Test button answers in words within 5 s. PALPATE_PACS_SCREENSHOT=FILE.png saves the dialog after the
 // retrieve (docs/pacs-dialog.png).
 #include "common/guitestmain.h"
@@ -77,7 +77,7 @@ private Q_SLOTS:
         const QString ct = m_data.filePath(QStringLiteral("ct"));
         QVERIFY(QDir().mkpath(ct));
         bool absent = false;
-        const QString generated = m_set.generate(kCtScript, ct, 16, &absent);
+        const QString generated = m_set.generate(kCtScript, ct, 48, &absent);
         if (absent)
             QSKIP(qPrintable(generated));
         QVERIFY2(generated.isEmpty(), qPrintable(generated));
@@ -134,7 +134,7 @@ private Q_SLOTS:
         QTest::keyClick(view, Qt::Key_Right); // expands the study
         QTRY_VERIFY(view->isExpanded(study));
         const QModelIndex series = view->model()->index(0, 0, study);
-        QCOMPARE(view->model()->index(0, PacsStudyModel::Instances, study).data().toString(), QStringLiteral("16"));
+        QCOMPARE(view->model()->index(0, PacsStudyModel::Instances, study).data().toString(), QStringLiteral("48"));
         clickIndex(view, series);
         QCOMPARE(view->currentIndex().data(PacsStudyModel::SeriesUidRole).toString(), m_set.ctSeriesUid);
         QVERIFY(retrieve->isEnabled());
@@ -206,7 +206,7 @@ private Q_SLOTS:
         QTRY_VERIFY(retrieve->isEnabled());
         clickIndex(view, view->model()->index(0, 0)); // the study: all its series
         click(retrieve);
-        // Orthanc sends about 20 instances a second here: Cancel lands in the middle of the series.
+        // Orthanc sends about 20 instances a second here: Cancel lands in the middle of the 48.
         QTRY_VERIFY_WITH_TIMEOUT(progress->isVisible() && progress->value() >= 2, 20000);
         click(cancel);
         QMessageBox *box = nullptr;
@@ -220,7 +220,17 @@ private Q_SLOTS:
         QVERIFY(!QDir(cache.partialFolder(m_set.ctSeriesUid)).exists());
         QVERIFY(!progress->isVisible());
         QVERIFY(retrieve->isEnabled());
-        dialog->reject();
+
+        // Escape in the middle of a retrieve closes the dialog at once and cancels: nothing kept, nothing opens.
+        click(retrieve);
+        QTRY_VERIFY_WITH_TIMEOUT(progress->isVisible() && progress->value() >= 2, 20000);
+        QTest::keyClick(dialog, Qt::Key_Escape);
+        QVERIFY(!dialog->isVisible());
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog->isBusy(), 20000);
+        QVERIFY(!dialog->findChild<QMessageBox *>(QStringLiteral("pacsRetrieveErrorBox")));
+        QVERIFY(!QDir(cache.seriesFolder(m_set.ctSeriesUid)).exists());
+        QVERIFY(!QDir(cache.partialFolder(m_set.ctSeriesUid)).exists());
+        QVERIFY(!window.workspace()->volume());
     }
 
     void testButtonAnswersInWords()

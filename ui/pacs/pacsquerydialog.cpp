@@ -297,6 +297,8 @@ void PacsQueryDialog::retrieveFinished(const QList<PacsRetrieveResult> &results)
             text += QLatin1Char(' ')
                 + tr("(The %1 series before it arrived complete and stay in the cache.)").arg(complete);
         setStatus(text, true);
+        if (last.cancelled && !isVisible())
+            return; // closed while retrieving: the user knows
         auto *box = new QMessageBox(last.cancelled ? QMessageBox::Information : QMessageBox::Warning,
             last.cancelled ? tr("Retrieve cancelled") : tr("Retrieve failed"), text, QMessageBox::Ok, this);
         box->setObjectName(QStringLiteral("pacsRetrieveErrorBox"));
@@ -311,10 +313,10 @@ void PacsQueryDialog::retrieveFinished(const QList<PacsRetrieveResult> &results)
 
 void PacsQueryDialog::reject()
 {
-    if (m_job->isRunning()) {
-        m_job->cancel();
-        m_job->waitForFinished();
-    }
+    // Closing cancels a retrieve without waiting for it (a stalled server answers only after its DIMSE timeout):
+    // the dialog is only hidden, and the job ends in the background, keeping nothing.
+    if (m_job->isRunning())
+        cancelRetrieve();
     QDialog::reject();
 }
 

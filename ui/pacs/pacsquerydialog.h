@@ -41,7 +41,7 @@ public Q_SLOTS:
     void search();
     void retrieveSelected();
     void cancelRetrieve();
-    void reject() override; // Close and Escape: cancels a running retrieve first
+    void reject() override; // Close and Escape: hide, cancelling a running retrieve
 
 Q_SIGNALS:
     void seriesRetrieved(const QString &folder);
