@@ -19,37 +19,62 @@ void ChainMail::configure(const glm::ivec3 &nodes, const glm::dvec3 &nodeSpacing
 {
     m_nodes = nodes;
     m_params = params;
-    for (int k = 0; k < 3; ++k) {
-        for (int a = 0; a < 3; ++a) {
-            const double h = nodeSpacingMm[a];
-            // Along the link's own axis the far node may run ahead by the stretch and fall back by the
-            // compression; across it, either way by the shear.
-            m_base[k][a][1] = (k == a ? params.stretch : params.shear) * h;
-            m_base[k][a][0] = (k == a ? params.compression : params.shear) * h;
-        }
+    m_h = nodeSpacingMm;
+    for (int c = 0; c < tissueClassCount; ++c) {
+        const LinkLimits &l = params.tissue[std::size_t(c)];
+        m_lim[c][0] = l.compression;
+        m_lim[c][1] = l.stretch;
+        m_lim[c][2] = l.shear;
     }
     const std::size_t n = std::size_t(nodes.x) * std::size_t(nodes.y) * std::size_t(nodes.z);
-    if (m_stiffness.size() != n)
-        m_stiffness.clear();
+    if (m_class.size() != n)
+        m_class.clear();
     if (m_pinned.size() != n)
         m_pinned.clear();
     m_seen.assign(n, 0u);
     m_done.assign(n, 0u);
     m_best.assign(n, 0.0);
     m_wave = 0;
+    setClasses(std::move(m_class));
 }
 
-void ChainMail::setStiffness(std::vector<float> stiffness)
+void ChainMail::setClasses(std::vector<TissueClass> classes)
 {
-    for (float &s : stiffness)
-        s = std::clamp(std::isfinite(s) ? s : 0.0f, 0.0f, 1.0f);
-    m_stiffness = std::move(stiffness);
-    m_uniform = std::all_of(m_stiffness.begin(), m_stiffness.end(), [&](float v) { return v == m_stiffness.front(); });
+    m_class = std::move(classes);
+    m_uniformClass = m_class.empty() ? TissueClass::Soft : m_class.front();
+    m_uniform = std::all_of(m_class.begin(), m_class.end(), [&](TissueClass c) { return c == m_uniformClass; });
+    updateBase();
+}
+
+void ChainMail::updateBase()
+{
+    bool present[tissueClassCount] = {};
+    if (m_class.empty())
+        present[std::size_t(TissueClass::Soft)] = true;
+    for (TissueClass c : m_class)
+        present[std::size_t(c)] = true;
+    for (int k = 0; k < 3; ++k)
+        for (int a = 0; a < 3; ++a)
+            for (int s = 0; s < 2; ++s) {
+                const int kind = kindOf(a, s ? 1 : -1, k);
+                m_base[k][a][s] = m_h[a] * m_lim[std::size_t(m_uniformClass)][kind];
+                double least = 0.0;
+                for (int c = 0; c < tissueClassCount; ++c)
+                    if (present[c] && m_lim[c][kind] > 0.0)
+                        least = least > 0.0 ? std::min(least, m_lim[c][kind]) : m_lim[c][kind];
+                m_reach[k][a][s] = m_h[a] * least;
+            }
 }
 
 void ChainMail::setPinned(std::vector<std::uint8_t> pinned)
 {
     m_pinned = std::move(pinned);
+}
+
+void ChainMail::setAnchor(const glm::dvec3 &centreBoxMm, double radiusMm)
+{
+    m_anchorCentre = centreBoxMm;
+    m_anchorR2 = radiusMm > 0.0 && std::isfinite(radiusMm) ? radiusMm * radiusMm : 0.0;
 }
 
 bool ChainMail::solve(DisplacementField &field, const std::vector<Seed> &seeds, DeltaRecorder &recorder)
@@ -79,23 +104,30 @@ bool ChainMail::sweepBox(int k, const glm::ivec3 &lo, const glm::ivec3 &hi)
     const glm::ivec3 B = hi - lo + 1;
     const std::int64_t bs[3] = {1, B.x, std::int64_t(B.x) * B.y};
     float *V = m_box.data();
-    const float *S = m_uniform ? nullptr : m_boxStiff.data();
-    const float uf = 1.0f - stiffness(0);
+    const std::uint8_t *S = m_uniform ? nullptr : m_boxClass.data();
     bool changed = false;
-    // One step of the running max (min): dst = max(dst, src - w * f), over n contiguous values when the link
+    // The slack of a link between two classes (the softer one's limits), per step direction.
+    float table[tissueClassCount * tissueClassCount];
+    auto fillTable = [&](int a, int sign) {
+        const int kind = kindOf(a, sign, k);
+        for (int c1 = 0; c1 < tissueClassCount; ++c1)
+            for (int c2 = 0; c2 < tissueClassCount; ++c2)
+                table[c1 * tissueClassCount + c2] = float(m_h[a] * m_lim[std::min(c1, c2)][kind]);
+    };
+    // One step of the running max (min): dst = max(dst, src - w), over n contiguous values when the link
     // runs along y or z (so it vectorises), or one value along x.
-    auto step = [&](float *dst, const float *src, const float *sd, const float *ss, std::int64_t n, float w) {
+    auto step = [&](float *dst, const float *src, const std::uint8_t *cd, const std::uint8_t *cs, std::int64_t n, float w) {
         if (!S) {
-            const float ww = w * uf;
             for (std::int64_t j = 0; j < n; ++j) {
-                const float cand = Raise ? src[j] - ww : src[j] + ww;
+                const float cand = Raise ? src[j] - w : src[j] + w;
                 dst[j] = Raise ? std::max(dst[j], cand) : std::min(dst[j], cand);
             }
             return;
         }
         bool ch = false;
         for (std::int64_t j = 0; j < n; ++j) {
-            const float cand = Raise ? src[j] - w * (1.0f - 0.5f * (sd[j] + ss[j])) : src[j] + w * (1.0f - 0.5f * (sd[j] + ss[j]));
+            const float ww = table[cd[j] * tissueClassCount + cs[j]];
+            const float cand = Raise ? src[j] - ww : src[j] + ww;
             const bool better = Raise ? cand > dst[j] : cand < dst[j];
             dst[j] = better ? cand : dst[j];
             ch |= better;
@@ -108,12 +140,15 @@ bool ChainMail::sweepBox(int k, const glm::ivec3 &lo, const glm::ivec3 &hi)
         // Forward (from i-1 to i) and backward (from i+1 to i) link slacks; see wave() for the directions.
         const float wf = float(Raise ? m_base[k][a][0] : m_base[k][a][1]);
         const float wb = float(Raise ? m_base[k][a][1] : m_base[k][a][0]);
+        // Forward steps go from i-1 to i: the link's far node is i, so raising checks its compression
+        // (sign -1 from i's side) and lowering its stretch; backward steps the mirror.
+        const int fwdSign = Raise ? -1 : 1;
         if (a == 0 && !S) {
             // Each row is a dependency chain (max after subtract); run eight rows side by side so the chains
             // overlap instead of waiting on each other.
             constexpr int lanes = 8;
             const std::int64_t rows = std::int64_t(B.y) * B.z;
-            const float wwf = wf * uf, wwb = wb * uf;
+            const float wwf = wf, wwb = wb;
             std::int64_t r = 0;
             for (; r + lanes <= rows; r += lanes) {
                 float *line = V + r * B.x;
@@ -140,11 +175,13 @@ bool ChainMail::sweepBox(int k, const glm::ivec3 &lo, const glm::ivec3 &hi)
         if (a == 0) {
             for (std::int64_t r = 0; r < std::int64_t(B.y) * B.z; ++r) {
                 float *line = V + r * B.x;
-                const float *sl = S ? S + r * B.x : nullptr;
+                const std::uint8_t *sl = S + r * B.x;
+                fillTable(a, fwdSign);
                 for (int i = 1; i < B.x; ++i)
-                    step(line + i, line + i - 1, sl ? sl + i : nullptr, sl ? sl + i - 1 : nullptr, 1, wf);
+                    step(line + i, line + i - 1, sl + i, sl + i - 1, 1, wf);
+                fillTable(a, -fwdSign);
                 for (int i = B.x - 2; i >= 0; --i)
-                    step(line + i, line + i + 1, sl ? sl + i : nullptr, sl ? sl + i + 1 : nullptr, 1, wb);
+                    step(line + i, line + i + 1, sl + i, sl + i + 1, 1, wb);
             }
             continue;
         }
@@ -154,9 +191,13 @@ bool ChainMail::sweepBox(int k, const glm::ivec3 &lo, const glm::ivec3 &hi)
         const std::int64_t st = bs[a];
         for (int o = 0; o < outer; ++o) {
             float *base = V + (a == 1 ? o * bs[2] : 0);
-            const float *sbase = S ? S + (a == 1 ? o * bs[2] : 0) : nullptr;
+            const std::uint8_t *sbase = S ? S + (a == 1 ? o * bs[2] : 0) : nullptr;
+            if (S)
+                fillTable(a, fwdSign);
             for (int i = 1; i < B[a]; ++i)
                 step(base + i * st, base + (i - 1) * st, sbase ? sbase + i * st : nullptr, sbase ? sbase + (i - 1) * st : nullptr, run, wf);
+            if (S)
+                fillTable(a, -fwdSign);
             for (int i = B[a] - 2; i >= 0; --i)
                 step(base + i * st, base + (i + 1) * st, sbase ? sbase + i * st : nullptr, sbase ? sbase + (i + 1) * st : nullptr, run, wb);
         }
@@ -187,13 +228,12 @@ ChainMail::SweepResult ChainMail::sweepWave(DisplacementField &field, int k, con
     }
     if (!any)
         return SweepResult::Done;
-    // The box the move can reach through links of the node stiffness (uniform) or of soft tissue (otherwise;
-    // stiffer links carry it further, which the face check below catches).
-    const double factor = m_uniform ? 1.0 - double(stiffness(0)) : 1.0;
+    // The box the move can reach through the least slack of the classes present (exact for one class; where
+    // stiffer links carry it further, the face check below grows the box).
     glm::ivec3 lo, hi;
     for (int a = 0; a < 3; ++a) {
-        const double wHigh = (Raise ? m_base[k][a][0] : m_base[k][a][1]) * factor;
-        const double wLow = (Raise ? m_base[k][a][1] : m_base[k][a][0]) * factor;
+        const double wHigh = Raise ? m_reach[k][a][0] : m_reach[k][a][1];
+        const double wLow = Raise ? m_reach[k][a][1] : m_reach[k][a][0];
         // Reach in nodes, clamped before the int conversion (a near-zero slack would overflow it).
         auto reach = [&](double w) { return int(std::min(std::ceil(maxMove / w), double(m_nodes[a]))); };
         lo[a] = wLow > 0.0 ? std::max(0, slo[a] - reach(wLow) - 1) : 0;
@@ -209,7 +249,7 @@ ChainMail::SweepResult ChainMail::sweepWave(DisplacementField &field, int k, con
         bs[2] = std::int64_t(B.x) * B.y;
         m_box.resize(std::size_t(bs[2] * B.z));
         if (!m_uniform)
-            m_boxStiff.resize(m_box.size());
+            m_boxClass.resize(m_box.size());
         std::size_t b = 0;
         for (int z = 0; z < B.z; ++z)
             for (int y = 0; y < B.y; ++y) {
@@ -217,7 +257,7 @@ ChainMail::SweepResult ChainMail::sweepWave(DisplacementField &field, int k, con
                 for (int x = 0; x < B.x; ++x, ++b) {
                     m_box[b] = u[g0 + std::size_t(x)][k];
                     if (!m_uniform)
-                        m_boxStiff[b] = m_stiffness[g0 + std::size_t(x)];
+                        m_boxClass[b] = std::uint8_t(m_class[g0 + std::size_t(x)]);
                 }
             }
         for (std::size_t si = 0; si < seeds.size(); ++si) {
@@ -274,7 +314,7 @@ ChainMail::SweepResult ChainMail::sweepWave(DisplacementField &field, int k, con
                 const float nv = m_box[b];
                 if (nv == u[g][k])
                     continue;
-                if (isPinned(std::int64_t(g))) {
+                if (isPinnedAt(g, lo.x + x, lo.y + y, lo.z + z, k)) {
                     if (dhi.x >= 0) // nothing written yet: dlo is still INT_MAX
                         recorder.extendDirtyBox(dlo + lo, dhi + lo);
                     return SweepResult::PinnedHit;
@@ -330,7 +370,7 @@ bool ChainMail::wave(DisplacementField &field, int k, const std::vector<Seed> &s
         if (m_done[j] == w || v != m_best[j])
             continue; // already final, or a stale entry superseded by a better one
         m_done[j] = w;
-        if (isPinned(e.node))
+        if (isPinnedAt(j, e.x, e.y, e.z, k))
             return false;
         recorder.note(e.node, u[j]);
         recorder.extendDirtyBox(glm::ivec3(e.x, e.y, e.z), glm::ivec3(e.x, e.y, e.z));
@@ -373,11 +413,14 @@ void ChainMail::relax(DisplacementField &field, const std::vector<std::int64_t> 
     for (int it = 0; it < iterations; ++it) {
         for (std::size_t idx = 0; idx < nodes.size(); ++idx) {
             const std::int64_t j = nodes[idx];
-            if ((!fixed.empty() && fixed[idx]) || isPinned(j))
+            if (!fixed.empty() && fixed[idx])
                 continue;
             const int c[3] = {int(j % sx), int((j / sx) % m_nodes.y), int(j / stride[2])};
+            const bool tissueOnly = tissueClass(j) != TissueClass::Void;
             glm::vec3 nu = u[std::size_t(j)];
             for (int k = 0; k < 3; ++k) {
+                if (isPinnedAt(std::size_t(j), c[0], c[1], c[2], k))
+                    continue;
                 double sum = 0.0, wsum = 0.0, lo = -1e300, hi = 1e300;
                 for (int a = 0; a < 3; ++a) {
                     for (int sign = -1; sign <= 1; sign += 2) {
@@ -385,8 +428,10 @@ void ChainMail::relax(DisplacementField &field, const std::vector<std::int64_t> 
                             continue;
                         const std::int64_t nb = j + sign * stride[a];
                         const double un = u[std::size_t(nb)][k];
-                        sum += wgt[a] * un;
-                        wsum += wgt[a];
+                        if (!tissueOnly || tissueClass(nb) != TissueClass::Void) {
+                            sum += wgt[a] * un;
+                            wsum += wgt[a];
+                        }
                         hi = std::min(hi, un + slack(nb, j, a, -sign, k));
                         lo = std::max(lo, un - slack(j, nb, a, sign, k));
                     }

@@ -5,15 +5,17 @@
 #include "core/deform/deltarecorder.h"
 #include "core/deform/displacementfield.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
 namespace palpate {
 
-// 3D ChainMail (Gibson 1997) with per-node stiffness (Enhanced ChainMail, Schill 1998) on a DisplacementField.
+// 3D ChainMail (Gibson 1997) with per-node material classes (void, soft, stiff, bone; in the spirit of Enhanced
+// ChainMail, Schill 1998) on a DisplacementField.
 //
 // Each link limit is a bound on the difference of one displacement component between two neighbours,
-//   u_to[k] - u_from[k] <= slack(from -> to, k)   (>= 0, from the physical limits and the two stiffnesses),
+//   u_to[k] - u_from[k] <= slack(from -> to, k)   (>= 0, the limit of the softer of the two nodes' classes),
 // so the three components decouple and each is a system of difference constraints. Moving seed nodes up to
 // their targets and every other node the least it must is then the smallest consistent function above the
 // targets, max_s (t_s - dist(node -> s)): a multi-source Dijkstra wave, ordered by value so a node is final
@@ -39,17 +41,45 @@ public:
     const ChainMailParams &params() const { return m_params; }
     const glm::ivec3 &nodes() const { return m_nodes; }
 
-    // Per-node stiffness 0..1 (empty: all 0) and pinned flags (empty: none), node order of the field.
-    void setStiffness(std::vector<float> stiffness);
+    // Per-node class (empty: all soft) and pinned flags (empty: none), node order of the field.
+    void setClasses(std::vector<TissueClass> classes);
     void setPinned(std::vector<std::uint8_t> pinned);
-    float stiffness(std::int64_t node) const { return m_stiffness.empty() ? 0.0f : m_stiffness[std::size_t(node)]; }
-    bool isPinned(std::int64_t node) const { return !m_pinned.empty() && m_pinned[std::size_t(node)] != 0; }
-    const std::vector<float> &stiffnessValues() const { return m_stiffness; }
+    TissueClass tissueClass(std::int64_t node) const { return m_class.empty() ? TissueClass::Soft : m_class[std::size_t(node)]; }
+    const std::vector<TissueClass> &classes() const { return m_class; }
+    // Anchoring for the next operations: every tissue node whose rest position (box mm) lies farther than
+    // radiusMm from centre is pinned too (air is not: it may give way anywhere, up to the pinned box faces). A
+    // radius <= 0 turns it off.
+    void setAnchor(const glm::dvec3 &centreBoxMm, double radiusMm);
+    // Whether any component of the node is held: by a pin, on a pinned box face (ChainMailParams::pinBorder), or
+    // anchored. A void node on a face holds only the component normal to it: air may slide along the box
+    // faces, which stay where they are as a boundary (nothing crosses them), as tissue on a face stays whole.
+    bool isPinned(std::int64_t node) const
+    {
+        const std::int64_t sx = m_nodes.x, sxy = sx * m_nodes.y;
+        const int x = int(node % sx), y = int((node / sx) % m_nodes.y), z = int(node / sxy);
+        return (!m_pinned.empty() && m_pinned[std::size_t(node)] != 0) || (m_params.pinBorder && onFace(x, y, z))
+            || (m_anchorR2 > 0.0 && tissueClass(node) != TissueClass::Void && isAnchored(x, y, z));
+    }
+    // Whether component k of the node is held.
+    bool isPinnedAt(std::size_t node, int x, int y, int z, int k) const
+    {
+        if (!m_pinned.empty() && m_pinned[node] != 0)
+            return true;
+        const bool isVoid = !m_class.empty() && m_class[node] == TissueClass::Void;
+        if (m_params.pinBorder && onFace(x, y, z)) {
+            const int c = k == 0 ? x : k == 1 ? y : z;
+            if (!isVoid || c == 0 || c == m_nodes[k] - 1)
+                return true;
+        }
+        return m_anchorR2 > 0.0 && !isVoid && isAnchored(x, y, z);
+    }
 
     // How far component k of `to` may exceed that of `from`, where to = from + sign * e_axis.
     double slack(std::int64_t from, std::int64_t to, int axis, int sign, int component) const
     {
-        return m_base[component][axis][sign > 0 ? 1 : 0] * (1.0 - 0.5 * (double(stiffness(from)) + double(stiffness(to))));
+        // A link takes the limits of its softer end (tissueclass.h).
+        const std::size_t c = std::min(std::size_t(tissueClass(from)), std::size_t(tissueClass(to)));
+        return m_h[axis] * m_lim[c][kindOf(axis, sign, component)];
     }
 
     // Moves each seed's components towards its target (raising where the target is above, lowering where
@@ -57,9 +87,10 @@ public:
     // changed (restore it from the recorder), when a pinned node would have had to move.
     bool solve(DisplacementField &field, const std::vector<Seed> &seeds, DeltaRecorder &recorder);
 
-    // Gauss-Seidel smoothing of `nodes` toward the mean of their neighbours, each step clamped to what every
-    // link of the node allows, so the constraints keep holding. Nodes flagged in `fixed` (same order as
-    // `nodes`, may be empty) and pinned nodes stay.
+    // Gauss-Seidel smoothing of `nodes` toward the mean of their neighbours (tissue nodes average over tissue
+    // neighbours only: air pulls on nothing), each step clamped to what every link of the node allows, so the
+    // constraints keep holding. Nodes flagged in `fixed` (same order as `nodes`, may be empty) and pinned
+    // nodes stay.
     void relax(DisplacementField &field, const std::vector<std::int64_t> &nodes, const std::vector<std::uint8_t> &fixed,
                int iterations, DeltaRecorder &recorder) const;
 
@@ -67,6 +98,19 @@ public:
     double maxViolationMm(const DisplacementField &field) const;
 
 private:
+    // 0 compression, 1 stretch, 2 shear: which limit a link along `axis` towards `sign` puts on `component`.
+    static int kindOf(int axis, int sign, int component) { return component != axis ? 2 : sign > 0 ? 1 : 0; }
+    bool isAnchored(int x, int y, int z) const
+    {
+        const glm::dvec3 d = glm::dvec3(x, y, z) * m_h - m_anchorCentre;
+        return glm::dot(d, d) > m_anchorR2;
+    }
+    bool onFace(int x, int y, int z) const
+    {
+        return x == 0 || y == 0 || z == 0 || x == m_nodes.x - 1 || y == m_nodes.y - 1 || z == m_nodes.z - 1;
+    }
+    void updateBase();
+
     enum class SweepResult { Done, PinnedHit, NotConverged };
     template <bool Raise>
     SweepResult sweepWave(DisplacementField &field, int component, const std::vector<Seed> &seeds, DeltaRecorder &recorder);
@@ -84,9 +128,14 @@ private:
 
     glm::ivec3 m_nodes{0};
     ChainMailParams m_params;
-    double m_base[3][3][2] = {}; // [component][link axis][sign < 0, sign > 0], mm
-    std::vector<float> m_stiffness;
+    double m_base[3][3][2] = {}; // uniform class: [component][link axis][sign < 0, sign > 0], mm
+    double m_reach[3][3][2] = {}; // the smallest non-zero slack of the classes present, mm (0: none)
+    double m_lim[tissueClassCount][3] = {}; // [class][compression, stretch, shear], fractions
+    glm::dvec3 m_h{1.0};
+    std::vector<TissueClass> m_class;
     std::vector<std::uint8_t> m_pinned;
+    glm::dvec3 m_anchorCentre{0.0};
+    double m_anchorR2 = 0.0;
 
     // Scratch, valid for a node only when its stamp equals the current wave: no per-wave clearing.
     std::vector<std::uint32_t> m_seen;
@@ -95,9 +144,10 @@ private:
     std::uint32_t m_wave = 0;
     std::vector<HeapEntry> m_heap;
     std::vector<glm::vec3> m_seedStart;
-    bool m_uniform = true; // every node equally stiff: one round of axis sweeps is exact
-    std::vector<float> m_box;       // the sweep's values over its node box (float, as stored: one rounding per link)
-    std::vector<float> m_boxStiff;  // and the stiffness there, when not uniform
+    bool m_uniform = true; // every node of one class: one round of axis sweeps is exact
+    TissueClass m_uniformClass = TissueClass::Soft;
+    std::vector<float> m_box;              // the sweep's values over its node box (float, as stored: one rounding per link)
+    std::vector<std::uint8_t> m_boxClass;  // and the classes there, when not uniform
 };
 
 } // namespace palpate

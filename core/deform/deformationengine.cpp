@@ -14,7 +14,8 @@ namespace palpate {
 
 namespace {
 // How many halvings of an operation to try when pinned nodes stop it at full strength.
-constexpr int pinBisectionSteps = 10;
+// Six: the drag that saturates is found to 1/64 of itself, and each try is a whole solve.
+constexpr int pinBisectionSteps = 6;
 } // namespace
 
 DeformationEngine::DeformationEngine() = default;
@@ -30,8 +31,10 @@ void DeformationEngine::setVolume(const VolumeGeometry &volume, const glm::ivec3
     m_volume = volume;
     m_field = DisplacementField(DeformationGrid::clampNodeCounts(nodes), volume.boxSizeMm());
     m_strokes.clear();
-    m_stiffnessVolume.reset();
-    m_stiffnessTf = TransferFunction();
+    m_materialVolume.reset();
+    m_materialTf = TransferFunction();
+    m_ctAir = false;
+    m_material = NodeMaterial();
     m_userPins.clear();
     m_maxDisplacementBound = 0.0f;
     rebuildMail();
@@ -52,9 +55,7 @@ bool DeformationEngine::setParams(const ChainMailParams &params)
 {
     if (!params.isValid())
         return false;
-    const std::vector<float> stiffness = m_mail.stiffnessValues();
-    m_mail.configure(m_field.nodes(), m_field.nodeSpacingMm(), params);
-    m_mail.setStiffness(stiffness);
+    m_mail.configure(m_field.nodes(), m_field.nodeSpacingMm(), params); // keeps the classes
     updatePins();
     return true;
 }
@@ -63,38 +64,79 @@ void DeformationEngine::rebuildMail()
 {
     m_mail.configure(m_field.nodes(), m_field.nodeSpacingMm(), m_mail.params());
     m_isSeed.assign(std::size_t(m_field.nodeCount()), 0u);
-    sampleStiffness();
+    m_lastSeeds.clear();
+    classifyNodes();
     updatePins();
 }
 
-void DeformationEngine::setStiffnessSource(ConstVolumePtr volume, const TransferFunction &tf)
+void DeformationEngine::setMaterialSource(ConstVolumePtr volume, const TransferFunction &tf)
 {
-    m_stiffnessVolume = std::move(volume);
-    m_stiffnessTf = TransferFunction();
-    m_stiffnessTf.setStiffnessCurve(tf.stiffnessCurve());
-    sampleStiffness();
+    if (volume && !volume->geometry().sameGrid(m_volume)) {
+        qCWarning(lcDeform) << "material volume does not match the deformed volume's grid; using uniform soft tissue";
+        volume.reset();
+    }
+    const bool rescan = volume != m_materialVolume || m_material.nodes() != m_field.nodes();
+    m_materialVolume = std::move(volume);
+    m_materialTf = tf;
+    m_ctAir = m_materialVolume && NodeMaterial::isCt(*m_materialVolume);
+    if (rescan)
+        m_material = NodeMaterial();
+    classifyNodes();
 }
 
-void DeformationEngine::sampleStiffness()
+void DeformationEngine::classifyNodes()
 {
-    if (!m_stiffnessVolume || m_stiffnessTf.stiffnessCurve().empty() || m_field.isEmpty()) {
-        m_mail.setStiffness({});
+    if (!m_materialVolume || m_field.isEmpty()) {
+        m_mail.setClasses({});
         return;
     }
-    if (!m_stiffnessVolume->geometry().sameGrid(m_volume)) {
-        qCWarning(lcDeform) << "stiffness volume does not match the deformed volume's grid; using uniform stiffness";
-        m_mail.setStiffness({});
-        return;
-    }
-    const glm::ivec3 n = m_field.nodes();
-    std::vector<float> s(std::size_t(m_field.nodeCount()));
-    for (int c = 0; c < n.z; ++c)
-        for (int b = 0; b < n.y; ++b)
-            for (int a = 0; a < n.x; ++a) {
-                const glm::dvec3 index = DeformationGrid::indexFromBoxMm(m_volume, m_field.nodeRestPosition(a, b, c));
-                s[std::size_t(m_field.nodeIndex(a, b, c))] = float(m_stiffnessTf.sampleStiffness(m_stiffnessVolume->sampleLinear(index)));
+    if (m_material.isEmpty() || m_material.nodes() != m_field.nodes())
+        m_material.build(*m_materialVolume, m_field.nodes());
+    m_mail.setClasses(m_material.classify(m_materialTf, m_ctAir));
+}
+
+bool DeformationEngine::isTissueAt(const glm::dvec3 &restBoxMm) const
+{
+    if (!m_materialVolume)
+        return true;
+    const double v = m_materialVolume->sampleLinear(DeformationGrid::indexFromBoxMm(m_volume, restBoxMm));
+    return NodeMaterial::isTissueValue(v, m_materialTf, m_ctAir);
+}
+
+DeformationEngine::Contact DeformationEngine::contact(const glm::dvec3 &centre, double radiusMm) const
+{
+    Contact c;
+    if (!(radiusMm > 0.0))
+        return c;
+    // Sample points on a lattice through the sphere, each taken back to its rest position by fixed-point
+    // iteration (the field's limits keep it a contraction; a contact test needs no better than a voxel).
+    const glm::dvec3 sp = m_volume.spacing;
+    const double step = std::max({std::min({sp.x, sp.y, sp.z}), radiusMm / 10.0, 0.25});
+    const int n = int(std::ceil(radiusMm / step));
+    const glm::dvec3 box = m_volume.boxSizeMm();
+    int hits = 0;
+    for (int k = -n; k <= n; ++k)
+        for (int j = -n; j <= n; ++j)
+            for (int i = -n; i <= n; ++i) {
+                const glm::dvec3 d = glm::dvec3(i, j, k) * step;
+                if (glm::dot(d, d) > radiusMm * radiusMm)
+                    continue;
+                const glm::dvec3 y = centre + d;
+                if (glm::any(glm::lessThan(y, glm::dvec3(0.0))) || glm::any(glm::greaterThan(y, box)))
+                    continue;
+                glm::dvec3 x = y;
+                for (int it = 0; it < 12; ++it)
+                    x = y - m_field.sample(x);
+                if (!isTissueAt(x))
+                    continue;
+                c.meanOffset += d;
+                ++hits;
             }
-    m_mail.setStiffness(std::move(s));
+    if (hits > 0) {
+        c.touching = true;
+        c.meanOffset /= double(hits);
+    }
+    return c;
 }
 
 void DeformationEngine::setPinnedNodes(std::vector<std::uint8_t> pinned)
@@ -105,18 +147,7 @@ void DeformationEngine::setPinnedNodes(std::vector<std::uint8_t> pinned)
 
 void DeformationEngine::updatePins()
 {
-    if (!m_mail.params().pinBorder) {
-        m_mail.setPinned(m_userPins);
-        return;
-    }
-    const glm::ivec3 n = m_field.nodes();
-    std::vector<std::uint8_t> p = m_userPins.empty() ? std::vector<std::uint8_t>(std::size_t(m_field.nodeCount()), 0u) : m_userPins;
-    for (int c = 0; c < n.z; ++c)
-        for (int b = 0; b < n.y; ++b)
-            for (int a = 0; a < n.x; ++a)
-                if (a == 0 || b == 0 || c == 0 || a == n.x - 1 || b == n.y - 1 || c == n.z - 1)
-                    p[std::size_t(m_field.nodeIndex(a, b, c))] = 1u;
-    m_mail.setPinned(std::move(p));
+    m_mail.setPinned(m_userPins); // the box faces are ChainMail's own (ChainMailParams::pinBorder)
 }
 
 double DeformationEngine::grabWeight(double d, double r)
@@ -127,7 +158,7 @@ double DeformationEngine::grabWeight(double d, double r)
     return q * q;
 }
 
-DeformationDelta DeformationEngine::grab(const glm::dvec3 &point, double radiusMm, const glm::dvec3 &dragMm)
+DeformationDelta DeformationEngine::grab(const glm::dvec3 &point, double radiusMm, const glm::dvec3 &dragMm, double influenceMm)
 {
     if (m_field.isEmpty() || !std::isfinite(radiusMm) || !std::isfinite(point.x + point.y + point.z)
         || !std::isfinite(dragMm.x + dragMm.y + dragMm.z))
@@ -143,28 +174,35 @@ DeformationDelta DeformationEngine::grab(const glm::dvec3 &point, double radiusM
         std::int64_t index;
         double weight;
     };
+    Stroke stroke{Stroke::Kind::Grab, point, dragMm, radiusMm};
+    stroke.influence = influenceMm < 0.0 ? defaultInfluenceMm(radiusMm) : influenceMm;
+    anchorFor(point, radiusMm, stroke.influence);
     std::vector<Node> region;
+    const bool grabbedBone = m_materialVolume && isTissueAt(point)
+        && NodeMaterial::classOfTissue(m_materialTf.sampleStiffness(
+               m_materialVolume->sampleLinear(DeformationGrid::indexFromBoxMm(m_volume, point)))) == TissueClass::Bone;
     for (int c = lo.z; c <= hi.z; ++c)
         for (int b = lo.y; b <= hi.y; ++b)
             for (int a = lo.x; a <= hi.x; ++a) {
                 const double w = grabWeight(glm::length(m_field.nodeRestPosition(a, b, c) - point), r);
-                if (w > 0.0)
+                // Air is not held by the probe: it only follows the tissue it touches. Nor is bone, unless bone
+                // is what was grabbed: soft tissue slides over it, bone moves only as one body.
+                const TissueClass cls = nodeClass(m_field.nodeIndex(a, b, c));
+                if (w > 0.0 && cls != TissueClass::Void && (cls != TissueClass::Bone || grabbedBone)
+                    && !m_mail.isPinned(m_field.nodeIndex(a, b, c)))
                     region.push_back({m_field.nodeIndex(a, b, c), w});
             }
-    // Scale the falloff so that it interpolates to 1 at the grabbed point: the material point then follows
-    // the drag exactly whatever the node spacing, instead of by the falloff at the nearest nodes.
-    const glm::dvec3 g = glm::clamp(point / h, glm::dvec3(0.0), glm::dvec3(n - 1));
-    const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(g)), n - 2);
-    const glm::dvec3 f = g - glm::dvec3(i0);
-    double atPoint = 0.0;
-    for (int corner = 0; corner < 8; ++corner) {
-        const glm::ivec3 o(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
-        const glm::dvec3 b = glm::mix(1.0 - f, f, glm::dvec3(o));
-        atPoint += b.x * b.y * b.z * grabWeight(glm::length(m_field.nodeRestPosition(i0.x + o.x, i0.y + o.y, i0.z + o.z) - point), r);
+    // The eight corners of the grabbed point's cell move by the whole drag, so the material point follows it
+    // exactly whatever the node spacing; the other nodes by the falloff. (Scaling the whole falloff up to the
+    // same end would flatten its top into a plateau, and a wider plateau reaches the anchored surroundings
+    // sooner: the drag would saturate earlier.)
+    const glm::dvec3 gp = glm::clamp(point / h, glm::dvec3(0.0), glm::dvec3(n - 1));
+    const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(gp)), n - 2);
+    for (Node &nd : region) {
+        const glm::ivec3 c(int(nd.index % n.x), int((nd.index / n.x) % n.y), int(nd.index / (std::int64_t(n.x) * n.y)));
+        if (glm::all(glm::greaterThanEqual(c, i0)) && glm::all(glm::lessThanEqual(c, i0 + 1)))
+            nd.weight = 1.0;
     }
-    if (atPoint > 1e-6)
-        for (Node &nd : region)
-            nd.weight = std::min(1.0, nd.weight / atPoint);
     auto makeSeeds = [&](double scale) {
         std::vector<ChainMail::Seed> seeds;
         seeds.reserve(region.size());
@@ -172,74 +210,74 @@ DeformationDelta DeformationEngine::grab(const glm::dvec3 &point, double radiusM
             seeds.push_back({nd.index, m_field.at(nd.index) + glm::vec3(scale * nd.weight * dragMm)});
         return seeds;
     };
-    return runOperation(makeSeeds, Stroke{Stroke::Kind::Grab, point, dragMm, radiusMm});
+    return runOperation(makeSeeds, stroke);
 }
 
-std::vector<ChainMail::Seed> DeformationEngine::pushSeeds(const glm::dvec3 &centre, double radiusMm, double scale) const
+std::vector<ChainMail::Seed> DeformationEngine::pushSeeds(const glm::dvec3 &centre, double radiusMm, const glm::dvec3 &direction) const
 {
+    std::vector<ChainMail::Seed> seeds;
+    const Contact touch = contact(centre, radiusMm);
+    if (!touch.touching)
+        return seeds; // a sphere in air carries no force
     const glm::dvec3 h = m_field.nodeSpacingMm();
     const glm::ivec3 n = m_field.nodes();
     // A node inside the sphere now sits within |u| of its rest position, so only this rest box can hold one.
     const double reach = radiusMm + double(m_maxDisplacementBound) + 1e-6;
     const glm::ivec3 lo = glm::clamp(glm::ivec3(glm::ceil((centre - reach) / h)), glm::ivec3(0), n - 1);
     const glm::ivec3 hi = glm::clamp(glm::ivec3(glm::floor((centre + reach) / h)), glm::ivec3(0), n - 1);
-    struct Inside
-    {
-        std::int64_t index;
-        glm::dvec3 rest, offset; // offset: deformed position - centre
-    };
-    std::vector<Inside> inside;
-    glm::dvec3 mean(0.0);
+    // Nodes leave ahead of the probe when it is driven along `direction`; otherwise along the direction from the
+    // centre to the tissue in the sphere, so that the tissue is pressed in rather than split, and radially when
+    // the sphere is buried (the tissue surrounds the centre).
+    const bool driven = glm::length(direction) > 1e-9;
+    const bool radial = !driven && glm::length(touch.meanOffset) < 0.25 * radiusMm;
+    const glm::dvec3 axis = driven ? glm::normalize(direction) : radial ? glm::dvec3(0.0) : glm::normalize(touch.meanOffset);
     for (int c = lo.z; c <= hi.z; ++c)
         for (int b = lo.y; b <= hi.y; ++b)
             for (int a = lo.x; a <= hi.x; ++a) {
                 const std::int64_t i = m_field.nodeIndex(a, b, c);
                 const glm::dvec3 rest = m_field.nodeRestPosition(a, b, c);
-                const glm::dvec3 d = rest + glm::dvec3(m_field.at(i)) - centre;
-                if (glm::dot(d, d) >= radiusMm * radiusMm)
+                const glm::vec3 cur = m_field.at(i);
+                const glm::dvec3 d = rest + glm::dvec3(cur) - centre;
+                if (glm::dot(d, d) >= radiusMm * radiusMm || m_mail.isPinned(i))
+                    continue; // an anchored node is no seed: the wave finds out whether the push must stop
+                // Air behind the sphere's front (seen from the tissue) need not make way: only what lies on
+                // the tissue's side of the centre, and tissue anywhere in the sphere.
+                if (!radial && glm::dot(d, axis) < 0.0 && nodeClass(i) == TissueClass::Void)
                     continue;
-                inside.push_back({i, rest, d});
-                mean += d;
+                glm::dvec3 exit;
+                if (radial) {
+                    const double len = glm::length(d);
+                    exit = (len > 1e-9 ? d / len : glm::dvec3(0.0, 0.0, 1.0)) * radiusMm;
+                } else {
+                    // |d + s*axis| = r, leaving by the nearer side of the chord (by the front when driven).
+                    const double da = glm::dot(d, axis);
+                    const double root = std::sqrt(std::max(0.0, da * da - glm::dot(d, d) + radiusMm * radiusMm));
+                    exit = d + (driven || da >= 0.0 ? -da + root : -da - root) * axis;
+                }
+                seeds.push_back({i, glm::vec3(centre + exit - rest)});
             }
-    std::vector<ChainMail::Seed> seeds;
-    if (inside.empty())
-        return seeds;
-    mean /= double(inside.size());
-    const bool radial = glm::length(mean) < 0.25 * radiusMm;
-    const glm::dvec3 axis = radial ? glm::dvec3(0.0) : glm::normalize(mean);
-    for (const Inside &in : inside) {
-        glm::dvec3 exit;
-        if (radial) {
-            const double len = glm::length(in.offset);
-            exit = (len > 1e-9 ? in.offset / len : glm::dvec3(0.0, 0.0, 1.0)) * radiusMm;
-        } else {
-            // |d + s*axis| = r, leaving by the nearer side of the chord.
-            const double da = glm::dot(in.offset, axis);
-            const double root = std::sqrt(std::max(0.0, da * da - glm::dot(in.offset, in.offset) + radiusMm * radiusMm));
-            exit = in.offset + (da >= 0.0 ? -da + root : -da - root) * axis;
-        }
-        const glm::vec3 cur = m_field.at(in.index);
-        const glm::vec3 target(centre + exit - in.rest);
-        seeds.push_back({in.index, cur + float(scale) * (target - cur)});
-    }
     return seeds;
 }
 
-DeformationDelta DeformationEngine::push(const glm::dvec3 &centre, double radiusMm)
+DeformationDelta DeformationEngine::push(const glm::dvec3 &centre, double radiusMm, double influenceMm, const glm::dvec3 &direction)
 {
     if (m_field.isEmpty() || !(radiusMm > 0.0) || !std::isfinite(radiusMm) || !std::isfinite(centre.x + centre.y + centre.z))
         return {};
+    const glm::dvec3 along = glm::length(direction) > 1e-9 ? glm::normalize(direction) : glm::dvec3(0.0);
+    Stroke stroke{Stroke::Kind::Push, centre, along, radiusMm};
+    stroke.influence = influenceMm < 0.0 ? defaultInfluenceMm(radiusMm) : influenceMm;
+    anchorFor(centre, radiusMm, stroke.influence);
     // The seeds for every scale come from the field before the operation; follow-ups from the current one.
     const DisplacementField *f = &m_field;
-    const std::vector<ChainMail::Seed> full = pushSeeds(centre, radiusMm, 1.0);
+    const std::vector<ChainMail::Seed> full = pushSeeds(centre, radiusMm, along);
     auto makeSeeds = [&](double scale) {
         std::vector<ChainMail::Seed> seeds = full;
         for (ChainMail::Seed &s : seeds)
             s.target = f->at(s.node) + float(scale) * (s.target - f->at(s.node));
         return seeds;
     };
-    auto followUp = [&] { return pushSeeds(centre, radiusMm, 1.0); };
-    return runOperation(makeSeeds, Stroke{Stroke::Kind::Push, centre, glm::dvec3(0.0), radiusMm}, followUp);
+    auto followUp = [&] { return pushSeeds(centre, radiusMm, along); };
+    return runOperation(makeSeeds, stroke, followUp);
 }
 
 DeformationDelta DeformationEngine::runOperation(const SeedMaker &makeSeeds, const Stroke &stroke, const FollowUp &followUp)
@@ -283,19 +321,20 @@ DeformationDelta DeformationEngine::runOperation(const SeedMaker &makeSeeds, con
             m_field.set(t[i].node, i < kept ? sofar[i] : t[i].before);
         break;
     }
+    // settle() keeps the seeds of the last operation that moved anything: a saturated step (scale 0) leaves
+    // the probe where the previous one held the tissue.
+    if (scale > 0.0 && !seeds.empty()) {
+        m_lastSeeds.clear();
+        for (const ChainMail::Seed &s : seeds)
+            m_lastSeeds.push_back(s.node);
+    }
     if (m_mail.params().relaxIterations > 0 && scale > 0.0) {
         std::vector<std::int64_t> nodes;
         for (const NodeDelta &d : m_recorder.touched())
             nodes.push_back(d.node);
-        for (const ChainMail::Seed &s : seeds)
-            m_isSeed[std::size_t(s.node)] = 1u;
-        std::vector<std::uint8_t> fixed(nodes.size());
-        for (std::size_t i = 0; i < nodes.size(); ++i)
-            fixed[i] = m_isSeed[std::size_t(nodes[i])];
-        for (const ChainMail::Seed &s : seeds)
-            m_isSeed[std::size_t(s.node)] = 0u;
-        m_mail.relax(m_field, nodes, fixed, m_mail.params().relaxIterations, m_recorder);
+        relaxTouched(m_mail.params().relaxIterations, nodes);
     }
+    m_mail.setAnchor(glm::dvec3(0.0), 0.0);
     DeformationDelta delta = m_recorder.finish(m_field);
     for (const NodeDelta &d : delta.nodes)
         m_maxDisplacementBound = std::max(m_maxDisplacementBound, glm::length(d.after));
@@ -303,6 +342,51 @@ DeformationDelta DeformationEngine::runOperation(const SeedMaker &makeSeeds, con
     delta.hasStroke = true;
     delta.appliedScale = scale;
     m_strokes.append(stroke);
+    m_field.touch(delta.dirtyMin, delta.dirtyMax);
+    return delta;
+}
+
+void DeformationEngine::anchorFor(const glm::dvec3 &point, double radiusMm, double influenceMm)
+{
+    // Never closer than the probe's own reach plus two links, or the probe would pin itself.
+    const glm::dvec3 hs = m_field.nodeSpacingMm();
+    const double influence = influenceMm > 0.0 ? std::max(influenceMm, radiusMm + 2.0 * std::max({hs.x, hs.y, hs.z})) : 0.0;
+    m_mail.setAnchor(point, influence);
+    m_lastAnchor = point;
+    m_lastInfluence = influence;
+}
+
+void DeformationEngine::relaxTouched(int iterations, const std::vector<std::int64_t> &nodes)
+{
+    for (std::int64_t n : m_lastSeeds)
+        m_isSeed[std::size_t(n)] = 1u;
+    std::vector<std::uint8_t> fixed(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+        fixed[i] = m_isSeed[std::size_t(nodes[i])];
+    for (std::int64_t n : m_lastSeeds)
+        m_isSeed[std::size_t(n)] = 0u;
+    m_mail.relax(m_field, nodes, fixed, iterations, m_recorder);
+}
+
+DeformationDelta DeformationEngine::settle(const std::vector<std::int64_t> &nodes)
+{
+    if (m_field.isEmpty() || nodes.empty() || m_mail.params().settleIterations <= 0)
+        return {}; // nothing to settle: no log entry either
+    m_recorder.begin(m_field.nodeCount());
+    std::vector<std::int64_t> valid;
+    valid.reserve(nodes.size());
+    for (std::int64_t n : nodes)
+        if (n >= 0 && n < m_field.nodeCount())
+            valid.push_back(n);
+    m_mail.setAnchor(m_lastAnchor, m_lastInfluence);
+    relaxTouched(m_mail.params().settleIterations, valid);
+    m_mail.setAnchor(glm::dvec3(0.0), 0.0);
+    DeformationDelta delta = m_recorder.finish(m_field);
+    for (const NodeDelta &d : delta.nodes)
+        m_maxDisplacementBound = std::max(m_maxDisplacementBound, glm::length(d.after));
+    delta.stroke = Stroke{Stroke::Kind::Settle, glm::dvec3(0.0), glm::dvec3(0.0), 0.0};
+    delta.hasStroke = true;
+    m_strokes.append(delta.stroke);
     m_field.touch(delta.dirtyMin, delta.dirtyMax);
     return delta;
 }
@@ -413,7 +497,8 @@ bool DeformationEngine::setState(DeformationState state, QString *error)
     m_userPins.clear();
     m_mail.configure(m_field.nodes(), m_field.nodeSpacingMm(), state.params);
     m_isSeed.assign(std::size_t(m_field.nodeCount()), 0u);
-    sampleStiffness();
+    m_lastSeeds.clear();
+    classifyNodes();
     updatePins();
     m_maxDisplacementBound = m_field.maxMagnitude();
     m_field.touch();

@@ -4,6 +4,7 @@
 #include "core/deform/chainmail.h"
 #include "core/deform/deformationstate.h"
 #include "core/deform/deltarecorder.h"
+#include "core/deform/nodematerial.h"
 #include "core/deform/nodedelta.h"
 #include "core/tf/transferfunction.h"
 #include "core/volume.h"
@@ -35,25 +36,55 @@ public:
     const ChainMailParams &params() const { return m_mail.params(); }
     bool setParams(const ChainMailParams &params); // false (unchanged) when !params.isValid()
 
-    // Per-node stiffness from the volume's values through tf's stiffness curve, sampled once here and again on
-    // setResolution, never per operation. A null volume or an empty curve means uniform soft tissue.
-    void setStiffnessSource(ConstVolumePtr volume, const TransferFunction &tf);
-    float nodeStiffness(std::int64_t node) const { return m_mail.stiffness(node); }
+    // What each node is made of, from the volume's values through tf: its opacity (what it shows as empty is
+    // void) and its stiffness curve (soft, stiff, bone), with CT air and lung void for a CT volume. The volume
+    // is scanned once per grid (NodeMaterial::build); a TF change only reclassifies. A null volume means
+    // uniform soft tissue and no contact test (a push then acts on every node it covers).
+    void setMaterialSource(ConstVolumePtr volume, const TransferFunction &tf);
+    TissueClass nodeClass(std::int64_t node) const { return m_mail.tissueClass(node); }
+    const std::vector<TissueClass> &nodeClasses() const { return m_mail.classes(); }
+    // Whether the material at a rest position (box mm) is tissue: what the push's contact test asks.
+    bool isTissueAt(const glm::dvec3 &restBoxMm) const;
     // Extra pinned nodes (node order of the field; empty: none). ChainMailParams::pinBorder adds the faces.
     void setPinnedNodes(std::vector<std::uint8_t> pinned);
     bool isPinned(std::int64_t node) const { return m_mail.isPinned(node); }
 
-    // Grab: nodes within radiusMm (at least one node spacing) of the material point move by w(d) * dragMm,
-    // w(d) = (1 - (d/r)^2)^2, then ChainMail spreads the move.
-    DeformationDelta grab(const glm::dvec3 &materialPointBoxMm, double radiusMm, const glm::dvec3 &dragMm);
-    // Push: nodes whose deformed position lies inside the sphere go to its surface, then ChainMail. They leave
-    // along the sphere's mean outward direction over the covered nodes (radially when the sphere is buried
-    // and that mean is short), so that neighbours do not tear apart; nodes the wave pulls back inside are
-    // pushed out again, up to three times.
-    DeformationDelta push(const glm::dvec3 &centreBoxMm, double radiusMm);
+    // The influence distance: beyond it (from the grabbed point, or from the push sphere's centre) nothing
+    // moves. A stroke that names none (a negative value) uses influenceFactor times its radius; 0 turns
+    // anchoring off. Three radii: a grab's own falloff ends at one radius, and soft tissue at its limits takes
+    // the rest of a drag of up to about 0.6 radii over the next two (README, "Deformation model").
+    static constexpr double influenceFactor = 3.0;
+    static double defaultInfluenceMm(double radiusMm) { return influenceFactor * radiusMm; }
+
+    // Grab: the tissue nodes (never void ones) within radiusMm (at least one node spacing) of the material
+    // point move by w(d) * dragMm, w(d) = (1 - (d/r)^2)^2, then ChainMail spreads the move. When the anchored
+    // surroundings (beyond influenceMm, and the box faces) would have to move, the largest fraction of the
+    // drag that leaves them be is applied: the tissue stretches to its limit and stays there.
+    DeformationDelta grab(const glm::dvec3 &materialPointBoxMm, double radiusMm, const glm::dvec3 &dragMm,
+                          double influenceMm = -1.0);
+    // Push: acts only on contact, when the sphere (deformed space) holds visible tissue (isTissueAt at the
+    // rest position of sample points in it); a sphere in air moves nothing. In contact, the nodes inside the
+    // sphere go to its surface: ahead along `direction` when given (the way the probe is driven: tissue in
+    // its way is pressed in front of it, never squeezed out behind), else along the direction from the centre
+    // to the tissue it holds (radially when the sphere is buried); then ChainMail, and nodes the wave pulls
+    // back inside are pushed out again, up to three times. Anchored like grab.
+    DeformationDelta push(const glm::dvec3 &centreBoxMm, double radiusMm, double influenceMm = -1.0,
+                          const glm::dvec3 &direction = glm::dvec3(0.0));
+    // After release: ChainMailParams::settleIterations sweeps of elastic relaxation over `nodes` (a stroke's
+    // touched nodes), the last operation's seeds and the anchored nodes fixed. Logged as a Settle stroke,
+    // which marks where a stroke ends.
+    DeformationDelta settle(const std::vector<std::int64_t> &nodes);
     // Reset: every node back to zero.
     DeformationDelta reset();
     static double grabWeight(double distanceMm, double radiusMm);
+    // Where the push's contact test found tissue in the sphere: whether it did, and the mean offset of the
+    // tissue samples from the centre (deformed mm).
+    struct Contact
+    {
+        bool touching = false;
+        glm::dvec3 meanOffset{0.0};
+    };
+    Contact contact(const glm::dvec3 &centreBoxMm, double radiusMm) const;
 
     // Undo/redo: set each node of the delta to its after (apply) or before (revert) value, and log or drop
     // its stroke.
@@ -75,18 +106,25 @@ private:
     // Seeds the field (scaled down when pinned nodes stop the full operation), propagates, then asks followUp
     // (when given) for seeds that still need moving, a few times, and relaxes.
     DeformationDelta runOperation(const SeedMaker &makeSeeds, const Stroke &stroke, const FollowUp &followUp = {});
-    std::vector<ChainMail::Seed> pushSeeds(const glm::dvec3 &centre, double radiusMm, double scale) const;
+    std::vector<ChainMail::Seed> pushSeeds(const glm::dvec3 &centre, double radiusMm, const glm::dvec3 &direction) const;
     void rebuildMail();
-    void sampleStiffness();
+    void classifyNodes();
     void updatePins();
+    void relaxTouched(int iterations, const std::vector<std::int64_t> &nodes);
+    void anchorFor(const glm::dvec3 &point, double radiusMm, double influenceMm); // runOperation clears it
 
     VolumeGeometry m_volume;
     DisplacementField m_field;
     ChainMail m_mail;
     DeltaRecorder m_recorder;
     StrokeLog m_strokes;
-    ConstVolumePtr m_stiffnessVolume;
-    TransferFunction m_stiffnessTf;
+    ConstVolumePtr m_materialVolume;
+    TransferFunction m_materialTf;
+    bool m_ctAir = false;
+    NodeMaterial m_material; // built for m_materialVolume on the current grid
+    std::vector<std::int64_t> m_lastSeeds; // the last operation's seed nodes: settle() keeps them
+    glm::dvec3 m_lastAnchor{0.0};
+    double m_lastInfluence = 0.0;
     std::vector<std::uint8_t> m_userPins;
     std::vector<std::uint8_t> m_isSeed; // scratch, set and cleared for the seeds only
     float m_maxDisplacementBound = 0.0f; // an upper bound on |u|, for the push's candidate box

@@ -82,6 +82,43 @@ bool readNumbers(const Nrrd *n, const char *key, int count, double *out, QString
     return true;
 }
 
+// "chainmail_limits_<class>": compression stretch shear of each tissue class.
+QByteArray classKey(TissueClass c)
+{
+    return QByteArray("chainmail_limits_") + tissueClassName(c);
+}
+
+bool addClassKeys(Nrrd *n, const ChainMailParams &p)
+{
+    for (int c = 0; c < tissueClassCount; ++c) {
+        const LinkLimits &l = p.tissue[std::size_t(c)];
+        if (!addKey(n, classKey(TissueClass(c)).constData(), nums({l.compression, l.stretch, l.shear})))
+            return false;
+    }
+    return true;
+}
+
+// Files written before tissue classes have none of these keys (the caller's uniform limits stay); a file with
+// some of them must have all.
+bool readClassKeys(const Nrrd *n, ChainMailParams *p, QString *why)
+{
+    int found = 0;
+    for (int c = 0; c < tissueClassCount; ++c) {
+        char *raw = nrrdKeyValueGet(n, classKey(TissueClass(c)).constData());
+        found += raw ? 1 : 0;
+        std::free(raw);
+    }
+    if (found == 0)
+        return true;
+    for (int c = 0; c < tissueClassCount; ++c) {
+        double v[3];
+        if (!readNumbers(n, classKey(TissueClass(c)).constData(), 3, v, why))
+            return false;
+        p->tissue[std::size_t(c)] = LinkLimits{v[0], v[1], v[2]};
+    }
+    return true;
+}
+
 } // namespace
 
 bool DeformationStateFile::save(const QString &path, const DeformationState &state, QString *error)
@@ -121,9 +158,11 @@ bool DeformationStateFile::save(const QString &path, const DeformationState &sta
         && addKey(n.get(), "volume_origin", nums({g.origin.x, g.origin.y, g.origin.z}))
         && addKey(n.get(), "volume_direction", nums({d[0][0], d[0][1], d[0][2], d[1][0], d[1][1], d[1][2], d[2][0], d[2][1], d[2][2]}))
         && addKey(n.get(), "displacement", QStringLiteral("forward u(X), phi(X) = X + u(X), mm along the volume axes"))
-        && addKey(n.get(), "chainmail_compression", num(p.compression))
-        && addKey(n.get(), "chainmail_stretch", num(p.stretch))
-        && addKey(n.get(), "chainmail_shear", num(p.shear))
+        && addKey(n.get(), "chainmail_compression", num(p.limits(TissueClass::Soft).compression))
+        && addKey(n.get(), "chainmail_stretch", num(p.limits(TissueClass::Soft).stretch))
+        && addKey(n.get(), "chainmail_shear", num(p.limits(TissueClass::Soft).shear))
+        && addClassKeys(n.get(), p)
+        && addKey(n.get(), "chainmail_settle_iterations", QString::number(p.settleIterations))
         && addKey(n.get(), "chainmail_relax_iterations", QString::number(p.relaxIterations))
         && addKey(n.get(), "chainmail_pin_border", QString::number(p.pinBorder ? 1 : 0))
         && addKey(n.get(), "stroke_count", QString::number(state.strokes.size()))
@@ -212,14 +251,24 @@ std::optional<DeformationState> DeformationStateFile::load(const QString &path, 
     }
     if (!s.volume.isValid())
         return fail(QStringLiteral("the recorded volume grid is not valid"));
-    s.params.compression = comp;
-    s.params.stretch = stretch;
-    s.params.shear = shear;
+    // Files from before tissue classes hold one set of limits: every class gets them, as they were used.
+    s.params = ChainMailParams::uniform(comp, stretch, shear);
+    if (!readClassKeys(n.get(), &s.params, &why))
+        return fail(why);
     // Range before the cast: a double beyond int's range does not convert (undefined behaviour).
     if (!(relax >= 0.0 && relax <= 1e6) || !(count >= 0.0 && count <= 1e9) || !(crc >= 0.0 && crc <= 4294967295.0))
         return fail(QStringLiteral("the ChainMail parameters or the stroke count are out of range"));
     s.params.relaxIterations = int(relax);
     s.params.pinBorder = pin != 0.0;
+    s.params.settleIterations = 0;
+    if (char *settle = nrrdKeyValueGet(n.get(), "chainmail_settle_iterations")) {
+        bool ok = false;
+        const int v = QString::fromUtf8(settle).trimmed().toInt(&ok);
+        std::free(settle);
+        if (!ok || v < 0 || v > 1000)
+            return fail(QStringLiteral("the ChainMail parameters are out of range"));
+        s.params.settleIterations = v;
+    }
     if (!s.params.isValid() || relax != std::floor(relax))
         return fail(QStringLiteral("the ChainMail parameters are out of range"));
     char *log = nrrdKeyValueGet(n.get(), "stroke_log");

@@ -47,12 +47,17 @@ glm::dvec3 DisplacementField::sampleNodes(const std::vector<glm::vec3> &values, 
 
 glm::dvec3 DisplacementField::inverse(const glm::dvec3 &deformedBoxMm, int iterations, glm::dvec3 *lastArg) const
 {
-    if (isEmpty()) { // no field: u = 0, so the fixed-point steps give y
+    if (isEmpty()) { // no field: u = 0, so every step gives y
         if (lastArg)
             *lastArg = deformedBoxMm;
         return deformedBoxMm;
     }
     return NodeInterpolation(m_nodes, nodeSpacingMm()).inverse(m_u.data(), inverseStart().data(), deformedBoxMm, iterations, lastArg);
+}
+
+glm::dvec3 DisplacementField::newtonStep(const glm::dvec3 &y, const glm::dvec3 &x) const
+{
+    return isEmpty() ? y : NodeInterpolation(m_nodes, nodeSpacingMm()).newtonStep(m_u.data(), y, x);
 }
 
 bool DisplacementField::isZero() const

@@ -44,10 +44,14 @@ public:
     glm::dvec3 forward(const glm::dvec3 &restBoxMm) const { return restBoxMm + sample(restBoxMm); }
 
     // X = φ⁻¹(y), what the shader does (resources/shaders/raycast_sample.glsl): iteration 1 adds the inverse
-    // offset s read at y (InverseStart), iterations 2..k are the fixed-point step X ← y − u(X); 0 gives y.
+    // offset s read at y (InverseStart), iterations 2..k are Newton steps with the exact Jacobian of the cell
+    // (newtonStep); 0 gives y. Newton, not the fixed-point step X ← y − u(X): tissue limits of tenths let
+    // |du/dX| pass 1 (void stretches freely), where the fixed point stalls or diverges (README, "Inverse").
     // lastArg, if given: where the last iteration read its field (y for iteration 1, else the previous
     // iterate), where the renderers take the gradient correction.
     glm::dvec3 inverse(const glm::dvec3 &deformedBoxMm, int iterations, glm::dvec3 *lastArg = nullptr) const;
+    // One Newton step towards φ(X) = y from x: x − J(x)⁻¹ (φ(x) − y).
+    glm::dvec3 newtonStep(const glm::dvec3 &y, const glm::dvec3 &x) const;
     // s at every node, solved on first use after a change (thread-safe; see InverseStart).
     const std::vector<glm::vec3> &inverseStart() const { return m_start.offsets(*this); }
     std::int64_t inverseStartLastSolvedNodes() const { return m_start.lastSolvedNodes(); }

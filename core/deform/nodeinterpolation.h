@@ -3,6 +3,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cmath>
 #include <cstdint>
 
 namespace palpate {
@@ -36,8 +37,8 @@ public:
     }
 
     // X = phi^-1(y) from the forward displacement u and the inverse start s (DisplacementField::inverse):
-    // iteration 1 is y + s(y), iterations 2..k the fixed-point step X <- y - u(X); 0 gives y. lastArg, if given:
-    // where the last iteration read its field.
+    // iteration 1 is y + s(y), iterations 2..k Newton steps (newtonStep); 0 gives y. lastArg, if given: where
+    // the last iteration read its field.
     glm::dvec3 inverse(const glm::vec3 *u, const glm::vec3 *s, const glm::dvec3 &y, int iterations,
         glm::dvec3 *lastArg = nullptr) const
     {
@@ -47,11 +48,39 @@ public:
             x = y + at(s, y);
         for (int i = 1; i < iterations; ++i) {
             arg = x;
-            x = y - at(u, x);
+            x = newtonStep(u, y, x);
         }
         if (lastArg)
             *lastArg = arg;
         return x;
+    }
+
+    // One Newton step towards phi(X) = X + u(X) = y from x: x - J(x)^-1 (phi(x) - y), with J the exact derivative
+    // of the trilinear u in the cell that holds x; along an axis where x lies beyond the grid u is clamped, so that
+    // column is zero. Newton, not the fixed-point step X <- y - u(X): tissue limits of tenths let |du/dX| pass 1
+    // (air stretches freely), where the fixed point stalls or diverges. raycast_sample.glsl does the same in floats.
+    glm::dvec3 newtonStep(const glm::vec3 *u, const glm::dvec3 &y, const glm::dvec3 &x) const
+    {
+        const glm::dvec3 gRaw = x / m_spacing;
+        const glm::dvec3 g = glm::clamp(gRaw, glm::dvec3(0.0), m_hi);
+        const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(g)), m_n - 2);
+        const glm::dvec3 f = g - glm::dvec3(i0);
+        const glm::vec3 *c = u + (i0.x + m_sy * i0.y + m_sz * i0.z);
+        const std::int64_t sy = m_sy, sz = m_sz;
+        const glm::dvec3 c000(c[0]), c100(c[1]), c010(c[sy]), c110(c[sy + 1]);
+        const glm::dvec3 c001(c[sz]), c101(c[sz + 1]), c011(c[sz + sy]), c111(c[sz + sy + 1]);
+        const glm::dvec3 x00 = glm::mix(c000, c100, f.x), x10 = glm::mix(c010, c110, f.x);
+        const glm::dvec3 x01 = glm::mix(c001, c101, f.x), x11 = glm::mix(c011, c111, f.x);
+        const glm::dvec3 v = glm::mix(glm::mix(x00, x10, f.y), glm::mix(x01, x11, f.y), f.z);
+        const glm::dvec3 dx = glm::mix(glm::mix(c100 - c000, c110 - c010, f.y), glm::mix(c101 - c001, c111 - c011, f.y), f.z);
+        const glm::dvec3 dy = glm::mix(x10 - x00, x11 - x01, f.z);
+        const glm::dvec3 dz = glm::mix(x01, x11, f.y) - glm::mix(x00, x10, f.y);
+        auto in = [&](int a) { return gRaw[a] >= 0.0 && gRaw[a] <= m_hi[a] ? 1.0 / m_spacing[a] : 0.0; };
+        const glm::dmat3 j = glm::dmat3(1.0) + glm::dmat3(dx * in(0), dy * in(1), dz * in(2));
+        const double det = glm::determinant(j);
+        if (!(std::abs(det) > 1e-12))
+            return y - v; // a degenerate cell (a folded state loaded from a file): the fixed-point step
+        return x - glm::inverse(j) * (x + v - y);
     }
 
 private:

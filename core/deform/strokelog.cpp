@@ -22,6 +22,8 @@ const char *kindName(Stroke::Kind k)
         return "push";
     case Stroke::Kind::Reset:
         return "reset";
+    case Stroke::Kind::Settle:
+        return "settle";
     }
     return "grab";
 }
@@ -32,13 +34,15 @@ QString Stroke::toText() const
     QStringList parts{QString::fromLatin1(kindName(kind))};
     for (double v : {point.x, point.y, point.z, vector.x, vector.y, vector.z, radius})
         parts << num(v);
+    if (influence > 0.0)
+        parts << num(influence);
     return parts.join(QLatin1Char(' '));
 }
 
 std::optional<Stroke> Stroke::fromText(const QString &text)
 {
     const QStringList parts = text.split(QLatin1Char(' '), Qt::SkipEmptyParts);
-    if (parts.size() != 8)
+    if (parts.size() != 8 && parts.size() != 9) // 9: with the influence distance (older logs have none)
         return std::nullopt;
     Stroke s;
     if (parts[0] == QLatin1String("grab"))
@@ -47,10 +51,12 @@ std::optional<Stroke> Stroke::fromText(const QString &text)
         s.kind = Kind::Push;
     else if (parts[0] == QLatin1String("reset"))
         s.kind = Kind::Reset;
+    else if (parts[0] == QLatin1String("settle"))
+        s.kind = Kind::Settle;
     else
         return std::nullopt;
-    double v[7];
-    for (int i = 0; i < 7; ++i) {
+    double v[8] = {};
+    for (int i = 0; i + 1 < int(parts.size()); ++i) {
         bool ok = false;
         v[i] = parts[i + 1].toDouble(&ok);
         if (!ok || !std::isfinite(v[i]))
@@ -59,6 +65,9 @@ std::optional<Stroke> Stroke::fromText(const QString &text)
     s.point = glm::dvec3(v[0], v[1], v[2]);
     s.vector = glm::dvec3(v[3], v[4], v[5]);
     s.radius = v[6];
+    s.influence = v[7];
+    if (!(s.influence >= 0.0))
+        return std::nullopt;
     return s;
 }
 

@@ -73,22 +73,21 @@ glm::vec4 CpuRayCaster::lookup(float tc) const
     return m_table.lookup(double(tc) * double(m_tableSize) - 0.5);
 }
 
-glm::vec3 CpuRayCaster::displacementTex(const glm::vec3 &x) const
-{
-    return glm::vec3(m_field->sample(glm::dvec3(x * m_box))) / m_box;
-}
-
 glm::vec3 CpuRayCaster::restPosition(const glm::vec3 &y, glm::vec3 *lastArg) const
 {
-    // DisplacementField::inverse in texture units: the inverse start s at y, then X <- y - u(X).
+    // DisplacementField::inverse in texture units: the inverse start s at y, then Newton steps.
     glm::vec3 x = y;
     glm::vec3 arg = y;
     if (m_field && m_settings.inverseIterations >= 1) {
-        x = y + glm::vec3(m_field->sampleNodes(*m_start, glm::dvec3(y * m_box))) / m_box;
+        const glm::dvec3 yb = glm::dvec3(y * m_box);
+        glm::dvec3 xb = yb + m_field->sampleNodes(*m_start, yb);
+        glm::dvec3 argb = yb;
         for (int i = 1; i < m_settings.inverseIterations; ++i) {
-            arg = x;
-            x = y - displacementTex(x);
+            argb = xb;
+            xb = m_field->newtonStep(yb, xb);
         }
+        x = glm::vec3(xb) / m_box;
+        arg = glm::vec3(argb) / m_box;
     }
     if (lastArg)
         *lastArg = arg;

@@ -52,7 +52,6 @@ private:
         glm::vec3 lastArg{0.0f}; // where the last inverse iteration sampled the field (the shading correction's point)
     };
 
-    glm::vec3 displacementTex(const glm::vec3 &x) const; // u(x) in texture units
     glm::vec3 restPosition(const glm::vec3 &y, glm::vec3 *lastArg = nullptr) const;
     float valueAt(const glm::vec3 &x) const;
     Sample sampleAt(const glm::vec3 &y) const;

@@ -28,6 +28,11 @@ void brickExtent(const glm::ivec3 &b, const glm::ivec3 &count, const glm::dvec3 
 
 } // namespace
 
+namespace {
+// Rounds of the reach's range iteration at most; it reaches its fixed point in a few for any real field.
+constexpr int maxReachRounds = 64;
+} // namespace
+
 std::vector<ReachBox> brickReach(const DisplacementField &field, const BrickRanges &ranges, const glm::dvec3 &brickMm, int iterations,
                                  double outsideMm)
 {
@@ -88,9 +93,11 @@ std::vector<ReachBox> brickReach(const DisplacementField &field, const BrickRang
             for (int x = 0; x < count.x; ++x) {
                 glm::dvec3 lo, hi;
                 brickExtent(glm::ivec3(x, y, z), count, brickMm, outsideMm, lo, hi);
-                // X_1 - y = s(y) with y in D; X_i - y = -u(X_{i-1}) with X_{i-1} in D + R_{i-1}.
+                // X_1 - y = s(y) with y in D. The Newton steps that follow converge to phi^-1(y) = y - u(X*),
+                // which lies in D + R for R the fixed point of R <- range(-u over D + R) grown from R_1, so the
+                // reach is that fixed point whatever the iteration count (the loop stops where it is reached).
                 ReachBox r = rangeOver(start, 1.0f, lo, hi);
-                for (int i = 1; i < iterations && !r.isZero(); ++i) {
+                for (int i = 1; i < std::max(iterations, maxReachRounds) && !r.isZero(); ++i) {
                     const ReachBox next = rangeOver(u, -1.0f, lo + glm::dvec3(r.lo), hi + glm::dvec3(r.hi));
                     if (next.lo == r.lo && next.hi == r.hi)
                         break; // a fixed point: later iterates stay within it

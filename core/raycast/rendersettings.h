@@ -64,7 +64,11 @@ struct RenderSettings
     double lodResolutionScale = 1.0;
     double targetFrameMs = 50.0;
 
-    int inverseIterations = 3; // fixed-point iterations of X <- y - u(X) per sample (1 = the seed paper)
+    // Iterations of phi^-1 per sample in a refined frame: the inverse start s, then Newton steps
+    // (DisplacementField::inverse). 5 meets a fiftieth of a voxel at the tissue limits (README, "Inverse");
+    // interactiveInverseIterations while the tissue is being dragged (a tenth of a voxel).
+    int inverseIterations = 5;
+    int interactiveInverseIterations = 4;
 
     glm::vec3 background{0.0f};
 

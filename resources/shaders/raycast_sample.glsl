@@ -20,7 +20,7 @@ vec3 centralDifferences(vec3 x)
 
 #ifdef DEFORM
 // V'(y) = V(phi^-1(y)); phi^-1 as DisplacementField::inverse (DESIGN.md, core/deform/inversestart.h): iteration 1
-// adds the inverse start s read at y, iterations 2..k are x <- y - u(x). `iterations` is always a literal
+// adds the inverse start s read at y, iterations 2..k are Newton steps (newtonStep). `iterations` is always a literal
 // (INVERSE_ITERATIONS, or 0 outside the deformed cells' bounds, where u = 0, s = 0 and C = 0 make x = y and the
 // rest gradient exact: core/raycast/deformedsampling.h). GLSL inlines every call, so each literal compiles to its
 // own unrolled code without per-sample branching (loops with a per-pixel trip count, zero where the cell does not
@@ -38,6 +38,38 @@ vec3 fieldCoord(vec3 x)
     return x * u_fieldScale + u_fieldOffset;
 }
 
+// One Newton step towards phi(x) = y, as DisplacementField::newtonStep: the eight corner nodes of the cell that
+// holds x (texelFetch), u there and its exact derivative (a column is zero along an axis where x lies beyond the
+// grid, where u is clamped). a: u at x with C[0][0] in w, trilinear from the same corners.
+vec3 newtonStep(vec3 y, vec3 x, out vec4 a)
+{
+    ivec3 n = textureSize(u_field, 0);
+    vec3 gRaw = x * vec3(n - 1);
+    vec3 g = clamp(gRaw, vec3(0.0), vec3(n - 1));
+    ivec3 i0 = min(ivec3(floor(g)), n - 2);
+    vec3 f = g - vec3(i0);
+    vec4 c000 = texelFetch(u_field, i0, 0);
+    vec4 c100 = texelFetch(u_field, i0 + ivec3(1, 0, 0), 0);
+    vec4 c010 = texelFetch(u_field, i0 + ivec3(0, 1, 0), 0);
+    vec4 c110 = texelFetch(u_field, i0 + ivec3(1, 1, 0), 0);
+    vec4 c001 = texelFetch(u_field, i0 + ivec3(0, 0, 1), 0);
+    vec4 c101 = texelFetch(u_field, i0 + ivec3(1, 0, 1), 0);
+    vec4 c011 = texelFetch(u_field, i0 + ivec3(0, 1, 1), 0);
+    vec4 c111 = texelFetch(u_field, i0 + ivec3(1, 1, 1), 0);
+    vec4 x00 = mix(c000, c100, f.x), x10 = mix(c010, c110, f.x);
+    vec4 x01 = mix(c001, c101, f.x), x11 = mix(c011, c111, f.x);
+    a = mix(mix(x00, x10, f.y), mix(x01, x11, f.y), f.z);
+    vec3 dx = mix(mix(c100.xyz - c000.xyz, c110.xyz - c010.xyz, f.y), mix(c101.xyz - c001.xyz, c111.xyz - c011.xyz, f.y), f.z);
+    vec3 dy = mix(x10.xyz - x00.xyz, x11.xyz - x01.xyz, f.z);
+    vec3 dz = mix(x01.xyz, x11.xyz, f.y) - mix(x00.xyz, x10.xyz, f.y);
+    // In texture units: u_tex = u_mm * u_fieldToTex, and one node step is 1 / (n - 1) of the texture.
+    vec3 inGrid = step(vec3(0.0), gRaw) * step(gRaw, vec3(n - 1)) * vec3(n - 1);
+    mat3 j = mat3(1.0) + mat3(dx * u_fieldToTex * inGrid.x, dy * u_fieldToTex * inGrid.y, dz * u_fieldToTex * inGrid.z);
+    vec3 r = x + a.xyz * u_fieldToTex - y;
+    float det = determinant(j);
+    return abs(det) > 1e-12 ? x - inverse(j) * r : y - a.xyz * u_fieldToTex;
+}
+
 // x = phi^-1(y); lastArg: where the last iteration read its field (y after the start alone); a: the last u
 // sample (u in mm, C[0][0]).
 vec3 restPosition(vec3 y, int iterations, out vec3 lastArg, out vec4 a)
@@ -49,8 +81,7 @@ vec3 restPosition(vec3 y, int iterations, out vec3 lastArg, out vec4 a)
         x = y + textureLod(u_start, fieldCoord(y), 0.0).xyz * u_fieldToTex;
     for (int i = 1; i < iterations; ++i) {
         lastArg = x;
-        a = textureLod(u_field, fieldCoord(x), 0.0);
-        x = y - a.xyz * u_fieldToTex;
+        x = newtonStep(y, x, a);
     }
     return x;
 }

@@ -261,7 +261,7 @@ int runDeform(const QStringList &args)
             engines.push_back(std::make_unique<DeformationEngine>(volumes[v]->geometry(), g));
             QElapsedTimer t;
             t.start();
-            engines.back()->setStiffnessSource(volumes[v], tf); // sampled here, once per grid
+            engines.back()->setMaterialSource(volumes[v], tf); // scanned and classified here, once per grid
             stiffMs[v] = double(t.nsecsElapsed()) * 1e-6;
         }
         for (double drag : {10.0, 30.0}) {

@@ -4,7 +4,7 @@
 // all of them gives exactly the zero field, redoing all exactly the field (and stroke log) after the strokes.
 #include "core/deform/deformationgrid.h"
 #include "core/phantom/sphericalshell.h"
-#include "ui/deform/deformdeltacomposer.h"
+#include "core/deform/deformdeltacomposer.h"
 #include "ui/deform/deformgridresolutioncommand.h"
 #include "ui/deform/deformresetcommand.h"
 #include "ui/deform/deformstrokecommand.h"

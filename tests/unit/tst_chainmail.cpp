@@ -4,6 +4,7 @@
 #include "core/deform/deformationengine.h"
 #include "core/deform/deformationgrid.h"
 #include "core/deform/stiffnesspresets.h"
+#include "core/raycast/rendersettings.h"
 
 #include <QTest>
 
@@ -93,7 +94,7 @@ private Q_SLOTS:
                         v->setValue(i, j, k, hu(rng));
             TransferFunction tf;
             tf.setStiffnessCurve(stiffness::ctBoneRigid());
-            e.setStiffnessSource(v, tf);
+            e.setMaterialSource(v, tf);
         }
         std::uniform_real_distribution<double> pos(5.0, 55.0), drag(-8.0, 8.0), rad(3.0, 12.0);
         for (int op = 0; op < 12; ++op) {
@@ -124,7 +125,7 @@ private Q_SLOTS:
         QVERIFY(!d.isEmpty());
         // A node moves only if some grabbed node's target beats the slack along the path to it:
         // |X - pt| < r + |drag_k| / (smallest limit fraction) for some component k.
-        const double minFrac = std::min({p.compression, p.stretch, p.shear});
+        const double minFrac = std::min({p.limits(TissueClass::Soft).compression, p.limits(TissueClass::Soft).stretch, p.limits(TissueClass::Soft).shear});
         const double reach = r + std::max({std::abs(dragV.x), std::abs(dragV.y), std::abs(dragV.z)}) / minFrac + 1e-6;
         const glm::ivec3 n = e.nodes();
         int far = 0;
@@ -156,9 +157,10 @@ private Q_SLOTS:
         TransferFunction tf;
         tf.setStiffnessCurve(stiffness::ctBoneRigid());
         DeformationEngine e(g, 30);
-        e.setStiffnessSource(v, tf);
+        e.setMaterialSource(v, tf);
         // Grab soft tissue next to the bone and pull it into the bone: the bone must follow as one piece.
-        const DeformationDelta d = e.grab(glm::dvec3(16.0, 30.0, 30.0), 6.0, glm::dvec3(6.0, 2.0, 0.0));
+        // Not anchored (influence 0): anchored, the bone would reach beyond the influence distance and stay.
+        const DeformationDelta d = e.grab(glm::dvec3(16.0, 30.0, 30.0), 6.0, glm::dvec3(6.0, 2.0, 0.0), 0.0);
         QVERIFY(!d.isEmpty());
         QVERIFY(e.maxConstraintViolationMm() <= linkTolMm);
         const glm::ivec3 n = e.nodes();
@@ -168,7 +170,7 @@ private Q_SLOTS:
             for (int b = 0; b < n.y; ++b)
                 for (int a = 0; a < n.x; ++a) {
                     const std::int64_t i = e.field().nodeIndex(a, b, c);
-                    if (e.nodeStiffness(i) < 1.0f)
+                    if (e.nodeClass(i) != TissueClass::Bone)
                         continue;
                     if (rigid++ == 0)
                         ref = e.field().at(i);
@@ -228,10 +230,9 @@ private Q_SLOTS:
     void inverseAccuracy()
     {
         // DisplacementField::inverse: iteration 1 reads the inverse start s (solved at the nodes, interpolated),
-        // iterations 2.. are X <- y - u(X), each shrinking the error by |du/dX|. A diagonal drag or a push puts
-        // a full-slope cone in each component, |du/dX| up to compression + 2 shear = 0.26 at the default limits:
-        // from X = y three plain iterations left 0.18 voxel there and six were needed; from s three meet the
-        // issue's hundredth of a voxel (measured, printed here).
+        // iterations 2.. are Newton steps with the cell's exact Jacobian. At the tissue limits |du/dX| reaches
+        // compression + 2 shear = 0.98 (and void stretches by up to 3), where the old fixed-point step X <- y - u(X)
+        // stalls; Newton needs four iterations in all for a hundredth of a voxel (measured, printed here).
         QFETCH(int, volumeVoxels);
         QFETCH(int, gridNodes);
         QFETCH(bool, diagonal);
@@ -261,13 +262,17 @@ private Q_SLOTS:
         int needed = 1;
         while (needed < 20 && worstResidual(needed) > 0.01)
             ++needed;
-        const double after3 = worstResidual(3);
-        qInfo("max |u| %.2f mm: |phi(phi^-1(y)) - y| after 3 iterations %.5f voxel (1: %.4f); %d reach 0.01 voxel",
-              double(e.field().maxMagnitude()), after3, worstResidual(1), needed);
-        // The one case left over: a diagonal drag plus a push on 8 mm nodes, where the kinks of phi^-1 inside a
-        // cell make s's interpolation miss by up to a voxel; two plain steps leave 0.061 voxel (five reach 0.01).
-        const bool coarseDiagonal = volumeVoxels > 64 && diagonal;
-        QVERIFY(after3 <= (coarseDiagonal ? 0.08 : 0.01));
+        const RenderSettings defaults;
+        const double interactive = worstResidual(defaults.interactiveInverseIterations);
+        const double refined = worstResidual(defaults.inverseIterations);
+        qInfo("max |u| %.2f mm: |phi(phi^-1(y)) - y| %.5f voxel interactive (%d), %.6f refined (%d), %.4f from the start alone; "
+              "%d reach 0.01 voxel",
+              double(e.field().maxMagnitude()), interactive, defaults.interactiveInverseIterations, refined, defaults.inverseIterations,
+              worstResidual(1), needed);
+        // Newton from the inverse start converges quadratically once inside a cell's basin: the interactive frame
+        // within a tenth of a voxel, the refined frame within a fiftieth (issue 14's goals).
+        QVERIFY(interactive <= 0.1);
+        QVERIFY(refined <= 0.02);
     }
 
     void inverseStartIsAFunctionOfTheField()
@@ -314,7 +319,9 @@ private Q_SLOTS:
         // A probe pressing into the -x face: every node it covers can leave along one side, so the push is
         // feasible within the limits and no node may stay inside (up to the float rounding of positions).
         const VolumeGeometry g = cube(64, 1.0);
-        DeformationEngine e(g, 32);
+        ChainMailParams p;
+        p.pinBorder = false; // the face it presses on must give way
+        DeformationEngine e(g, 32, p);
         const double r = 12.0;
         const glm::dvec3 c(-8.0, 30.0, 33.0);
         auto depthInside = [&](int *count) {

@@ -28,10 +28,10 @@ VolumeGeometry obliqueGeometry()
 DeformationEngine deformedEngine()
 {
     ChainMailParams p;
-    p.compression = 0.12;
-    p.stretch = 0.09;
-    p.shear = 0.07;
+    p.limits(TissueClass::Soft) = LinkLimits{0.12, 0.09, 0.07};
+    p.limits(TissueClass::Void) = LinkLimits{0.2, 1.5, 0.05};
     p.relaxIterations = 2;
+    p.settleIterations = 5;
     DeformationEngine e(obliqueGeometry(), 20, p);
     e.grab(glm::dvec3(14.0, 15.0, 16.0), 6.0, glm::dvec3(2.5, -1.25, 0.3));
     e.push(glm::dvec3(20.0, 12.0, 14.0), 3.0);

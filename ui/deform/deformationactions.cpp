@@ -6,7 +6,9 @@
 #include "core/deform/deformationstatefile.h"
 #include "core/deform/inversedisplacement.h"
 #include "ui/deform/deformgridresolutioncommand.h"
+#include "ui/deform/deformparamscommand.h"
 #include "ui/deform/deformresetcommand.h"
+#include "ui/deform/tissuedialog.h"
 #include "ui/tools/toolcontroller.h"
 #include "ui/window/unsavedchangesguard.h"
 #include "ui/window/workspace.h"
@@ -110,8 +112,8 @@ QMenu *DeformationActions::addDeformationMenu(QMenuBar *bar)
     QAction *reset = menu->addAction(tr("&Reset Deformation"), this, &DeformationActions::resetDeformation);
     reset->setObjectName(QStringLiteral("actionResetDeformation"));
     reset->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));
-    QAction *limits = menu->addAction(tr("ChainMail &Limits…"), this, &DeformationActions::editChainMailLimits);
-    limits->setObjectName(QStringLiteral("actionChainMailLimits"));
+    QAction *tissue = menu->addAction(tr("&Tissue…"), this, &DeformationActions::editTissue);
+    tissue->setObjectName(QStringLiteral("actionTissue"));
     return menu;
 }
 
@@ -290,52 +292,20 @@ bool DeformationActions::exportFieldInteractively()
     return true;
 }
 
-void DeformationActions::editChainMailLimits()
+void DeformationActions::editTissue()
 {
-    const ChainMailParams p = m_workspace->deformation().params();
-    QDialog dialog(m_window);
-    dialog.setObjectName(QStringLiteral("chainMailDialog"));
-    dialog.setWindowTitle(tr("ChainMail Limits"));
-    auto *form = new QFormLayout(&dialog);
-    auto percent = [&](const char *name, double value, double max) {
-        auto *s = new QDoubleSpinBox(&dialog);
-        s->setObjectName(QString::fromLatin1(name));
-        s->setRange(0.0, max);
-        s->setDecimals(1);
-        s->setSuffix(QStringLiteral(" %"));
-        s->setValue(value * 100.0);
-        return s;
-    };
-    QDoubleSpinBox *compression = percent("compressionSpin", p.compression, 99.0);
-    QDoubleSpinBox *stretch = percent("stretchSpin", p.stretch, 500.0);
-    QDoubleSpinBox *shear = percent("shearSpin", p.shear, 500.0);
-    auto *relax = new QSpinBox(&dialog);
-    relax->setObjectName(QStringLiteral("relaxSpin"));
-    relax->setRange(0, 1000);
-    relax->setValue(p.relaxIterations);
-    auto *pin = new QCheckBox(tr("Pin the box faces"), &dialog);
-    pin->setObjectName(QStringLiteral("pinBorderCheck"));
-    pin->setChecked(p.pinBorder);
-    form->addRow(tr("Compression (of the link length)"), compression);
-    form->addRow(tr("Stretch"), stretch);
-    form->addRow(tr("Shear"), shear);
-    form->addRow(tr("Relaxation sweeps"), relax);
-    form->addRow(pin);
-    auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
-    form->addRow(buttons);
-    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    const ChainMailParams before = m_workspace->deformation().params();
+    TissueDialog dialog(before, m_window);
     if (dialog.exec() != QDialog::Accepted)
         return;
-    ChainMailParams q = p;
-    q.compression = compression->value() / 100.0;
-    q.stretch = stretch->value() / 100.0;
-    q.shear = shear->value() / 100.0;
-    q.relaxIterations = relax->value();
-    q.pinBorder = pin->isChecked();
-    // The limits shape the strokes to come; the field stays as it is.
-    if (!m_workspace->setDeformationParams(q))
-        showError(tr("ChainMail limits"), tr("These limits are out of range (compression must stay below 100 %)."));
+    const ChainMailParams after = dialog.params();
+    if (after == before)
+        return;
+    if (!after.isValid() || !after.isInvertible()) {
+        showError(tr("Tissue"), tr("These limits are out of range."));
+        return;
+    }
+    m_workspace->undoStack()->push(new DeformParamsCommand(m_workspace, before, after));
 }
 
 } // namespace palpate

@@ -62,7 +62,7 @@ public:
 private:
     QString askPath(PathKind kind, const QString &suggestion);
     void showError(const QString &title, const QString &message);
-    void editChainMailLimits();
+    void editTissue();
     void updateGridChecks();
     void updateUndoEnabled();
     QString suggestedPath(const QString &suffix) const;

@@ -39,7 +39,7 @@ void GrabTool::dragTo(const glm::dvec3 &targetLps)
         recordReverted(m_last);
     }
     const VolumeGeometry &g = m_workspace->deformation().volumeGeometry();
-    m_last = m_workspace->grab(m_material, radiusMm(), DeformationGrid::boxVectorFromLps(g, dragLps));
+    m_last = m_workspace->grab(m_material, radiusMm(), DeformationGrid::boxVectorFromLps(g, dragLps), influenceMm());
     recordApplied(m_last);
     setProbeCentre(targetLps);
 }

@@ -47,10 +47,12 @@ void ProbeOverlay::paintEvent(QPaintEvent *)
     const double r = ViewPlane::projectedRadius(m_view->camera(), size, c, m_probe->radiusMm());
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
-    const QColor ring = m_probe->strokeActive() ? QColor(255, 190, 60) : QColor(120, 200, 255);
+    // Saturated: the tissue is at its limit and the probe has run ahead of it (red, dashed).
+    const bool saturated = m_probe->strokeActive() && m_probe->saturated();
+    const QColor ring = saturated ? QColor(235, 70, 60) : m_probe->strokeActive() ? QColor(255, 190, 60) : QColor(120, 200, 255);
     QColor fill = ring;
     fill.setAlpha(m_probe->strokeActive() ? 60 : 35);
-    p.setPen(QPen(ring, 1.5));
+    p.setPen(QPen(ring, saturated ? 2.5 : 1.5, saturated ? Qt::DashLine : Qt::SolidLine));
     p.setBrush(fill);
     p.drawEllipse(*at, r, r);
     p.drawLine(*at - QPointF(4, 0), *at + QPointF(4, 0));

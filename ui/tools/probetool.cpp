@@ -21,6 +21,13 @@ void ProbeTool::setRadiusMm(double radiusMm)
         onProbeMoved();
 }
 
+void ProbeTool::setInfluenceMm(double influenceMm)
+{
+    m_influenceMm = std::clamp(influenceMm, minInfluenceMm, maxInfluenceMm);
+    if (onProbeMoved)
+        onProbeMoved();
+}
+
 void ProbeTool::setActive(bool active)
 {
     if (active == m_active)
@@ -45,6 +52,7 @@ QString ProbeTool::lpsText(const glm::dvec3 &p) const
 void ProbeTool::beginStroke()
 {
     m_composer.begin(m_workspace->deformation().nodes());
+    m_saturated = false;
     setActive(true);
 }
 
@@ -53,7 +61,9 @@ void ProbeTool::endStroke()
     if (!m_active)
         return;
     setActive(false);
+    m_saturated = false;
     if (m_composer.changed()) {
+        m_composer.add(m_workspace->settle(m_composer.touchedNodes())); // part of the stroke's undo step
         m_workspace->undoStack()->push(
             new StrokeCommand(m_workspace, m_composer.result(), m_composer.strokes(), strokeText()));
         return;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "ui/deform/deformdeltacomposer.h"
+#include "core/deform/deformdeltacomposer.h"
 #include "ui/tools/orbitinteraction.h"
 #include "ui/tools/viewinteraction.h"
 
@@ -33,10 +33,19 @@ public:
 
     double radiusMm() const { return m_radiusMm; }
     void setRadiusMm(double radiusMm);
+    // Beyond this distance (mm) from the probe nothing moves (DeformationEngine::grab/push).
+    static constexpr double minInfluenceMm = 1.0;
+    static constexpr double maxInfluenceMm = 2000.0;
+    double influenceMm() const { return m_influenceMm; }
+    void setInfluenceMm(double influenceMm);
+    // The last step of the stroke could not be followed in full (anchored tissue at its limit): the overlay
+    // draws the probe so.
+    bool saturated() const { return m_saturated; }
 
     bool strokeActive() const { return m_active; }
-    // Ends the stroke: one StrokeCommand on the workspace's undo stack when the field changed, else nothing
-    // (and the engine's log loses the stroke's no-op entries).
+    // Ends the stroke: the tissue settles (DeformationEngine::settle), then one StrokeCommand on the
+    // workspace's undo stack when the field changed, else nothing (and the engine's log loses the stroke's
+    // no-op entries).
     void endStroke();
     // Takes the stroke back (the field as before the press), without a command.
     void cancelStroke();
@@ -67,7 +76,11 @@ protected:
     // opaque (a faint transfer function), a smaller share, so that what is visible can be grabbed.
     static std::optional<glm::dvec3> pick(const VolumeView &view, const QPointF &pos);
     void beginStroke();
-    void recordApplied(const DeformationDelta &delta) { m_composer.add(delta); }
+    void recordApplied(const DeformationDelta &delta)
+    {
+        m_composer.add(delta);
+        m_saturated = delta.hasStroke && delta.appliedScale < 1.0;
+    }
     void recordReverted(const DeformationDelta &delta) { m_composer.addReverted(delta); }
     void setProbeCentre(const std::optional<glm::dvec3> &lps);
     QString lpsText(const glm::dvec3 &lps) const;
@@ -79,6 +92,8 @@ private:
     void setActive(bool active);
 
     double m_radiusMm = 10.0;
+    double m_influenceMm = 60.0;
+    bool m_saturated = false;
     bool m_active = false;
     DeformDeltaComposer m_composer;
     std::optional<glm::dvec3> m_probeCentre;

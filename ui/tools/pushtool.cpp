@@ -20,8 +20,8 @@ bool PushTool::beginPush(const glm::dvec3 &centreLps, const glm::dvec3 &viewDire
         return false;
     m_start = m_centre = centreLps;
     m_normal = glm::normalize(viewDirection);
+    m_depthMm = 0.0;
     beginStroke();
-    pushAt(centreLps);
     setProbeCentre(centreLps);
     return true;
 }
@@ -42,7 +42,8 @@ void PushTool::moveTo(const glm::dvec3 &centreLps)
 void PushTool::pushAt(const glm::dvec3 &centreLps)
 {
     const VolumeGeometry &g = m_workspace->deformation().volumeGeometry();
-    const DeformationDelta d = m_workspace->push(DeformationGrid::boxMmFromLps(g, centreLps), radiusMm());
+    const DeformationDelta d = m_workspace->push(DeformationGrid::boxMmFromLps(g, centreLps), radiusMm(), influenceMm(),
+                                                 DeformationGrid::boxVectorFromLps(g, m_normal));
     if (d.isEmpty()) {
         if (d.hasStroke)
             m_workspace->revertDeformationDelta(d); // touched nothing: keep the log free of it
@@ -51,28 +52,40 @@ void PushTool::pushAt(const glm::dvec3 &centreLps)
     recordApplied(d);
 }
 
+void PushTool::driveTo(double depthMm)
+{
+    m_depthMm = std::max(0.0, depthMm);
+    moveTo(m_start + m_normal * m_depthMm);
+}
+
 void PushTool::pressAt(VolumeView &view, const QPointF &pos)
 {
-    m_lastPos = pos;
-    if (const std::optional<glm::dvec3> hit = pick(view, pos))
-        beginPush(*hit, view.camera().direction());
+    m_lastPos = m_pressPos = pos;
+    const std::optional<glm::dvec3> hit = pick(view, pos);
+    if (!hit)
+        return;
+    const glm::dvec3 dir = glm::normalize(view.pixelRay(pos).direction);
+    const QSizeF size(view.width(), view.height());
+    const double px = ViewPlane::projectedRadius(view.camera(), size, *hit, radiusMm());
+    m_mmPerPixel = px > 1e-6 ? radiusMm() / px : 1.0;
+    // Touching the surface from the viewer's side: the sphere's front point is the picked one.
+    beginPush(*hit - dir * radiusMm(), dir);
 }
 
-void PushTool::dragAt(VolumeView &view, const QPointF &pos)
+void PushTool::dragAt(VolumeView &, const QPointF &pos)
 {
     m_lastPos = pos;
-    if (const std::optional<glm::dvec3> p = ViewPlane::intersect(view.pixelRay(pos), m_centre, m_normal))
-        moveTo(*p);
+    if (strokeActive())
+        driveTo((pos.y() - m_pressPos.y()) * m_mmPerPixel);
 }
 
-bool PushTool::wheelDuringStroke(VolumeView &view, QWheelEvent *event)
+bool PushTool::wheelDuringStroke(VolumeView &, QWheelEvent *event)
 {
     const double notches = event->angleDelta().y() / 120.0;
     if (notches == 0.0)
         return false;
-    // Wheel forward (away from the user) moves the sphere deeper along the ray under the cursor.
-    const Ray ray = view.pixelRay(m_lastPos);
-    moveTo(m_centre + ray.direction * (notches * wheelStepFraction * radiusMm()));
+    // Wheel forward (away from the user) drives the sphere deeper along the press ray.
+    driveTo(m_depthMm + notches * wheelStepFraction * radiusMm());
     return true;
 }
 

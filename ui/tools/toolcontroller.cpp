@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ui/tools/toolcontroller.h"
 
+#include "core/deform/deformationengine.h"
+
 #include "ui/tools/probeoverlay.h"
 #include "ui/views/volumeview.h"
 #include "ui/window/workspace.h"
@@ -154,6 +156,20 @@ void ToolController::setRadiusMm(double radiusMm)
     Q_EMIT radiusChanged(r);
 }
 
+void ToolController::setInfluenceMm(double influenceMm)
+{
+    const double d = std::clamp(influenceMm, ProbeTool::minInfluenceMm, ProbeTool::maxInfluenceMm);
+    if (d == m_grab.influenceMm() && d == m_push.influenceMm())
+        return;
+    m_grab.setInfluenceMm(d);
+    m_push.setInfluenceMm(d);
+    if (m_influenceSpin) {
+        const QSignalBlocker block(m_influenceSpin);
+        m_influenceSpin->setValue(d);
+    }
+    Q_EMIT influenceChanged(d);
+}
+
 void ToolController::volumeChanged()
 {
     m_grab.abandonStroke();
@@ -162,6 +178,7 @@ void ToolController::volumeChanged()
         // A probe a tenth of the volume's size, in whole half millimetres: it means the same on every volume.
         const glm::dvec3 box = v->geometry().boxSizeMm();
         setRadiusMm(std::max(ProbeTool::minRadiusMm, std::round(0.2 * std::max({ box.x, box.y, box.z })) * 0.5));
+        setInfluenceMm(DeformationEngine::defaultInfluenceMm(radiusMm()));
     }
 }
 
@@ -204,6 +221,21 @@ QToolBar *ToolController::createToolBar(QWidget *parent)
     label->setBuddy(m_spin);
     bar->addWidget(m_spin);
     connect(m_spin, &QDoubleSpinBox::valueChanged, this, &ToolController::setRadiusMm);
+    auto *influenceLabel = new QLabel(tr(" Influence "), bar);
+    influenceLabel->setObjectName(QStringLiteral("probeInfluenceLabel"));
+    bar->addWidget(influenceLabel);
+    m_influenceSpin = new QDoubleSpinBox(bar);
+    m_influenceSpin->setObjectName(QStringLiteral("probeInfluenceSpin"));
+    m_influenceSpin->setRange(ProbeTool::minInfluenceMm, ProbeTool::maxInfluenceMm);
+    m_influenceSpin->setDecimals(1);
+    m_influenceSpin->setSingleStep(5.0);
+    m_influenceSpin->setSuffix(tr(" mm"));
+    m_influenceSpin->setKeyboardTracking(false);
+    m_influenceSpin->setToolTip(tr("Influence distance: tissue farther than this from the probe stays where it is"));
+    m_influenceSpin->setValue(m_grab.influenceMm());
+    influenceLabel->setBuddy(m_influenceSpin);
+    bar->addWidget(m_influenceSpin);
+    connect(m_influenceSpin, &QDoubleSpinBox::valueChanged, this, &ToolController::setInfluenceMm);
     return bar;
 }
 

@@ -40,12 +40,15 @@ public:
     void setTool(Tool tool);
     double radiusMm() const { return m_grab.radiusMm(); }
     void setRadiusMm(double radiusMm);
+    double influenceMm() const { return m_grab.influenceMm(); }
+    void setInfluenceMm(double influenceMm); // set to DeformationEngine::defaultInfluenceMm on a new volume
 
     QAction *toolAction(Tool tool) const;
     QAction *radiusSmallerAction() const { return m_smaller; }
     QAction *radiusLargerAction() const { return m_larger; }
     QAction *cancelStrokeAction() const { return m_cancel; } // Escape: the field as before the press
-    // The tool bar: the three modes and the radius spin box (objectName probeToolBar / probeRadiusSpin).
+    // The tool bar: the three modes, the radius and the influence distance side by side (objectName
+    // probeToolBar / probeRadiusSpin / probeInfluenceSpin).
     QToolBar *createToolBar(QWidget *parent);
 
     GrabTool &grabTool() { return m_grab; }
@@ -56,6 +59,7 @@ public:
 Q_SIGNALS:
     void toolChanged(palpate::ToolController::Tool tool);
     void radiusChanged(double radiusMm);
+    void influenceChanged(double influenceMm);
     void strokeActiveChanged(bool active);
 
 private:
@@ -74,6 +78,7 @@ private:
     QAction *m_larger;
     QAction *m_cancel;
     QDoubleSpinBox *m_spin = nullptr;
+    QDoubleSpinBox *m_influenceSpin = nullptr;
 };
 
 } // namespace palpate

@@ -166,11 +166,10 @@ void VolumeView::paintGL()
     s.lodSampleScale = m_lod.sampleScale();
     // While the tissue is being dragged the field changes every frame, and rebuilding the deformed occupancy on
     // the CPU each time costs more than it saves; skipping never changes the image (tested), so leave it out
-    // until the view refines. The inverse takes its first iterate alone meanwhile (the inverse start: within
-    // about a voxel of phi^-1, a third of the texture reads), like the slice views' pass while dragging.
+    // until the view refines. The inverse takes one Newton step fewer meanwhile (within a tenth of a voxel).
     if (m_lod.interacting() && m_field && m_field->revision() != m_lastFieldRevision) {
         s.emptySpaceSkipping = false;
-        s.inverseIterations = std::min(s.inverseIterations, 1);
+        s.inverseIterations = std::min(s.inverseIterations, s.interactiveInverseIterations);
     }
     if (m_field)
         m_lastFieldRevision = m_field->revision();

@@ -26,7 +26,8 @@ Preferences Preferences::load(QSettings &s)
     s.beginGroup(QStringLiteral("preferences"));
     p.gridNodes = s.value(QStringLiteral("gridNodes"), d.gridNodes).toInt();
     p.targetFrameMs = s.value(QStringLiteral("targetFrameMs"), d.targetFrameMs).toDouble();
-    p.inverseIterations = s.value(QStringLiteral("inverseIterations"), d.inverseIterations).toInt();
+    // Its own key: the older "inverseIterations" counted fixed-point steps, which need about three times as many.
+    p.inverseIterations = s.value(QStringLiteral("inverseNewtonIterations"), d.inverseIterations).toInt();
     p.background = QColor(s.value(QStringLiteral("background"), d.background.name()).toString());
     s.endGroup();
     if (p.gridNodes < 4 || p.gridNodes > 128)
@@ -46,7 +47,7 @@ void Preferences::save(QSettings &s) const
     s.beginGroup(QStringLiteral("preferences"));
     s.setValue(QStringLiteral("gridNodes"), gridNodes);
     s.setValue(QStringLiteral("targetFrameMs"), targetFrameMs);
-    s.setValue(QStringLiteral("inverseIterations"), inverseIterations);
+    s.setValue(QStringLiteral("inverseNewtonIterations"), inverseIterations);
     s.setValue(QStringLiteral("background"), background.name());
     s.endGroup();
     PacsServerSettings::save(s, pacsServers);

@@ -21,7 +21,7 @@ void Workspace::setVolume(VolumePtr volume, const QString &source, const LoadOpt
     m_tf = m_volume ? initialTransferFunction(*m_volume) : TransferFunction();
     if (m_volume) {
         m_deformation.setVolume(m_volume->geometry(), DeformationGrid::nodeCountsFor(m_volume->geometry(), m_defaultGridNodes));
-        m_deformation.setStiffnessSource(m_volume, m_tf);
+        m_deformation.setMaterialSource(m_volume, m_tf);
     }
     Q_EMIT volumeChanged(m_volume);
     Q_EMIT transferFunctionChanged(m_tf);
@@ -32,10 +32,11 @@ void Workspace::setTransferFunction(const TransferFunction &tf)
 {
     if (tf == m_tf)
         return;
-    const bool stiffnessChanged = tf.stiffnessCurve() != m_tf.stiffnessCurve();
     m_tf = tf;
-    if (stiffnessChanged && m_volume)
-        m_deformation.setStiffnessSource(m_volume, m_tf); // once per curve change, never per grab
+    // What is air (empty under the TF) and what is bone (the stiffness curve) follow the TF: the nodes are
+    // reclassified here, once per TF change (the volume was scanned once per grid), never per grab.
+    if (m_volume)
+        m_deformation.setMaterialSource(m_volume, m_tf);
     Q_EMIT transferFunctionChanged(m_tf);
 }
 
@@ -45,16 +46,23 @@ void Workspace::emitDelta(const DeformationDelta &delta)
         Q_EMIT deformationChanged(delta.dirtyMin, delta.dirtyMax);
 }
 
-DeformationDelta Workspace::grab(const glm::dvec3 &materialPointBoxMm, double radiusMm, const glm::dvec3 &dragMm)
+DeformationDelta Workspace::grab(const glm::dvec3 &materialPointBoxMm, double radiusMm, const glm::dvec3 &dragMm, double influenceMm)
 {
-    DeformationDelta d = m_deformation.grab(materialPointBoxMm, radiusMm, dragMm);
+    DeformationDelta d = m_deformation.grab(materialPointBoxMm, radiusMm, dragMm, influenceMm);
     emitDelta(d);
     return d;
 }
 
-DeformationDelta Workspace::push(const glm::dvec3 &centreBoxMm, double radiusMm)
+DeformationDelta Workspace::push(const glm::dvec3 &centreBoxMm, double radiusMm, double influenceMm, const glm::dvec3 &directionBox)
 {
-    DeformationDelta d = m_deformation.push(centreBoxMm, radiusMm);
+    DeformationDelta d = m_deformation.push(centreBoxMm, radiusMm, influenceMm, directionBox);
+    emitDelta(d);
+    return d;
+}
+
+DeformationDelta Workspace::settle(const std::vector<std::int64_t> &nodes)
+{
+    DeformationDelta d = m_deformation.settle(nodes);
     emitDelta(d);
     return d;
 }

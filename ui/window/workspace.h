@@ -38,8 +38,10 @@ public:
     // The deformation of the current volume. Views read its field(); every change goes through the calls
     // below so that deformationChanged() reports the dirty node box (uploaded with glTexSubImage3D).
     const DeformationEngine &deformation() const { return m_deformation; }
-    DeformationDelta grab(const glm::dvec3 &materialPointBoxMm, double radiusMm, const glm::dvec3 &dragMm);
-    DeformationDelta push(const glm::dvec3 &centreBoxMm, double radiusMm);
+    DeformationDelta grab(const glm::dvec3 &materialPointBoxMm, double radiusMm, const glm::dvec3 &dragMm, double influenceMm = -1.0);
+    DeformationDelta push(const glm::dvec3 &centreBoxMm, double radiusMm, double influenceMm = -1.0,
+                          const glm::dvec3 &directionBox = glm::dvec3(0.0));
+    DeformationDelta settle(const std::vector<std::int64_t> &nodes); // a stroke's relaxation after release
     DeformationDelta resetDeformation();
     void applyDeformationDelta(const DeformationDelta &delta);  // redo
     void revertDeformationDelta(const DeformationDelta &delta); // undo

@@ -24,6 +24,8 @@ public:
     DeformationDelta result() const;
     const std::vector<Stroke> &strokes() const { return m_strokes; }
     bool changed() const;
+    // Every node the stroke touched so far (settle() relaxes these), in the order first touched.
+    std::vector<std::int64_t> touchedNodes() const;
 
 private:
     void record(std::int64_t node, const glm::vec3 &before, const glm::vec3 &after);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "ui/deform/deformdeltacomposer.h"
+#include "core/deform/deformdeltacomposer.h"
 
 #include <algorithm>
 #include <cstring>
@@ -57,6 +57,15 @@ void DeformDeltaComposer::addReverted(const DeformationDelta &delta)
         record(it->node, it->after, it->before);
     if (delta.hasStroke && !m_strokes.empty() && m_strokes.back() == delta.stroke)
         m_strokes.pop_back(); // as StrokeLog::removeLast does
+}
+
+std::vector<std::int64_t> DeformDeltaComposer::touchedNodes() const
+{
+    std::vector<std::int64_t> out;
+    out.reserve(m_changes.size());
+    for (const NodeDelta &d : m_changes)
+        out.push_back(d.node);
+    return out;
 }
 
 bool DeformDeltaComposer::changed() const
