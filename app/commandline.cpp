@@ -36,7 +36,11 @@ CommandLine parseCommandLine(const QStringList &arguments)
     const QCommandLineOption rawSkip(QStringLiteral("raw-skip"), QStringLiteral("Headerless RAW: header bytes to skip."), QStringLiteral("BYTES"));
     const QCommandLineOption rawSpacing(QStringLiteral("raw-spacing"), QStringLiteral("Headerless RAW: voxel spacing in mm."), QStringLiteral("SX,SY,SZ"));
     const QCommandLineOption series(QStringLiteral("series"), QStringLiteral("DICOM: the series to load when a folder holds several."), QStringLiteral("ID"));
-    p.addOptions({help, version, info, json, render, size, view, blend, tf, convert, session, rawDims, rawType, rawEndian, rawSkip, rawSpacing, series});
+    const QCommandLineOption strokes(QStringLiteral("strokes"), QStringLiteral("Apply the strokes in STROKES.json to FILE without a window (needs --save-deformation)."), QStringLiteral("STROKES.json"));
+    const QCommandLineOption saveDeformation(QStringLiteral("save-deformation"), QStringLiteral("With --strokes: write the deformation state (NRRD) the GUI loads."), QStringLiteral("OUT.nrrd"));
+    const QCommandLineOption exportField(QStringLiteral("export-field"), QStringLiteral("With --strokes: also export the inverse displacement field for ITK / 3D Slicer."), QStringLiteral("OUT"));
+    p.addOptions({help, version, info, json, render, size, view, blend, tf, convert, session, rawDims, rawType, rawEndian, rawSkip, rawSpacing, series,
+                  strokes, saveDeformation, exportField});
     const PacsOptions pacs;
     pacs.addTo(p);
     // Without a Q*Application (none exists yet) Qt writes "<executable_name>" in the usage line: name the real one.
@@ -85,6 +89,21 @@ CommandLine parseCommandLine(const QStringList &arguments)
             return fail(error);
     }
 
+    if (p.isSet(strokes)) {
+        // --render goes with --strokes (an image of the result); the other modes do not.
+        if (p.isSet(info) || p.isSet(convert) || pacs.anySet(p))
+            return fail(QStringLiteral("--strokes cannot be combined with --info, --convert or the PACS commands"));
+        if (!p.isSet(saveDeformation))
+            return fail(QStringLiteral("--strokes needs --save-deformation OUT.nrrd"));
+        cl.mode = CommandLine::Mode::Strokes;
+        cl.strokes = p.value(strokes);
+        cl.saveDeformation = p.value(saveDeformation);
+        cl.exportField = p.value(exportField);
+        cl.output = p.value(render);
+        return cl;
+    }
+    if (p.isSet(saveDeformation) || p.isSet(exportField))
+        return fail(QStringLiteral("--save-deformation and --export-field go with --strokes"));
     const int modes = int(p.isSet(info)) + int(p.isSet(render)) + int(p.isSet(convert));
     if (modes > 1 || (modes == 1 && pacs.anySet(p)))
         return fail(QStringLiteral("--info, --render, --convert and the PACS commands cannot be combined"));

@@ -2,6 +2,9 @@
 #pragma once
 
 #include "app/commandline.h"
+#include "core/deform/displacementfield.h"
+#include "core/tf/transferfunction.h"
+#include "core/volume.h"
 
 namespace palpate {
 
@@ -10,6 +13,9 @@ namespace palpate {
 int runInfoCommand(const CommandLine &cl);
 int runConvertCommand(const CommandLine &cl);
 int runRenderCommand(const CommandLine &cl);
+int runStrokesCommand(const CommandLine &cl); // --strokes S.json --save-deformation OUT.nrrd [--render PNG] [--export-field OUT]
+// The image --render writes, with `field` deforming the volume when given (shared by --render and --strokes).
+int renderToPng(const CommandLine &cl, ConstVolumePtr volume, const TransferFunction &tf, const DisplacementField *field);
 int runPacsCommand(const CommandLine &cl); // --pacs-echo, --pacs-find, --pacs-get
 
 // The volume the command line names: FILE, or the Shepp-Logan phantom when there is none.

@@ -47,6 +47,15 @@ int main(int argc, char **argv)
         QGuiApplication app(argc, argv);
         return runRenderCommand(cl);
     }
+    case CommandLine::Mode::Strokes: {
+        if (!cl.needsGuiApplication()) {
+            QCoreApplication app(argc, argv);
+            return runStrokesCommand(cl);
+        }
+        configureOpenGLFormat();
+        QGuiApplication app(argc, argv);
+        return runStrokesCommand(cl);
+    }
     case CommandLine::Mode::Gui:
         break;
     }

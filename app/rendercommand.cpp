@@ -44,7 +44,7 @@ std::optional<BlendMode> parseBlend(const QString &name)
 
 } // namespace
 
-int runRenderCommand(const CommandLine &cl)
+int renderToPng(const CommandLine &cl, ConstVolumePtr volume, const TransferFunction &tf, const DisplacementField *field)
 {
     const auto view = parseView(cl.view);
     if (!view) {
@@ -56,6 +56,37 @@ int runRenderCommand(const CommandLine &cl)
         std::fprintf(stderr, "palpate: --blend: unknown mode \"%s\" (composite, mip, minip, average, iso)\n", qPrintable(cl.blend));
         return 2;
     }
+    RenderSettings settings;
+    settings.blendMode = *blend;
+    if (settings.blendMode == BlendMode::Isosurface)
+        settings.isoValue = volume->histogram().percentile(0.9);
+    const VolumeGeometry &g = volume->geometry();
+    const glm::dvec3 centre = g.indexToPhysical(glm::dvec3(g.dims - 1) * 0.5);
+    const double radius = 0.5 * glm::length(g.boxSizeMm());
+    Camera camera;
+    camera.setStandardView(*view, centre, radius);
+
+    QString error;
+    const QImage image = renderOffscreen(std::move(volume), tf, camera, settings, cl.size, &error, field);
+    if (image.isNull()) {
+        std::fprintf(stderr, "palpate: cannot render: %s\n", qPrintable(error));
+        return 1;
+    }
+    // Through QSaveFile, so a full disk never leaves half a PNG where an old one was.
+    QSaveFile file(cl.output);
+    QImageWriter writer(&file, "png");
+    if (!file.open(QIODevice::WriteOnly) || !writer.write(image) || !commitSaveFile(file)) {
+        const QString why = writer.error() != QImageWriter::UnknownError ? writer.errorString() : file.errorString();
+        std::fprintf(stderr, "palpate: cannot write %s: %s\n", qPrintable(cl.output), qPrintable(why));
+        return 1;
+    }
+    return 0;
+}
+
+int runRenderCommand(const CommandLine &cl)
+{
+    if (!parseView(cl.view) || !parseBlend(cl.blend))
+        return renderToPng(cl, nullptr, TransferFunction(), nullptr); // says which option is wrong
     const LoadResult r = loadVolume(inputSource(cl), cl.load);
     if (!r.ok()) {
         std::fprintf(stderr, "palpate: %s\n", qPrintable(r.message()));
@@ -71,31 +102,7 @@ int runRenderCommand(const CommandLine &cl)
         }
         tf = *loaded;
     }
-    RenderSettings settings;
-    settings.blendMode = *blend;
-    if (settings.blendMode == BlendMode::Isosurface)
-        settings.isoValue = r.volume->histogram().percentile(0.9);
-    const VolumeGeometry &g = r.volume->geometry();
-    const glm::dvec3 centre = g.indexToPhysical(glm::dvec3(g.dims - 1) * 0.5);
-    const double radius = 0.5 * glm::length(g.boxSizeMm());
-    Camera camera;
-    camera.setStandardView(*view, centre, radius);
-
-    QString error;
-    const QImage image = renderOffscreen(r.volume, tf, camera, settings, cl.size, &error);
-    if (image.isNull()) {
-        std::fprintf(stderr, "palpate: cannot render: %s\n", qPrintable(error));
-        return 1;
-    }
-    // Through QSaveFile, so a full disk never leaves half a PNG where an old one was.
-    QSaveFile file(cl.output);
-    QImageWriter writer(&file, "png");
-    if (!file.open(QIODevice::WriteOnly) || !writer.write(image) || !commitSaveFile(file)) {
-        const QString why = writer.error() != QImageWriter::UnknownError ? writer.errorString() : file.errorString();
-        std::fprintf(stderr, "palpate: cannot write %s: %s\n", qPrintable(cl.output), qPrintable(why));
-        return 1;
-    }
-    return 0;
+    return renderToPng(cl, r.volume, tf, nullptr);
 }
 
 } // namespace palpate

@@ -90,13 +90,15 @@ QImage OffscreenRenderer::image()
 }
 
 QImage renderOffscreen(ConstVolumePtr volume, const TransferFunction &tf, const Camera &camera, const RenderSettings &settings,
-                       QSize size, QString *error)
+                       QSize size, QString *error, const DisplacementField *field)
 {
     OffscreenRenderer r;
     if (!r.create(size, error))
         return {};
     r.renderer().setVolume(std::move(volume));
     r.renderer().setTransferFunction(tf);
+    if (field)
+        r.renderer().setDisplacementField(field);
     if (!r.draw(camera, settings, error))
         return {};
     return r.image();

@@ -192,16 +192,37 @@ DeformationDelta DeformationEngine::grab(const glm::dvec3 &point, double radiusM
                     && !m_mail.isPinned(m_field.nodeIndex(a, b, c)))
                     region.push_back({m_field.nodeIndex(a, b, c), w});
             }
-    // The eight corners of the grabbed point's cell move by the whole drag, so the material point follows it
-    // exactly whatever the node spacing; the other nodes by the falloff. (Scaling the whole falloff up to the
-    // same end would flatten its top into a plateau, and a wider plateau reaches the anchored surroundings
-    // sooner: the drag would saturate earlier.)
+    // The grabbed material point follows the drag exactly, whatever the node spacing: the eight corners of its
+    // cell are raised by the least common amount delta (capped at the full drag) for which they interpolate to 1
+    // there; the other nodes keep the falloff. (Scaling the whole falloff up instead flattens its top into a
+    // plateau that reaches the anchored surroundings sooner; setting the corners to 1 widens it on coarse grids.)
     const glm::dvec3 gp = glm::clamp(point / h, glm::dvec3(0.0), glm::dvec3(n - 1));
     const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(gp)), n - 2);
+    const glm::dvec3 fp = gp - glm::dvec3(i0);
+    std::vector<std::pair<Node *, double>> corners; // with their trilinear weight at the point
     for (Node &nd : region) {
         const glm::ivec3 c(int(nd.index % n.x), int((nd.index / n.x) % n.y), int(nd.index / (std::int64_t(n.x) * n.y)));
-        if (glm::all(glm::greaterThanEqual(c, i0)) && glm::all(glm::lessThanEqual(c, i0 + 1)))
-            nd.weight = 1.0;
+        if (!glm::all(glm::greaterThanEqual(c, i0)) || !glm::all(glm::lessThanEqual(c, i0 + 1)))
+            continue;
+        const glm::dvec3 o(c - i0);
+        const glm::dvec3 bw = glm::mix(1.0 - fp, fp, o);
+        corners.push_back({&nd, bw.x * bw.y * bw.z});
+    }
+    auto atPoint = [&](double delta) {
+        double sum = 0.0;
+        for (const auto &[nd, bw] : corners)
+            sum += bw * std::min(1.0, nd->weight + delta);
+        return sum;
+    };
+    double target = 0.0;
+    for (const auto &cw : corners)
+        target += cw.second; // 1 when every corner holds tissue; less where some are air (they are not held)
+    if (atPoint(0.0) < target - 1e-9) {
+        double lo = 0.0, hi = 1.0;
+        for (int i = 0; i < 30; ++i)
+            (atPoint(0.5 * (lo + hi)) < target ? lo : hi) = 0.5 * (lo + hi);
+        for (auto &[nd, bw] : corners)
+            nd->weight = std::min(1.0, nd->weight + hi);
     }
     auto makeSeeds = [&](double scale) {
         std::vector<ChainMail::Seed> seeds;

@@ -20,6 +20,9 @@
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QPushButton>
+#include <QLabel>
+#include <QDialogButtonBox>
 #include <QUndoStack>
 
 #include <cstring>
@@ -141,22 +144,38 @@ private Q_SLOTS:
         QVERIFY(w.workspace()->deformation().strokes() == before.strokes);
     }
 
-    void chainMailLimitsDialogSetsParams()
+    void tissueDialogSetsParamsUndoably()
     {
         MainWindow w;
         open(w);
+        const ChainMailParams before = w.workspace()->deformation().params();
         QTimer::singleShot(50, [] {
             for (QWidget *top : QApplication::topLevelWidgets())
-                if (auto *d = qobject_cast<QDialog *>(top); d && d->objectName() == QStringLiteral("chainMailDialog")) {
-                    d->findChild<QDoubleSpinBox *>(QStringLiteral("compressionSpin"))->setValue(20.0);
+                if (auto *d = qobject_cast<QDialog *>(top); d && d->objectName() == QStringLiteral("tissueDialog")) {
+                    d->findChild<QDoubleSpinBox *>(QStringLiteral("softCompressionSpin"))->setValue(20.0);
                     d->findChild<QSpinBox *>(QStringLiteral("relaxSpin"))->setValue(3);
                     d->accept();
                 }
         });
-        action(w, "actionChainMailLimits")->trigger();
-        QCOMPARE(w.workspace()->deformation().params().compression, 0.2);
+        action(w, "actionTissue")->trigger();
+        QCOMPARE(w.workspace()->deformation().params().limits(TissueClass::Soft).compression, 0.2);
         QCOMPARE(w.workspace()->deformation().params().relaxIterations, 3);
         QVERIFY(w.workspace()->deformation().field().isZero()); // the limits shape strokes to come only
+        w.workspace()->undoStack()->undo();
+        QVERIFY(w.workspace()->deformation().params() == before);
+        // Limits that would let the tissue fold cannot be accepted.
+        QTimer::singleShot(50, [] {
+            for (QWidget *top : QApplication::topLevelWidgets())
+                if (auto *d = qobject_cast<QDialog *>(top); d && d->objectName() == QStringLiteral("tissueDialog")) {
+                    d->findChild<QDoubleSpinBox *>(QStringLiteral("softShearSpin"))->setValue(60.0);
+                    auto *box = d->findChild<QDialogButtonBox *>();
+                    QVERIFY(!box->button(QDialogButtonBox::Ok)->isEnabled());
+                    QVERIFY(!d->findChild<QLabel *>(QStringLiteral("tissueWarning"))->text().isEmpty());
+                    d->reject();
+                }
+        });
+        action(w, "actionTissue")->trigger();
+        QVERIFY(w.workspace()->deformation().params() == before);
     }
 
     void failedLoadKeepsDeformation()

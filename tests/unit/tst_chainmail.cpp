@@ -190,7 +190,10 @@ private Q_SLOTS:
         std::vector<DisplacementField> fields;
         for (int nodes : {16, 32, 64}) {
             DeformationEngine e(g, nodes);
-            e.grab(pt, 12.0, dragV);
+            // A 16 mm probe: at the palpation limits the deformation is only as wide as the probe plus D / 0.3, so
+            // a probe must span about four nodes of the coarsest grid (4.3 mm at 16^3) to be resolved there; at
+            // 12 mm the 16^3 field's edge is a node spacing wider (18.6 % of the drag, against 3.2 % at 32^3).
+            e.grab(pt, 16.0, dragV);
             QVERIFY(e.maxConstraintViolationMm() <= linkTolMm);
             fields.push_back(e.field());
         }

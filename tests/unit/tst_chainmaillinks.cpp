@@ -2,7 +2,7 @@
 // ChainMail's link invariant checked by a walk written here, not by the engine's own maxViolationMm: every pair
 // of grid neighbours, every displacement component, against the limits as tissueclass.h defines them (a link
 // of rest length h may shorten to h (1 - compression), lengthen to h (1 + stretch) and shear by shear h along
-// each other axis, taking the larger limit of its two nodes' classes), read back from ChainMail::params() and
+// each other axis, taking the limits of the softer of its two nodes' classes), read back from ChainMail::params() and
 // classes(). A field broken by hand shows that the walk can fail.
 #include "core/deform/chainmail.h"
 
@@ -26,9 +26,7 @@ Worst walkLinks(const DisplacementField &f, const ChainMailParams &params, const
     const glm::ivec3 n = f.nodes();
     const glm::dvec3 h = f.nodeSpacingMm();
     auto index = [&](int x, int y, int z) { return std::int64_t(x) + std::int64_t(n.x) * (y + std::int64_t(n.y) * z); };
-    auto limitsOf = [&](std::int64_t node) {
-        return params.limits(classes.empty() ? TissueClass::Soft : classes[std::size_t(node)]);
-    };
+    auto classOf = [&](std::int64_t node) { return classes.empty() ? TissueClass::Soft : classes[std::size_t(node)]; };
     Worst worst;
     worst.excessMm = -1e30;
     for (int z = 0; z < n.z; ++z)
@@ -39,9 +37,8 @@ Worst walkLinks(const DisplacementField &f, const ChainMailParams &params, const
                     if (++b[axis] >= n[axis])
                         continue;
                     const std::int64_t from = index(x, y, z), to = index(b.x, b.y, b.z);
-                    const LinkLimits la = limitsOf(from), lb = limitsOf(to);
-                    const LinkLimits l { std::max(la.compression, lb.compression), std::max(la.stretch, lb.stretch),
-                        std::max(la.shear, lb.shear) };
+                    // The softer end's limits: void < soft < stiff < bone.
+                    const LinkLimits l = params.limits(std::min(classOf(from), classOf(to)));
                     for (int c = 0; c < 3; ++c) {
                         const double d = double(f.at(to)[c]) - double(f.at(from)[c]);
                         // Along the link: d lengthens it (stretch) or, negative, shortens it (compression).

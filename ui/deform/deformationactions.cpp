@@ -6,7 +6,10 @@
 #include "core/deform/deformationstatefile.h"
 #include "core/deform/inversedisplacement.h"
 #include "ui/deform/deformgridresolutioncommand.h"
+#include "core/deform/strokeplayer.h"
+#include "core/deform/strokescript.h"
 #include "ui/deform/deformparamscommand.h"
+#include "ui/deform/deformstrokecommand.h"
 #include "ui/deform/deformresetcommand.h"
 #include "ui/deform/tissuedialog.h"
 #include "ui/tools/toolcontroller.h"
@@ -22,6 +25,7 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QSaveFile>
 #include <QFormLayout>
 #include <QMainWindow>
 #include <QMenu>
@@ -114,6 +118,11 @@ QMenu *DeformationActions::addDeformationMenu(QMenuBar *bar)
     reset->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));
     QAction *tissue = menu->addAction(tr("&Tissue…"), this, &DeformationActions::editTissue);
     tissue->setObjectName(QStringLiteral("actionTissue"));
+    menu->addSeparator();
+    QAction *exportStrokesAction = menu->addAction(tr("&Export Strokes…"), this, [this] { exportStrokesInteractively(); });
+    exportStrokesAction->setObjectName(QStringLiteral("actionExportStrokes"));
+    QAction *replay = menu->addAction(tr("Re&play Strokes…"), this, [this] { replayStrokesInteractively(); });
+    replay->setObjectName(QStringLiteral("actionReplayStrokes"));
     return menu;
 }
 
@@ -169,6 +178,10 @@ QString DeformationActions::askPath(PathKind kind, const QString &suggestion)
     case PathKind::Export:
         return QFileDialog::getSaveFileName(m_window, tr("Export Displacement Field"), suggestion,
             tr("NRRD (*.nrrd);;MetaImage (*.mha);;NIfTI (*.nii.gz)"));
+    case PathKind::ExportStrokes:
+        return QFileDialog::getSaveFileName(m_window, tr("Export Strokes"), suggestion, tr("Strokes (*.json)"));
+    case PathKind::ReplayStrokes:
+        return QFileDialog::getOpenFileName(m_window, tr("Replay Strokes"), suggestion, tr("Strokes (*.json);;All files (*)"));
     }
     return {};
 }
@@ -289,6 +302,75 @@ bool DeformationActions::exportFieldInteractively()
         return false;
     }
     m_window->statusBar()->showMessage(tr("Displacement field exported to %1").arg(path), 4000);
+    return true;
+}
+
+bool DeformationActions::exportStrokes(const QString &path)
+{
+    const ConstVolumePtr v = m_workspace->volume();
+    if (!v) {
+        m_lastError = tr("There is no volume, so there are no strokes to export.");
+        return false;
+    }
+    QSaveFile file(path);
+    const QByteArray json = StrokeScript::write(StrokeScript::fromLog(m_workspace->deformation().strokes(), v->geometry()));
+    if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size() || !file.commit()) {
+        m_lastError = tr("%1: %2").arg(path, file.errorString());
+        return false;
+    }
+    return true;
+}
+
+bool DeformationActions::replayStrokes(const QString &path)
+{
+    const ConstVolumePtr v = m_workspace->volume();
+    if (!v) {
+        m_lastError = tr("There is no volume to replay strokes on.");
+        return false;
+    }
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        m_lastError = tr("%1: %2").arg(path, file.errorString());
+        return false;
+    }
+    QString error;
+    const auto strokes = StrokeScript::parse(file.readAll(), v->geometry(), &error);
+    if (!strokes) {
+        m_lastError = tr("%1: %2").arg(path, error); // checked whole before any is played: nothing changed
+        return false;
+    }
+    for (std::size_t i = 0; i < strokes->size(); ++i) {
+        const StrokePlayer::Played played = m_workspace->playStroke((*strokes)[i]);
+        if (played.delta.isEmpty() && played.strokes.empty())
+            continue;
+        m_workspace->undoStack()->push(new StrokeCommand(m_workspace, played.delta, played.strokes,
+                                                         tr("Replayed stroke %1 (%2)").arg(i + 1).arg(QFileInfo(path).fileName())));
+    }
+    return true;
+}
+
+bool DeformationActions::exportStrokesInteractively()
+{
+    const QString path = askPath(PathKind::ExportStrokes, suggestedPath(QStringLiteral("-strokes.json")));
+    if (path.isEmpty())
+        return false;
+    if (!exportStrokes(path)) {
+        showError(tr("Cannot export the strokes"), m_lastError);
+        return false;
+    }
+    m_window->statusBar()->showMessage(tr("Strokes exported to %1").arg(path), 4000);
+    return true;
+}
+
+bool DeformationActions::replayStrokesInteractively()
+{
+    const QString path = askPath(PathKind::ReplayStrokes, suggestedPath(QStringLiteral("-strokes.json")));
+    if (path.isEmpty())
+        return false;
+    if (!replayStrokes(path)) {
+        showError(tr("Cannot replay the strokes"), m_lastError);
+        return false;
+    }
     return true;
 }
 

@@ -28,7 +28,7 @@ class DeformationActions : public QObject
 {
     Q_OBJECT
 public:
-    enum class PathKind { SaveState, LoadState, Export };
+    enum class PathKind { SaveState, LoadState, Export, ExportStrokes, ReplayStrokes };
     // Returns the chosen path, or an empty string when the user cancelled.
     using PathProvider = std::function<QString(PathKind kind, const QString &suggestion)>;
 
@@ -47,6 +47,9 @@ public:
     bool saveState(const QString &path);
     bool loadState(const QString &path);
     bool exportField(const QString &path);
+    // The stroke log as a strokes script (palpate --strokes), and a script played back, one undo step per stroke.
+    bool exportStrokes(const QString &path);
+    bool replayStrokes(const QString &path);
     bool setGridTarget(int target); // undoable; false when the grid already has that size or there is no volume
     void resetDeformation(); // undoable
 
@@ -54,6 +57,8 @@ public:
     bool saveStateInteractively();
     bool loadStateInteractively();
     bool exportFieldInteractively();
+    bool exportStrokesInteractively();
+    bool replayStrokesInteractively();
 
     QString lastError() const { return m_lastError; }
     QAction *undoAction() const { return m_undo; }

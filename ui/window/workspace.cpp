@@ -67,6 +67,14 @@ DeformationDelta Workspace::settle(const std::vector<std::int64_t> &nodes)
     return d;
 }
 
+StrokePlayer::Played Workspace::playStroke(const ScriptedStroke &stroke)
+{
+    StrokePlayer::Played played = StrokePlayer::play(m_deformation, stroke);
+    played.delta.hasStroke = false; // the strokes travel separately (StrokeCommand)
+    emitDelta(played.delta);
+    return played;
+}
+
 DeformationDelta Workspace::resetDeformation()
 {
     DeformationDelta d = m_deformation.reset();

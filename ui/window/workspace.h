@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/deform/deformationengine.h"
+#include "core/deform/strokeplayer.h"
 #include "core/io/loadoptions.h"
 #include "core/tf/transferfunction.h"
 #include "core/volume.h"
@@ -42,6 +43,9 @@ public:
     DeformationDelta push(const glm::dvec3 &centreBoxMm, double radiusMm, double influenceMm = -1.0,
                           const glm::dvec3 &directionBox = glm::dvec3(0.0));
     DeformationDelta settle(const std::vector<std::int64_t> &nodes); // a stroke's relaxation after release
+    // A scripted stroke through the engine as the probe tools play it (StrokePlayer); the caller makes it an
+    // undo step.
+    StrokePlayer::Played playStroke(const ScriptedStroke &stroke);
     DeformationDelta resetDeformation();
     void applyDeformationDelta(const DeformationDelta &delta);  // redo
     void revertDeformationDelta(const DeformationDelta &delta); // undo
