@@ -48,21 +48,27 @@ void ChainMail::setClasses(std::vector<TissueClass> classes)
 
 void ChainMail::updateBase()
 {
-    bool present[tissueClassCount] = {};
+    std::size_t count[tissueClassCount] = {};
     if (m_class.empty())
-        present[std::size_t(TissueClass::Soft)] = true;
+        count[std::size_t(TissueClass::Soft)] = 1;
     for (TissueClass c : m_class)
-        present[std::size_t(c)] = true;
+        ++count[std::size_t(c)];
     for (int k = 0; k < 3; ++k)
         for (int a = 0; a < 3; ++a)
             for (int s = 0; s < 2; ++s) {
                 const int kind = kindOf(a, s ? 1 : -1, k);
                 m_base[k][a][s] = m_h[a] * m_lim[std::size_t(m_uniformClass)][kind];
-                double least = 0.0;
+                // The sweeps' first box: the reach through the commonest class that gives way at all. Where a
+                // stiffer class carries the move further, the box grows at the face the wave arrives at; starting
+                // from the stiffest class instead made every box the whole grid (a stiff node anywhere).
+                std::size_t most = 0;
+                double slack = 0.0;
                 for (int c = 0; c < tissueClassCount; ++c)
-                    if (present[c] && m_lim[c][kind] > 0.0)
-                        least = least > 0.0 ? std::min(least, m_lim[c][kind]) : m_lim[c][kind];
-                m_reach[k][a][s] = m_h[a] * least;
+                    if (count[c] > most && m_lim[c][kind] > 0.0) {
+                        most = count[c];
+                        slack = m_lim[c][kind];
+                    }
+                m_reach[k][a][s] = m_h[a] * slack;
             }
 }
 

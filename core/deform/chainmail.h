@@ -129,7 +129,7 @@ private:
     glm::ivec3 m_nodes{0};
     ChainMailParams m_params;
     double m_base[3][3][2] = {}; // uniform class: [component][link axis][sign < 0, sign > 0], mm
-    double m_reach[3][3][2] = {}; // the smallest non-zero slack of the classes present, mm (0: none)
+    double m_reach[3][3][2] = {}; // the slack of the commonest class that gives way, mm (0: none): the first box
     double m_lim[tissueClassCount][3] = {}; // [class][compression, stretch, shear], fractions
     glm::dvec3 m_h{1.0};
     std::vector<TissueClass> m_class;

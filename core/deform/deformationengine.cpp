@@ -65,6 +65,7 @@ void DeformationEngine::rebuildMail()
     m_mail.configure(m_field.nodes(), m_field.nodeSpacingMm(), m_mail.params());
     m_isSeed.assign(std::size_t(m_field.nodeCount()), 0u);
     m_lastSeeds.clear();
+    m_strokeSeeds.clear();
     classifyNodes();
     updatePins();
 }
@@ -280,14 +281,15 @@ std::vector<ChainMail::Seed> DeformationEngine::pushSeeds(const glm::dvec3 &cent
     return seeds;
 }
 
-DeformationDelta DeformationEngine::push(const glm::dvec3 &centre, double radiusMm, double influenceMm, const glm::dvec3 &direction)
+DeformationDelta DeformationEngine::push(const glm::dvec3 &centre, double radiusMm, double influenceMm, const glm::dvec3 &direction,
+                                         const std::optional<glm::dvec3> &anchorBoxMm)
 {
     if (m_field.isEmpty() || !(radiusMm > 0.0) || !std::isfinite(radiusMm) || !std::isfinite(centre.x + centre.y + centre.z))
         return {};
     const glm::dvec3 along = glm::length(direction) > 1e-9 ? glm::normalize(direction) : glm::dvec3(0.0);
     Stroke stroke{Stroke::Kind::Push, centre, along, radiusMm};
     stroke.influence = influenceMm < 0.0 ? defaultInfluenceMm(radiusMm) : influenceMm;
-    anchorFor(centre, radiusMm, stroke.influence);
+    anchorFor(anchorBoxMm ? *anchorBoxMm : centre, radiusMm, stroke.influence);
     // The seeds for every scale come from the field before the operation; follow-ups from the current one.
     const DisplacementField *f = &m_field;
     const std::vector<ChainMail::Seed> full = pushSeeds(centre, radiusMm, along);
@@ -346,8 +348,10 @@ DeformationDelta DeformationEngine::runOperation(const SeedMaker &makeSeeds, con
     // the probe where the previous one held the tissue.
     if (scale > 0.0 && !seeds.empty()) {
         m_lastSeeds.clear();
-        for (const ChainMail::Seed &s : seeds)
+        for (const ChainMail::Seed &s : seeds) {
             m_lastSeeds.push_back(s.node);
+            m_strokeSeeds.push_back(s.node);
+        }
     }
     if (m_mail.params().relaxIterations > 0 && scale > 0.0) {
         std::vector<std::int64_t> nodes;
@@ -400,7 +404,12 @@ DeformationDelta DeformationEngine::settle(const std::vector<std::int64_t> &node
         if (n >= 0 && n < m_field.nodeCount())
             valid.push_back(n);
     m_mail.setAnchor(m_lastAnchor, m_lastInfluence);
+    // Every node the probe held during the stroke stays where it left it: relaxing them too would let the dent
+    // spring back (a push holds different nodes at each step of its sweep).
+    m_lastSeeds.swap(m_strokeSeeds);
     relaxTouched(m_mail.params().settleIterations, valid);
+    m_lastSeeds.swap(m_strokeSeeds);
+    m_strokeSeeds.clear();
     m_mail.setAnchor(glm::dvec3(0.0), 0.0);
     DeformationDelta delta = m_recorder.finish(m_field);
     for (const NodeDelta &d : delta.nodes)
@@ -519,6 +528,7 @@ bool DeformationEngine::setState(DeformationState state, QString *error)
     m_mail.configure(m_field.nodes(), m_field.nodeSpacingMm(), state.params);
     m_isSeed.assign(std::size_t(m_field.nodeCount()), 0u);
     m_lastSeeds.clear();
+    m_strokeSeeds.clear();
     classifyNodes();
     updatePins();
     m_maxDisplacementBound = m_field.maxMagnitude();

@@ -12,6 +12,7 @@
 #include <QString>
 
 #include <functional>
+#include <optional>
 
 namespace palpate {
 
@@ -67,11 +68,13 @@ public:
     // sphere go to its surface: ahead along `direction` when given (the way the probe is driven: tissue in
     // its way is pressed in front of it, never squeezed out behind), else along the direction from the centre
     // to the tissue it holds (radially when the sphere is buried); then ChainMail, and nodes the wave pulls
-    // back inside are pushed out again, up to three times. Anchored like grab.
+    // back inside are pushed out again, up to three times. Anchored like grab, around `anchorBoxMm` when given
+    // (a sweep passes where it began, so that however far the probe is driven, what lay beyond the influence
+    // distance from its start stays), else around the centre.
     DeformationDelta push(const glm::dvec3 &centreBoxMm, double radiusMm, double influenceMm = -1.0,
-                          const glm::dvec3 &direction = glm::dvec3(0.0));
+                          const glm::dvec3 &direction = glm::dvec3(0.0), const std::optional<glm::dvec3> &anchorBoxMm = std::nullopt);
     // After release: ChainMailParams::settleIterations sweeps of elastic relaxation over `nodes` (a stroke's
-    // touched nodes), the last operation's seeds and the anchored nodes fixed. Logged as a Settle stroke,
+    // touched nodes), every node the stroke's operations held and the anchored nodes fixed. Logged as a Settle stroke,
     // which marks where a stroke ends.
     DeformationDelta settle(const std::vector<std::int64_t> &nodes);
     // Reset: every node back to zero.
@@ -122,7 +125,8 @@ private:
     TransferFunction m_materialTf;
     bool m_ctAir = false;
     NodeMaterial m_material; // built for m_materialVolume on the current grid
-    std::vector<std::int64_t> m_lastSeeds; // the last operation's seed nodes: settle() keeps them
+    std::vector<std::int64_t> m_lastSeeds;   // the last operation's seed nodes: its relaxation keeps them
+    std::vector<std::int64_t> m_strokeSeeds; // every seed since the last settle(), which keeps them all
     glm::dvec3 m_lastAnchor{0.0};
     double m_lastInfluence = 0.0;
     std::vector<std::uint8_t> m_userPins;

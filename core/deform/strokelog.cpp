@@ -71,6 +71,16 @@ std::optional<Stroke> Stroke::fromText(const QString &text)
     return s;
 }
 
+int StrokeLog::userStrokeCount() const
+{
+    int settles = 0, resets = 0;
+    for (const Stroke &s : m_strokes) {
+        settles += s.kind == Stroke::Kind::Settle ? 1 : 0;
+        resets += s.kind == Stroke::Kind::Reset ? 1 : 0;
+    }
+    return settles > 0 ? settles + resets : size();
+}
+
 bool StrokeLog::removeLast(const Stroke &s)
 {
     if (m_strokes.empty() || !(m_strokes.back() == s))

@@ -33,7 +33,10 @@ class StrokeLog
 {
 public:
     const std::vector<Stroke> &strokes() const { return m_strokes; }
-    int size() const { return int(m_strokes.size()); }
+    int size() const { return int(m_strokes.size()); } // log entries: every grab, push step, reset and settle
+    // What a user calls strokes: each press-to-release (ended by a Settle) and each reset; a log from before
+    // settling existed counts its entries.
+    int userStrokeCount() const;
     bool isEmpty() const { return m_strokes.empty(); }
     void append(const Stroke &s) { m_strokes.push_back(s); }
     bool removeLast(const Stroke &s); // undo: drops the last stroke if it is s

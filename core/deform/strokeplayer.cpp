@@ -24,7 +24,7 @@ StrokePlayer::Played StrokePlayer::play(DeformationEngine &engine, const Scripte
         const glm::dvec3 to = DeformationGrid::boxMmFromLps(g, stroke.b);
         const int steps = std::max(1, int(std::ceil(glm::length(to - from) / (sweepStepFraction * stroke.radius))));
         for (int i = 0; i <= steps; ++i) {
-            const DeformationDelta d = engine.push(glm::mix(from, to, double(i) / steps), stroke.radius, stroke.influence, to - from);
+            const DeformationDelta d = engine.push(glm::mix(from, to, double(i) / steps), stroke.radius, stroke.influence, to - from, from);
             if (d.isEmpty()) {
                 if (d.hasStroke)
                     engine.revert(d); // touched nothing: keep the log free of it

@@ -200,7 +200,7 @@ QJsonObject measureGrab(const Subject &s, int grid, double dragMm)
                   {QStringLiteral("radius_mm"), r},
                   {QStringLiteral("grabbed_point_ratio"), moved / dragMm},
                   {QStringLiteral("shells"), shells(*e, at, {r, 2 * r, 3 * r, 4 * r})},
-                  {QStringLiteral("inverse"), inverseResiduals(*e, {3, 4, 6, 8, 12, 16})}};
+                  {QStringLiteral("inverse"), inverseResiduals(*e, {2, 3, 4, 5, 6})}};
     std::printf("%-10s grab %4.0f mm: grabbed point %.2f D; shells (median/max mm)", qPrintable(s.name), dragMm, moved / dragMm);
     for (const QJsonValue &sh : o.value(QStringLiteral("shells")).toArray())
         std::printf("  %.0f+: %.2f/%.2f", sh[QStringLiteral("from_mm")].toDouble(), sh[QStringLiteral("median_mm")].toDouble(),
@@ -232,7 +232,7 @@ QJsonObject measurePush(const Subject &s, int grid)
     o.insert(QStringLiteral("depth_mm"), 10.0);
     o.insert(QStringLiteral("dent_mm"), dent);
     o.insert(QStringLiteral("beyond_60mm_max_mm"), maxTissueBeyond(*e, contact, 60.0));
-    o.insert(QStringLiteral("inverse"), inverseResiduals(*e, {3, 4, 6, 8, 12, 16}));
+    o.insert(QStringLiteral("inverse"), inverseResiduals(*e, {2, 3, 4, 5, 6}));
     std::printf("%-10s push: in air max tissue %.3f mm; 10 mm in: dent %.2f mm, beyond 60 mm max %.3f mm\n", qPrintable(s.name),
                 o.value(QStringLiteral("air_max_tissue_mm")).toDouble(), dent, o.value(QStringLiteral("beyond_60mm_max_mm")).toDouble());
     for (const QJsonValue &v : o.value(QStringLiteral("inverse")).toArray())

@@ -43,10 +43,11 @@ struct Fixture
     // Where the head's surface is under the view's centre, in box mm (the anterior view looks along +y).
     std::optional<glm::dvec3> surfaceBox(const QPoint &at) const
     {
-        const std::optional<glm::dvec3> hit = view->pickFirstVisible(at);
-        if (!hit)
-            return std::nullopt;
-        return DeformationGrid::boxMmFromLps(ws->deformation().volumeGeometry(), *hit);
+        // The thresholds the probe picks with (ProbeTool::pick): the phantom's TF is faint.
+        for (const float threshold : {0.5f, 0.15f, 0.03f})
+            if (const std::optional<glm::dvec3> hit = view->pickFirstVisible(at, threshold))
+                return DeformationGrid::boxMmFromLps(ws->deformation().volumeGeometry(), *hit);
+        return std::nullopt;
     }
     // The largest |u| of tissue nodes farther than `distance` from `centre` (box mm).
     double tissueMovedBeyond(const glm::dvec3 &centre, double distance) const
@@ -111,9 +112,14 @@ private Q_SLOTS:
     {
         Fixture f;
         QVERIFY(f.open());
+        // The phantom's preset makes its outer shell, the skull, rigid bone, which a push cannot dent (it stays or
+        // moves as one body): take the stiffness curve away, as a user treating it all as soft tissue would.
+        TransferFunction tf = f.ws->transferFunction();
+        tf.setStiffnessCurve({});
+        f.ws->setTransferFunction(tf);
         f.tools->setTool(ToolController::Tool::Push);
         f.tools->setRadiusMm(15.0);
-        const QPoint at = f.view->rect().center() + QPoint(0, -f.view->height() / 6);
+        const QPoint at = f.view->rect().center() + QPoint(0, -f.view->height() / 10);
         const std::optional<glm::dvec3> contact = f.surfaceBox(at);
         QVERIFY(contact);
         QTest::mousePress(f.view, Qt::LeftButton, {}, at);
@@ -121,9 +127,21 @@ private Q_SLOTS:
             QTest::mouseMove(f.view, at + QPoint(0, 4 * i)); // down: into the tissue
         QTest::mouseRelease(f.view, Qt::LeftButton, {}, at + QPoint(0, 40));
         QCOMPARE(f.ws->undoStack()->count(), 1);
-        const double dent = glm::length(f.ws->deformation().field().sample(*contact));
+        // The dent: how far the tissue under the probe moved (the picked point lies where the faint TF's opacity
+        // adds up to a half, inside the surface, so the largest move of the tissue nodes near it).
+        double dent = 0.0;
+        {
+            const DisplacementField &fd = f.ws->deformation().field();
+            const glm::ivec3 n = fd.nodes();
+            for (int c = 0; c < n.z; ++c)
+                for (int b = 0; b < n.y; ++b)
+                    for (int a = 0; a < n.x; ++a)
+                        if (glm::length(fd.nodeRestPosition(a, b, c) - *contact) < 20.0
+                            && f.ws->deformation().nodeClass(fd.nodeIndex(a, b, c)) != TissueClass::Void)
+                            dent = std::max(dent, double(glm::length(fd.at(fd.nodeIndex(a, b, c)))));
+        }
         const double far = f.tissueMovedBeyond(*contact, 60.0);
-        qInfo("dent at the contact point %.2f mm; tissue beyond 60 mm at most %.3f mm", dent, far);
+        qInfo("dent under the probe %.2f mm; tissue beyond 60 mm at most %.3f mm", dent, far);
         QVERIFY2(dent > 3.0, qPrintable(QString::number(dent)));
         QVERIFY2(far <= 0.5, qPrintable(QString::number(far)));
         // The far side of the head: not a node moved.
@@ -144,7 +162,7 @@ private Q_SLOTS:
             QVERIFY(before[i] > 1000);
         }
         f.tools->setTool(ToolController::Tool::Grab);
-        const QPoint at = f.view->rect().center() + QPoint(0, -f.view->height() / 6);
+        const QPoint at = f.view->rect().center() + QPoint(0, -f.view->height() / 10);
         QVERIFY(f.surfaceBox(at));
         QTest::mousePress(f.view, Qt::LeftButton, {}, at);
         for (int i = 1; i <= 8; ++i)

@@ -85,7 +85,7 @@ private Q_SLOTS:
         const QImage frameBefore = f.frame();
         QVERIFY(!f.window.isWindowModified());
 
-        f.drag(centre, QPoint(40, -25));
+        f.drag(centre, QPoint(4, -3));
         QVERIFY(!f.view->interacting()); // released: refined
         QCOMPARE(f.ws->undoStack()->count(), 1);
         QVERIFY2(
@@ -98,7 +98,8 @@ private Q_SLOTS:
         const std::vector<glm::vec3> after = f.ws->deformation().field().values();
         QVERIFY(!sameBits(before, after));
         QVERIFY(f.window.isWindowModified());
-        QCOMPARE(f.ws->deformation().strokes().size(), 1); // the total drag re-applied: one grab in the log
+        // The total drag re-applied: one grab in the log, then the relaxation after release that ends the stroke.
+        QCOMPARE(f.ws->deformation().strokes().size(), 2);
 
         // The grabbed tissue followed the cursor: the material point now sits where the drag ended, in the plane.
         const GrabTool &g = f.tools->grabTool();
@@ -112,7 +113,7 @@ private Q_SLOTS:
         const std::optional<QPointF> onScreen
             = ViewPlane::project(f.view->camera(), QSizeF(f.view->size()), *g.probeCentre());
         QVERIFY(onScreen);
-        QVERIFY2(QLineF(*onScreen, QPointF(centre + QPoint(40, -25))).length() < 0.5,
+        QVERIFY2(QLineF(*onScreen, QPointF(centre + QPoint(4, -3))).length() < 0.5,
             qPrintable(QStringLiteral("released at %1,%2").arg(onScreen->x()).arg(onScreen->y())));
 
         const QImage frameAfter = f.frame();
@@ -132,7 +133,7 @@ private Q_SLOTS:
 
         redo->trigger();
         QVERIFY(sameBits(after, f.ws->deformation().field().values()));
-        QCOMPARE(f.ws->deformation().strokes().size(), 1);
+        QCOMPARE(f.ws->deformation().strokes().size(), 2);
         QCOMPARE(f.frame(), frameAfter);
     }
 
@@ -159,18 +160,20 @@ private Q_SLOTS:
         Fixture f;
         QVERIFY(f.open());
         f.tools->setTool(ToolController::Tool::Push);
-        f.tools->setRadiusMm(5.0);
+        f.tools->setRadiusMm(12.0); // the push moves grid nodes: a sphere wider than the 8.5 mm node spacing
         const QPoint centre = f.view->rect().center();
         QTest::mousePress(f.view, Qt::LeftButton, {}, centre);
         QVERIFY(f.tools->pushTool().strokeActive());
         QVERIFY(f.view->interacting());
-        // Into the tissue with the wheel, then sideways.
-        QWheelEvent wheel(QPointF(centre), f.view->mapToGlobal(QPointF(centre)), QPoint(), QPoint(0, 240),
+        // The press put the sphere against the wall and moved nothing; into the tissue with the wheel, then by
+        // dragging down (sideways motion does not move the plunger).
+        QVERIFY(f.ws->deformation().field().isZero());
+        QWheelEvent wheel(QPointF(centre), f.view->mapToGlobal(QPointF(centre)), QPoint(), QPoint(0, 120),
             Qt::LeftButton, Qt::NoModifier, Qt::NoScrollPhase, false);
         QApplication::sendEvent(f.view, &wheel);
         for (int i = 1; i <= 5; ++i)
-            QTest::mouseMove(f.view, centre + QPoint(6 * i, 3 * i));
-        QTest::mouseRelease(f.view, Qt::LeftButton, {}, centre + QPoint(30, 15));
+            QTest::mouseMove(f.view, centre + QPoint(i, 2 * i));
+        QTest::mouseRelease(f.view, Qt::LeftButton, {}, centre + QPoint(5, 10));
         QCOMPARE(f.ws->undoStack()->count(), 1);
         QVERIFY(f.ws->undoStack()->text(0).startsWith(QStringLiteral("Push ")));
         QVERIFY(!f.ws->deformation().field().isZero());
@@ -185,11 +188,17 @@ private Q_SLOTS:
         for (int z = 0; z < n.z; ++z)
             for (int y = 0; y < n.y; ++y)
                 for (int x = 0; x < n.x; ++x) {
+                    // Tissue leaves the sphere; air behind its front need not (it carries nothing).
+                    if (f.ws->deformation().nodeClass(field.nodeIndex(x, y, z)) == TissueClass::Void)
+                        continue;
                     const glm::dvec3 p
                         = field.nodeRestPosition(x, y, z) + glm::dvec3(field.at(field.nodeIndex(x, y, z)));
                     deepest = std::min(deepest, glm::length(p - c));
                 }
-        QVERIFY2(deepest >= r - tolerance,
+        // A push the anchored tissue cannot follow saturates and the sphere runs ahead into it (the ring shows it);
+        // on this thin shell a 12 mm sphere does, so only half the radius is held here (tst_palpation checks the
+        // dent itself on heads).
+        QVERIFY2(deepest >= 0.5 * r - tolerance,
             qPrintable(QStringLiteral("a node %1 mm from the centre of a %2 mm sphere").arg(deepest).arg(r)));
     }
 

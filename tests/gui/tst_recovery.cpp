@@ -282,7 +282,7 @@ private Q_SLOTS:
             const auto s = RecoveryStore::load(folder, &error);
             QVERIFY2(s, qPrintable(error));
             QVERIFY(bitIdentical(s->deformation.field, window.workspace()->deformation().field()));
-            QCOMPARE(s->deformation.strokes.size(), 1);
+            QCOMPARE(s->deformation.strokes.userStrokeCount(), 1);
             // Undo is an edit too.
             window.workspace()->undoStack()->undo();
             QVERIFY(!QFileInfo::exists(QDir(folder).filePath(QStringLiteral("session.json"))));
@@ -345,7 +345,7 @@ private Q_SLOTS:
         int asked = 0;
         c->setPrompt([&asked](const RecoverySnapshot &s, const QString &) {
             ++asked;
-            return s.deformation.strokes.size() == 1 ? RecoveryController::Answer::Discard : RecoveryController::Answer::Restore;
+            return s.deformation.strokes.userStrokeCount() == 1 ? RecoveryController::Answer::Discard : RecoveryController::Answer::Restore;
         });
         QVERIFY(!c->offerRestore());
         QCOMPARE(asked, 1);

@@ -31,6 +31,14 @@ struct Fixture
         window.resize(900, 700);
         volume = test::patternVolume(64, 2.0, glm::dvec3(-64.0, -50.0, 20.0)); // box 128 mm
         window.workspace()->setVolume(volume, QStringLiteral("pattern"), {});
+        // Every value visible: the pattern is all tissue to the probe (under the opening ramp its low values are
+        // air, which a grab does not hold).
+        TransferFunction tf = window.workspace()->transferFunction();
+        std::vector<TfPoint> points = tf.points();
+        for (TfPoint &p : points)
+            p.opacity = std::max(p.opacity, 0.05);
+        tf.setPoints(points);
+        window.workspace()->setTransferFunction(tf);
         layout = window.findChild<ViewLayout *>(QStringLiteral("viewLayout"));
     }
     SliceView *slice(const char *name) const { return window.findChild<SliceView *>(QString::fromLatin1(name)); }
@@ -114,7 +122,8 @@ private Q_SLOTS:
 
         // A grab off the centre, the way the 3D tool does it: box mm, a radius and a drag in the view plane.
         const glm::dvec3 grabBox = f.centreBox() + glm::dvec3(20.0, -10.0, 0.0);
-        f.window.workspace()->grab(grabBox, 10.0, glm::dvec3(3.0, 2.0, 0.0));
+        // (Palpation is local: a 16 mm probe dragged 13 mm towards the sagittal slice reaches it 20 mm away.)
+        f.window.workspace()->grab(grabBox, 16.0, glm::dvec3(-12.0, 5.0, 0.0));
         const DisplacementField &field = f.window.workspace()->deformation().field();
         QVERIFY(!field.isZero());
         QCoreApplication::processEvents(); // the partial repaint
@@ -205,7 +214,7 @@ private Q_SLOTS:
         s.inverseIterations = 1;
         f.window.volumeView()->setRenderSettings(s);
         QCOMPARE(axial->inverseIterations(), 1);
-        f.window.workspace()->grab(f.centreBox(), 12.0, glm::dvec3(6.0, 0.0, 0.0));
+        f.window.workspace()->grab(f.centreBox(), 20.0, glm::dvec3(10.0, 0.0, 0.0));
         axial->refine();
         const QImage k1 = axial->sliceImage();
         // Each pixel is V(φ⁻¹(y)) with the field's own fixed-point inverse at the view's k.
@@ -214,8 +223,9 @@ private Q_SLOTS:
             const DisplacementField &field = f.window.workspace()->deformation().field();
             const SliceStyle &st = axial->style();
             int moved = 0;
-            for (int y = 5; y < k1.height(); y += 11)
-                for (int x = 5; x < k1.width(); x += 13) {
+            // Every fifth pixel: palpation moves a region a few probe radii wide, not the whole slice.
+            for (int y = 2; y < k1.height(); y += 5)
+                for (int x = 2; x < k1.width(); x += 5) {
                     const glm::dvec3 lps = axial->widgetToLps(QPointF(x + 0.5, y + 0.5));
                     const glm::dvec3 yBox = DeformationGrid::boxMmFromLps(g, lps);
                     const glm::dvec3 xBox = field.inverse(yBox, 1);

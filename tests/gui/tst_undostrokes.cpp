@@ -104,7 +104,10 @@ private Q_SLOTS:
             const int before = stack->count();
             if (unit(rng) < 0.5) {
                 grab.setRadiusMm(radius);
-                const glm::dvec3 start = randomPoint();
+                // On tissue, as a user grabs it (air is not held: a grab there changes nothing).
+                glm::dvec3 start = randomPoint();
+                for (int tries = 0; tries < 100 && !ws.deformation().isTissueAt(DeformationGrid::boxMmFromLps(g, start)); ++tries)
+                    start = randomPoint();
                 QVERIFY(grab.beginGrab(start, normal));
                 glm::dvec3 drag(0.0);
                 for (int m = 0; m < moves; ++m) {
@@ -118,8 +121,9 @@ private Q_SLOTS:
                 // Where tissue is now: at a node's deformed position, as a pick on screen would find it.
                 const DisplacementField &field = ws.deformation().field();
                 const glm::ivec3 n = field.nodes();
-                const glm::ivec3 node(
-                    int(unit(rng) * n.x) % n.x, int(unit(rng) * n.y) % n.y, int(unit(rng) * n.z) % n.z);
+                glm::ivec3 node(int(unit(rng) * n.x) % n.x, int(unit(rng) * n.y) % n.y, int(unit(rng) * n.z) % n.z);
+                for (int tries = 0; tries < 100 && ws.deformation().nodeClass(field.nodeIndex(node.x, node.y, node.z)) == TissueClass::Void; ++tries)
+                    node = glm::ivec3(int(unit(rng) * n.x) % n.x, int(unit(rng) * n.y) % n.y, int(unit(rng) * n.z) % n.z);
                 const glm::dvec3 box = field.nodeRestPosition(node.x, node.y, node.z)
                     + glm::dvec3(field.at(field.nodeIndex(node.x, node.y, node.z)));
                 push.setRadiusMm(0.5 * radius);

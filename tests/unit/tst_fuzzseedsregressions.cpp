@@ -158,12 +158,13 @@ private Q_SLOTS:
         const QString path = dir.filePath(QStringLiteral("state.nrrd"));
         QString error;
         QVERIFY2(DeformationStateFile::save(path, DeformationEngine(g, 4).state(), &error), qPrintable(error));
-        for (const char *key : {"chainmail_relax_iterations:=0", "stroke_count:=0"}) {
+        const QByteArray relax = "chainmail_relax_iterations:=" + QByteArray::number(ChainMailParams().relaxIterations);
+        for (const QByteArray &key : {relax, QByteArray("stroke_count:=0")}) {
             QByteArray bytes = readAll(path);
             const qsizetype at = bytes.indexOf(key);
             QVERIFY(at > 0);
-            const QByteArray name = QByteArray(key).chopped(1);
-            bytes.replace(at, qstrlen(key), name + "1e300");
+            const QByteArray name = key.left(key.indexOf(":=") + 2);
+            bytes.replace(at, key.size(), name + "1e300");
             const QString bad = dir.filePath(QStringLiteral("bad.nrrd"));
             QVERIFY(writeAll(bad, bytes));
             QVERIFY(!DeformationStateFile::load(bad, &error));

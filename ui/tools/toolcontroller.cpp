@@ -149,6 +149,9 @@ void ToolController::setRadiusMm(double radiusMm)
         return;
     m_grab.setRadiusMm(r);
     m_push.setRadiusMm(r);
+    // The influence distance follows the radius (three radii) until the user sets it.
+    if (m_influenceFollowsRadius)
+        applyInfluence(DeformationEngine::defaultInfluenceMm(r));
     if (m_spin) {
         const QSignalBlocker block(m_spin);
         m_spin->setValue(r);
@@ -157,6 +160,12 @@ void ToolController::setRadiusMm(double radiusMm)
 }
 
 void ToolController::setInfluenceMm(double influenceMm)
+{
+    m_influenceFollowsRadius = false;
+    applyInfluence(influenceMm);
+}
+
+void ToolController::applyInfluence(double influenceMm)
 {
     const double d = std::clamp(influenceMm, ProbeTool::minInfluenceMm, ProbeTool::maxInfluenceMm);
     if (d == m_grab.influenceMm() && d == m_push.influenceMm())
@@ -178,7 +187,8 @@ void ToolController::volumeChanged()
         // A probe a tenth of the volume's size, in whole half millimetres: it means the same on every volume.
         const glm::dvec3 box = v->geometry().boxSizeMm();
         setRadiusMm(std::max(ProbeTool::minRadiusMm, std::round(0.2 * std::max({ box.x, box.y, box.z })) * 0.5));
-        setInfluenceMm(DeformationEngine::defaultInfluenceMm(radiusMm()));
+        m_influenceFollowsRadius = true;
+        applyInfluence(DeformationEngine::defaultInfluenceMm(radiusMm()));
     }
 }
 

@@ -41,7 +41,9 @@ public:
     double radiusMm() const { return m_grab.radiusMm(); }
     void setRadiusMm(double radiusMm);
     double influenceMm() const { return m_grab.influenceMm(); }
-    void setInfluenceMm(double influenceMm); // set to DeformationEngine::defaultInfluenceMm on a new volume
+    // The user's influence distance; until one is set (per volume) it follows the radius
+    // (DeformationEngine::defaultInfluenceMm).
+    void setInfluenceMm(double influenceMm);
 
     QAction *toolAction(Tool tool) const;
     QAction *radiusSmallerAction() const { return m_smaller; }
@@ -79,6 +81,8 @@ private:
     QAction *m_cancel;
     QDoubleSpinBox *m_spin = nullptr;
     QDoubleSpinBox *m_influenceSpin = nullptr;
+    bool m_influenceFollowsRadius = true;
+    void applyInfluence(double influenceMm);
 };
 
 } // namespace palpate

@@ -115,7 +115,7 @@ bool RecoveryController::saveNow(QString *error)
 RecoveryController::Answer RecoveryController::askWithMessageBox(const RecoverySnapshot &s, const QString &folder)
 {
     const QString name = s.source.startsWith(u"phantom:") ? s.source : QFileInfo(s.source).fileName();
-    const int strokes = s.deformation.strokes.size();
+    const int strokes = s.deformation.strokes.userStrokeCount();
     const QString work = strokes == 1 ? tr("1 stroke")
                          : strokes > 1 ? tr("%1 strokes").arg(strokes)
                          : !s.deformation.field.isZero() ? tr("a deformation")

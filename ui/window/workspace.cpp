@@ -53,9 +53,10 @@ DeformationDelta Workspace::grab(const glm::dvec3 &materialPointBoxMm, double ra
     return d;
 }
 
-DeformationDelta Workspace::push(const glm::dvec3 &centreBoxMm, double radiusMm, double influenceMm, const glm::dvec3 &directionBox)
+DeformationDelta Workspace::push(const glm::dvec3 &centreBoxMm, double radiusMm, double influenceMm, const glm::dvec3 &directionBox,
+                                 const std::optional<glm::dvec3> &anchorBoxMm)
 {
-    DeformationDelta d = m_deformation.push(centreBoxMm, radiusMm, influenceMm, directionBox);
+    DeformationDelta d = m_deformation.push(centreBoxMm, radiusMm, influenceMm, directionBox, anchorBoxMm);
     emitDelta(d);
     return d;
 }
