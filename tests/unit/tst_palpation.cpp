@@ -399,8 +399,16 @@ private Q_SLOTS:
         auto b = engineFor(s);
         for (const ScriptedStroke &st : *parsed)
             StrokePlayer::play(*b, st);
-        // The grab replays exactly; the push from its first to its last logged centre, in the player's steps.
-        QVERIFY(glm::length(b->field().sample(s.surfaceBox) - a->field().sample(s.surfaceBox)) < 0.05);
+        // The grab replays exactly; the push from its first logged centre (its first contact: the steps before it
+        // moved nothing and left no entry) to its last, in the player's steps, so within a fraction of its depth.
+        const double diff = glm::length(b->field().sample(s.surfaceBox) - a->field().sample(s.surfaceBox));
+        qInfo("replayed script differs at the surface point by %.3f mm", diff);
+        QVERIFY(diff < 1.0);
+        auto c = engineFor(s);
+        StrokePlayer::play(*c, (*parsed)[0]);
+        auto d = engineFor(s);
+        StrokePlayer::play(*d, grabStroke(s, s.surfaceBox, 12.0 * superiorBox(s), 20.0));
+        QVERIFY(c->field() == d->field());
     }
 
     void strokesScriptErrors_data()
