@@ -27,6 +27,8 @@ void ChainMail::configure(const glm::ivec3 &nodes, const glm::dvec3 &nodeSpacing
         m_lim[c][2] = l.shear;
     }
     const std::size_t n = std::size_t(nodes.x) * std::size_t(nodes.y) * std::size_t(nodes.z);
+    if (m_solid.size() != n)
+        m_solid.clear();
     if (m_class.size() != n)
         m_class.clear();
     if (m_pinned.size() != n)

@@ -44,6 +44,8 @@ public:
     // Per-node class (empty: all soft) and pinned flags (empty: none), node order of the field.
     void setClasses(std::vector<TissueClass> classes);
     void setPinned(std::vector<std::uint8_t> pinned);
+    // Nodes whose own value is tissue (empty: all): on a box face these stay whole, the others slide along it.
+    void setSolid(std::vector<std::uint8_t> solid) { m_solid = std::move(solid); }
     TissueClass tissueClass(std::int64_t node) const { return m_class.empty() ? TissueClass::Soft : m_class[std::size_t(node)]; }
     const std::vector<TissueClass> &classes() const { return m_class; }
     // Anchoring for the next operations: every tissue node whose rest position (box mm) lies farther than
@@ -51,8 +53,9 @@ public:
     // radius <= 0 turns it off.
     void setAnchor(const glm::dvec3 &centreBoxMm, double radiusMm);
     // Whether any component of the node is held: by a pin, on a pinned box face (ChainMailParams::pinBorder), or
-    // anchored. A void node on a face holds only the component normal to it: air may slide along the box
-    // faces, which stay where they are as a boundary (nothing crosses them), as tissue on a face stays whole.
+    // anchored. A face node that is not itself tissue (air, or air within a node of tissue) holds only the
+    // component normal to the face: it slides along the box faces, which stay where they are as a boundary
+    // (nothing crosses them), while tissue on a face stays whole.
     bool isPinned(std::int64_t node) const
     {
         const std::int64_t sx = m_nodes.x, sxy = sx * m_nodes.y;
@@ -68,7 +71,8 @@ public:
         const bool isVoid = !m_class.empty() && m_class[node] == TissueClass::Void;
         if (m_params.pinBorder && onFace(x, y, z)) {
             const int c = k == 0 ? x : k == 1 ? y : z;
-            if (!isVoid || c == 0 || c == m_nodes[k] - 1)
+            const bool solid = m_solid.empty() ? !isVoid : m_solid[node] != 0;
+            if (solid || c == 0 || c == m_nodes[k] - 1)
                 return true;
         }
         return m_anchorR2 > 0.0 && !isVoid && isAnchored(x, y, z);
@@ -134,6 +138,7 @@ private:
     glm::dvec3 m_h{1.0};
     std::vector<TissueClass> m_class;
     std::vector<std::uint8_t> m_pinned;
+    std::vector<std::uint8_t> m_solid;
     glm::dvec3 m_anchorCentre{0.0};
     double m_anchorR2 = 0.0;
 

@@ -89,11 +89,13 @@ void DeformationEngine::classifyNodes()
 {
     if (!m_materialVolume || m_field.isEmpty()) {
         m_mail.setClasses({});
+        m_mail.setSolid({});
         return;
     }
     if (m_material.isEmpty() || m_material.nodes() != m_field.nodes())
         m_material.build(*m_materialVolume, m_field.nodes());
     m_mail.setClasses(m_material.classify(m_materialTf, m_ctAir));
+    m_mail.setSolid(m_material.solid(m_materialTf, m_ctAir));
 }
 
 bool DeformationEngine::isTissueAt(const glm::dvec3 &restBoxMm) const

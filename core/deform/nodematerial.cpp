@@ -85,6 +85,14 @@ bool NodeMaterial::isCt(const Volume &volume)
     return false;
 }
 
+std::vector<std::uint8_t> NodeMaterial::solid(const TransferFunction &tf, bool ctAir) const
+{
+    std::vector<std::uint8_t> out(m_centre.size(), 0u);
+    for (std::size_t i = 0; i < m_centre.size(); ++i)
+        out[i] = isTissueValue(m_centre[i], tf, ctAir) ? 1u : 0u;
+    return out;
+}
+
 std::vector<TissueClass> NodeMaterial::classify(const TransferFunction &tf, bool ctAir) const
 {
     std::vector<TissueClass> out(m_centre.size(), TissueClass::Void);

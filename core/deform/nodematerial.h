@@ -32,6 +32,8 @@ public:
 
     // Per node, field order. ctAir: apply the CT air rule.
     std::vector<TissueClass> classify(const TransferFunction &tf, bool ctAir) const;
+    // Per node: whether its own value is tissue (not only a voxel near it): what a box face holds fixed.
+    std::vector<std::uint8_t> solid(const TransferFunction &tf, bool ctAir) const;
 
     static bool isTissueValue(double value, const TransferFunction &tf, bool ctAir);
     static TissueClass classOfTissue(double stiffness);
