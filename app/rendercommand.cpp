@@ -92,17 +92,21 @@ int runRenderCommand(const CommandLine &cl)
         std::fprintf(stderr, "palpate: %s\n", qPrintable(r.message()));
         return 1;
     }
-    TransferFunction tf = initialTransferFunction(*r.volume);
-    if (!cl.transferFunction.isEmpty()) {
-        QString error;
-        const auto loaded = TransferFunction::loadFromFile(cl.transferFunction, &error);
-        if (!loaded) {
-            std::fprintf(stderr, "palpate: %s: %s\n", qPrintable(cl.transferFunction), qPrintable(error));
-            return 1;
-        }
-        tf = *loaded;
-    }
-    return renderToPng(cl, r.volume, tf, nullptr);
+    const std::optional<TransferFunction> tf = commandLineTransferFunction(cl, *r.volume);
+    if (!tf)
+        return 1;
+    return renderToPng(cl, r.volume, *tf, nullptr);
+}
+
+std::optional<TransferFunction> commandLineTransferFunction(const CommandLine &cl, const Volume &volume)
+{
+    if (cl.transferFunction.isEmpty())
+        return initialTransferFunction(volume);
+    QString error;
+    const auto loaded = TransferFunction::loadFromFile(cl.transferFunction, &error);
+    if (!loaded)
+        std::fprintf(stderr, "palpate: %s: %s\n", qPrintable(cl.transferFunction), qPrintable(error));
+    return loaded;
 }
 
 } // namespace palpate

@@ -12,7 +12,6 @@
 #include "core/deform/strokeplayer.h"
 #include "core/deform/strokescript.h"
 #include "core/io/volumeloader.h"
-#include "core/tf/initialtransferfunction.h"
 #include "ui/window/preferences.h"
 
 #include <QFile>
@@ -39,16 +38,10 @@ int runStrokesCommand(const CommandLine &cl)
         std::fprintf(stderr, "palpate: %s\n", qPrintable(r.message()));
         return 1;
     }
-    TransferFunction tf = initialTransferFunction(*r.volume);
-    if (!cl.transferFunction.isEmpty()) {
-        QString error;
-        const auto loaded = TransferFunction::loadFromFile(cl.transferFunction, &error);
-        if (!loaded) {
-            std::fprintf(stderr, "palpate: %s: %s\n", qPrintable(cl.transferFunction), qPrintable(error));
-            return 2;
-        }
-        tf = *loaded;
-    }
+    const std::optional<TransferFunction> loadedTf = commandLineTransferFunction(cl, *r.volume);
+    if (!loadedTf)
+        return 2;
+    const TransferFunction &tf = *loadedTf;
     QString error;
     const auto strokes = StrokeScript::parse(json, r.volume->geometry(), &error);
     if (!strokes) {
