@@ -19,28 +19,53 @@ CommandLine parseCommandLine(const QStringList &arguments)
         "folder, DICOMDIR, NIfTI (.nii, .nii.gz, .hdr) or NRRD (.nrrd, .nhdr) volume, or phantom:NAME[:N]\n"
         "(shepp-logan, shell, orbital)."));
     p.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Volume to open."), QStringLiteral("[FILE]"));
-    const QCommandLineOption help({QStringLiteral("h"), QStringLiteral("help")}, QStringLiteral("Show this help and exit."));
-    const QCommandLineOption version({QStringLiteral("v"), QStringLiteral("version")}, QStringLiteral("Show the version and exit."));
-    const QCommandLineOption info(QStringLiteral("info"), QStringLiteral("Load FILE without a window and print its dims, type, geometry, range and metadata."));
+    const QCommandLineOption help(
+        { QStringLiteral("h"), QStringLiteral("help") }, QStringLiteral("Show this help and exit."));
+    const QCommandLineOption version(
+        { QStringLiteral("v"), QStringLiteral("version") }, QStringLiteral("Show the version and exit."));
+    const QCommandLineOption info(QStringLiteral("info"),
+        QStringLiteral("Load FILE without a window and print its dims, type, geometry, range and metadata."));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("With --info: print JSON."));
-    const QCommandLineOption render(QStringLiteral("render"), QStringLiteral("Render FILE offscreen into PNG and exit."), QStringLiteral("PNG"));
-    const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("With --render: image size (default 512x512)."), QStringLiteral("WxH"));
-    const QCommandLineOption view(QStringLiteral("view"), QStringLiteral("With --render: anterior, posterior, left, right, superior or inferior."), QStringLiteral("VIEW"));
-    const QCommandLineOption blend(QStringLiteral("blend"), QStringLiteral("With --render: composite, mip, minip, average or iso."), QStringLiteral("MODE"));
-    const QCommandLineOption tf(QStringLiteral("tf"), QStringLiteral("Transfer function JSON to use."), QStringLiteral("FILE"));
-    const QCommandLineOption convert(QStringLiteral("convert"), QStringLiteral("Write FILE as OUT (.nrrd, .nii or .nii.gz) with its geometry and exit."), QStringLiteral("OUT"));
-    const QCommandLineOption session(QStringLiteral("session"), QStringLiteral("Open a saved session (.palpate)."), QStringLiteral("FILE"));
-    const QCommandLineOption rawDims(QStringLiteral("raw-dims"), QStringLiteral("Headerless RAW: dimensions."), QStringLiteral("WxHxD"));
-    const QCommandLineOption rawType(QStringLiteral("raw-type"), QStringLiteral("Headerless RAW: uint8, int8, uint16, int16, uint32, int32 or float32."), QStringLiteral("TYPE"));
-    const QCommandLineOption rawEndian(QStringLiteral("raw-endian"), QStringLiteral("Headerless RAW: little (default) or big."), QStringLiteral("ORDER"));
-    const QCommandLineOption rawSkip(QStringLiteral("raw-skip"), QStringLiteral("Headerless RAW: header bytes to skip."), QStringLiteral("BYTES"));
-    const QCommandLineOption rawSpacing(QStringLiteral("raw-spacing"), QStringLiteral("Headerless RAW: voxel spacing in mm."), QStringLiteral("SX,SY,SZ"));
-    const QCommandLineOption series(QStringLiteral("series"), QStringLiteral("DICOM: the series to load when a folder holds several."), QStringLiteral("ID"));
-    const QCommandLineOption strokes(QStringLiteral("strokes"), QStringLiteral("Apply the strokes in STROKES.json to FILE without a window (needs --save-deformation)."), QStringLiteral("STROKES.json"));
-    const QCommandLineOption saveDeformation(QStringLiteral("save-deformation"), QStringLiteral("With --strokes: write the deformation state (NRRD) the GUI loads."), QStringLiteral("OUT.nrrd"));
-    const QCommandLineOption exportField(QStringLiteral("export-field"), QStringLiteral("With --strokes: also export the inverse displacement field for ITK / 3D Slicer."), QStringLiteral("OUT"));
-    p.addOptions({help, version, info, json, render, size, view, blend, tf, convert, session, rawDims, rawType, rawEndian, rawSkip, rawSpacing, series,
-                  strokes, saveDeformation, exportField});
+    const QCommandLineOption render(
+        QStringLiteral("render"), QStringLiteral("Render FILE offscreen into PNG and exit."), QStringLiteral("PNG"));
+    const QCommandLineOption size(
+        QStringLiteral("size"), QStringLiteral("With --render: image size (default 512x512)."), QStringLiteral("WxH"));
+    const QCommandLineOption view(QStringLiteral("view"),
+        QStringLiteral("With --render: anterior, posterior, left, right, superior or inferior."),
+        QStringLiteral("VIEW"));
+    const QCommandLineOption blend(QStringLiteral("blend"),
+        QStringLiteral("With --render: composite, mip, minip, average or iso."), QStringLiteral("MODE"));
+    const QCommandLineOption tf(
+        QStringLiteral("tf"), QStringLiteral("Transfer function JSON to use."), QStringLiteral("FILE"));
+    const QCommandLineOption convert(QStringLiteral("convert"),
+        QStringLiteral("Write FILE as OUT (.nrrd, .nii or .nii.gz) with its geometry and exit."),
+        QStringLiteral("OUT"));
+    const QCommandLineOption session(
+        QStringLiteral("session"), QStringLiteral("Open a saved session (.palpate)."), QStringLiteral("FILE"));
+    const QCommandLineOption rawDims(
+        QStringLiteral("raw-dims"), QStringLiteral("Headerless RAW: dimensions."), QStringLiteral("WxHxD"));
+    const QCommandLineOption rawType(QStringLiteral("raw-type"),
+        QStringLiteral("Headerless RAW: uint8, int8, uint16, int16, uint32, int32 or float32."),
+        QStringLiteral("TYPE"));
+    const QCommandLineOption rawEndian(QStringLiteral("raw-endian"),
+        QStringLiteral("Headerless RAW: little (default) or big."), QStringLiteral("ORDER"));
+    const QCommandLineOption rawSkip(
+        QStringLiteral("raw-skip"), QStringLiteral("Headerless RAW: header bytes to skip."), QStringLiteral("BYTES"));
+    const QCommandLineOption rawSpacing(QStringLiteral("raw-spacing"),
+        QStringLiteral("Headerless RAW: voxel spacing in mm."), QStringLiteral("SX,SY,SZ"));
+    const QCommandLineOption series(QStringLiteral("series"),
+        QStringLiteral("DICOM: the series to load when a folder holds several."), QStringLiteral("ID"));
+    const QCommandLineOption strokes(QStringLiteral("strokes"),
+        QStringLiteral("Apply the strokes in STROKES.json to FILE without a window (needs --save-deformation)."),
+        QStringLiteral("STROKES.json"));
+    const QCommandLineOption saveDeformation(QStringLiteral("save-deformation"),
+        QStringLiteral("With --strokes: write the deformation state (NRRD) the GUI loads."),
+        QStringLiteral("OUT.nrrd"));
+    const QCommandLineOption exportField(QStringLiteral("export-field"),
+        QStringLiteral("With --strokes: also export the inverse displacement field for ITK / 3D Slicer."),
+        QStringLiteral("OUT"));
+    p.addOptions({ help, version, info, json, render, size, view, blend, tf, convert, session, rawDims, rawType,
+        rawEndian, rawSkip, rawSpacing, series, strokes, saveDeformation, exportField });
     const PacsOptions pacs;
     pacs.addTo(p);
     // Without a Q*Application (none exists yet) Qt writes "<executable_name>" in the usage line: name the real one.
@@ -81,8 +106,8 @@ CommandLine parseCommandLine(const QStringList &arguments)
             return fail(QStringLiteral("--size expects WxH between 1 and 16384, got \"%1\"").arg(p.value(size)));
         cl.size = QSize(w, h);
     }
-    const std::pair<const QCommandLineOption *, const char *> rawOptions[] = {
-        {&rawDims, "dims"}, {&rawType, "type"}, {&rawEndian, "endian"}, {&rawSkip, "skip"}, {&rawSpacing, "spacing"}};
+    const std::pair<const QCommandLineOption *, const char *> rawOptions[] = { { &rawDims, "dims" },
+        { &rawType, "type" }, { &rawEndian, "endian" }, { &rawSkip, "skip" }, { &rawSpacing, "spacing" } };
     for (const auto &[option, key] : rawOptions) {
         QString error;
         if (p.isSet(*option) && !setRawParameter(cl.load.raw, QString::fromLatin1(key), p.value(*option), &error))

@@ -18,17 +18,17 @@ struct CommandLine
     enum class Mode { Gui, Info, Render, Convert, Strokes, Help, Version, Error, PacsEcho, PacsFind, PacsGet };
 
     Mode mode = Mode::Gui;
-    QString input;       // file, folder or phantom:NAME; empty = the Shepp–Logan phantom
-    QString output;      // --render PNG or --convert OUT
-    bool json = false;   // --info --json
-    QSize size{512, 512};
-    QString view;        // anterior, posterior, left, right, superior, inferior
-    QString blend;       // composite, mip, minip, average, iso
+    QString input; // file, folder or phantom:NAME; empty = the Shepp–Logan phantom
+    QString output; // --render PNG or --convert OUT
+    bool json = false; // --info --json
+    QSize size { 512, 512 };
+    QString view; // anterior, posterior, left, right, superior, inferior
+    QString blend; // composite, mip, minip, average, iso
     QString transferFunction; // --tf FILE.json
-    QString session;     // --session FILE.palpate
-    QString strokes;          // --strokes STROKES.json
-    QString saveDeformation;  // --save-deformation OUT.nrrd (with --strokes)
-    QString exportField;      // --export-field OUT.nii.gz|.nrrd|.mha (with --strokes)
+    QString session; // --session FILE.palpate
+    QString strokes; // --strokes STROKES.json
+    QString saveDeformation; // --save-deformation OUT.nrrd (with --strokes)
+    QString exportField; // --export-field OUT.nii.gz|.nrrd|.mha (with --strokes)
     LoadOptions load;
     PacsCommandLine pacs; // --pacs-echo, --pacs-find, --pacs-get
     QString helpText;

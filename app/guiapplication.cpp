@@ -2,10 +2,10 @@
 #include "app/guiapplication.h"
 
 #include "app/headlesscommands.h"
+#include "ui/files/sessionactions.h"
 #include "ui/window/mainwindow.h"
 #include "ui/window/recoverycontroller.h"
 #include "ui/window/terminationwatcher.h"
-#include "ui/files/sessionactions.h"
 #include "ui/window/workspace.h"
 
 #include <QApplication>
@@ -35,8 +35,9 @@ int runGui(int &argc, char **argv, const CommandLine &cl)
     MainWindow window;
     window.show();
     // A session (--session FILE or FILE.palpate) restores volume, TF, camera, deformation and layout.
-    const QString session = !cl.session.isEmpty() ? cl.session
-                            : cl.input.endsWith(QStringLiteral(".palpate"), Qt::CaseInsensitive) ? cl.input : QString();
+    const QString session = !cl.session.isEmpty()                            ? cl.session
+        : cl.input.endsWith(QStringLiteral(".palpate"), Qt::CaseInsensitive) ? cl.input
+                                                                             : QString();
     if (!session.isEmpty())
         window.sessionActions()->openSessionInteractively(session);
     // The window is never empty: a file that fails to load leaves the phantom in its place and says why.

@@ -15,9 +15,11 @@ namespace palpate {
 int runInfoCommand(const CommandLine &cl);
 int runConvertCommand(const CommandLine &cl);
 int runRenderCommand(const CommandLine &cl);
-int runStrokesCommand(const CommandLine &cl); // --strokes S.json --save-deformation OUT.nrrd [--render PNG] [--export-field OUT]
+int runStrokesCommand(
+    const CommandLine &cl); // --strokes S.json --save-deformation OUT.nrrd [--render PNG] [--export-field OUT]
 // The image --render writes, with `field` deforming the volume when given (shared by --render and --strokes).
-int renderToPng(const CommandLine &cl, ConstVolumePtr volume, const TransferFunction &tf, const DisplacementField *field);
+int renderToPng(
+    const CommandLine &cl, ConstVolumePtr volume, const TransferFunction &tf, const DisplacementField *field);
 int runPacsCommand(const CommandLine &cl); // --pacs-echo, --pacs-find, --pacs-get
 
 // The TF the GUI would open `volume` with, or --tf's file; nullopt (the reason on stderr) when that file is bad.

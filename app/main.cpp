@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "app/commandline.h"
-#include "app/headlesscommands.h"
 #include "app/guiapplication.h"
+#include "app/headlesscommands.h"
 
 #include <QCoreApplication>
 #include <QGuiApplication>

@@ -22,38 +22,53 @@ namespace {
 std::optional<StandardView> parseView(const QString &name)
 {
     const QString n = name.toLower();
-    if (n.isEmpty() || n == u"anterior") return StandardView::Anterior;
-    if (n == u"posterior") return StandardView::Posterior;
-    if (n == u"left") return StandardView::Left;
-    if (n == u"right") return StandardView::Right;
-    if (n == u"superior") return StandardView::Superior;
-    if (n == u"inferior") return StandardView::Inferior;
+    if (n.isEmpty() || n == u"anterior")
+        return StandardView::Anterior;
+    if (n == u"posterior")
+        return StandardView::Posterior;
+    if (n == u"left")
+        return StandardView::Left;
+    if (n == u"right")
+        return StandardView::Right;
+    if (n == u"superior")
+        return StandardView::Superior;
+    if (n == u"inferior")
+        return StandardView::Inferior;
     return std::nullopt;
 }
 
 std::optional<BlendMode> parseBlend(const QString &name)
 {
     const QString n = name.toLower();
-    if (n.isEmpty() || n == u"composite") return BlendMode::Composite;
-    if (n == u"mip" || n == u"maximum") return BlendMode::Maximum;
-    if (n == u"minip" || n == u"minimum") return BlendMode::Minimum;
-    if (n == u"average") return BlendMode::Average;
-    if (n == u"iso" || n == u"isosurface") return BlendMode::Isosurface;
+    if (n.isEmpty() || n == u"composite")
+        return BlendMode::Composite;
+    if (n == u"mip" || n == u"maximum")
+        return BlendMode::Maximum;
+    if (n == u"minip" || n == u"minimum")
+        return BlendMode::Minimum;
+    if (n == u"average")
+        return BlendMode::Average;
+    if (n == u"iso" || n == u"isosurface")
+        return BlendMode::Isosurface;
     return std::nullopt;
 }
 
 } // namespace
 
-int renderToPng(const CommandLine &cl, ConstVolumePtr volume, const TransferFunction &tf, const DisplacementField *field)
+int renderToPng(
+    const CommandLine &cl, ConstVolumePtr volume, const TransferFunction &tf, const DisplacementField *field)
 {
     const auto view = parseView(cl.view);
     if (!view) {
-        std::fprintf(stderr, "palpate: --view: unknown view \"%s\" (anterior, posterior, left, right, superior, inferior)\n", qPrintable(cl.view));
+        std::fprintf(stderr,
+            "palpate: --view: unknown view \"%s\" (anterior, posterior, left, right, superior, inferior)\n",
+            qPrintable(cl.view));
         return 2;
     }
     const auto blend = parseBlend(cl.blend);
     if (!blend) {
-        std::fprintf(stderr, "palpate: --blend: unknown mode \"%s\" (composite, mip, minip, average, iso)\n", qPrintable(cl.blend));
+        std::fprintf(stderr, "palpate: --blend: unknown mode \"%s\" (composite, mip, minip, average, iso)\n",
+            qPrintable(cl.blend));
         return 2;
     }
     RenderSettings settings;

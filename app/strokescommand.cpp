@@ -30,7 +30,8 @@ int runStrokesCommand(const CommandLine &cl)
     }
     const QByteArray json = file.readAll();
     if (!cl.exportField.isEmpty() && !DeformationExport::formatForPath(cl.exportField)) {
-        std::fprintf(stderr, "palpate: --export-field %s: the file name must end in .nrrd, .mha or .nii.gz\n", qPrintable(cl.exportField));
+        std::fprintf(stderr, "palpate: --export-field %s: the file name must end in .nrrd, .mha or .nii.gz\n",
+            qPrintable(cl.exportField));
         return 2;
     }
     const LoadResult r = loadVolume(inputSource(cl), cl.load);
@@ -60,7 +61,8 @@ int runStrokesCommand(const CommandLine &cl)
         return 1;
     }
     if (!cl.exportField.isEmpty()) {
-        const InverseDisplacement inv = InverseDisplacement::compute(engine.field(), g, InverseDisplacement::defaultDims(g));
+        const InverseDisplacement inv
+            = InverseDisplacement::compute(engine.field(), g, InverseDisplacement::defaultDims(g));
         if (!DeformationExport::write(cl.exportField, inv, &error)) {
             std::fprintf(stderr, "palpate: %s\n", qPrintable(error));
             return 1;

@@ -8,7 +8,7 @@ namespace palpate {
 
 std::uint64_t Histogram::total() const
 {
-    return std::accumulate(counts.begin(), counts.end(), std::uint64_t{0});
+    return std::accumulate(counts.begin(), counts.end(), std::uint64_t { 0 });
 }
 
 double Histogram::binWidth() const

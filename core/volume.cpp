@@ -16,8 +16,7 @@ namespace palpate {
 
 namespace {
 
-template <typename T>
-T clampRound(double v)
+template<typename T> T clampRound(double v)
 {
     if constexpr (std::is_floating_point_v<T>) {
         return T(v);
@@ -38,7 +37,7 @@ std::int64_t Volume::requiredBytes(const glm::ivec3 &dims, VoxelType type)
         return -1;
     const auto limit = std::numeric_limits<std::int64_t>::max();
     std::int64_t n = dims.x;
-    for (std::int64_t d : {std::int64_t(dims.y), std::int64_t(dims.z), std::int64_t(voxelTypeSize(type))}) {
+    for (std::int64_t d : { std::int64_t(dims.y), std::int64_t(dims.z), std::int64_t(voxelTypeSize(type)) }) {
         if (n > limit / d)
             return -1;
         n *= d;
@@ -55,13 +54,21 @@ std::shared_ptr<Volume> Volume::create(const VolumeGeometry &geometry, VoxelType
     };
     if (!geometry.isValid())
         return fail(QStringLiteral("invalid volume geometry (dims %1×%2×%3)")
-                        .arg(geometry.dims.x).arg(geometry.dims.y).arg(geometry.dims.z));
+                        .arg(geometry.dims.x)
+                        .arg(geometry.dims.y)
+                        .arg(geometry.dims.z));
     const std::int64_t bytes = requiredBytes(geometry.dims, type);
     if (bytes < 0 || std::uint64_t(bytes) > std::uint64_t(std::numeric_limits<std::size_t>::max()))
-        return fail(QStringLiteral("volume size %1×%2×%3 overflows").arg(geometry.dims.x).arg(geometry.dims.y).arg(geometry.dims.z));
-    if (const QString why = checkVolumeAllocation(bytes, QStringLiteral("a %1×%2×%3 %4 volume")
-                                                             .arg(geometry.dims.x).arg(geometry.dims.y).arg(geometry.dims.z)
-                                                             .arg(voxelTypeName(type)));
+        return fail(QStringLiteral("volume size %1×%2×%3 overflows")
+                        .arg(geometry.dims.x)
+                        .arg(geometry.dims.y)
+                        .arg(geometry.dims.z));
+    if (const QString why = checkVolumeAllocation(bytes,
+            QStringLiteral("a %1×%2×%3 %4 volume")
+                .arg(geometry.dims.x)
+                .arg(geometry.dims.y)
+                .arg(geometry.dims.z)
+                .arg(voxelTypeName(type)));
         !why.isEmpty())
         return fail(why);
     std::shared_ptr<Volume> v(new Volume);
@@ -70,7 +77,8 @@ std::shared_ptr<Volume> Volume::create(const VolumeGeometry &geometry, VoxelType
     try {
         v->m_data = std::make_unique_for_overwrite<std::byte[]>(std::size_t(bytes));
     } catch (const std::bad_alloc &) {
-        return fail(QStringLiteral("not enough memory for a %1 MiB volume").arg(double(bytes) / (1024.0 * 1024.0), 0, 'f', 1));
+        return fail(
+            QStringLiteral("not enough memory for a %1 MiB volume").arg(double(bytes) / (1024.0 * 1024.0), 0, 'f', 1));
     }
     return v;
 }

@@ -36,12 +36,13 @@ public:
 
     void *data() { return m_data.get(); }
     const void *data() const { return m_data.get(); }
-    template <typename T> T *dataAs() { return reinterpret_cast<T *>(m_data.get()); }
-    template <typename T> const T *dataAs() const { return reinterpret_cast<const T *>(m_data.get()); }
+    template<typename T> T *dataAs() { return reinterpret_cast<T *>(m_data.get()); }
+    template<typename T> const T *dataAs() const { return reinterpret_cast<const T *>(m_data.get()); }
 
     std::int64_t linearIndex(int i, int j, int k) const
     {
-        return std::int64_t(i) + std::int64_t(m_geometry.dims.x) * (std::int64_t(j) + std::int64_t(m_geometry.dims.y) * k);
+        return std::int64_t(i)
+            + std::int64_t(m_geometry.dims.x) * (std::int64_t(j) + std::int64_t(m_geometry.dims.y) * k);
     }
     double value(std::int64_t linear) const;
     double value(int i, int j, int k) const { return value(linearIndex(i, j, k)); }

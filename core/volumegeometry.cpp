@@ -49,7 +49,7 @@ glm::dvec3 VolumeGeometry::boxSizeMm() const
 
 double VolumeGeometry::minSpacing() const
 {
-    return std::min({spacing.x, spacing.y, spacing.z});
+    return std::min({ spacing.x, spacing.y, spacing.z });
 }
 
 bool VolumeGeometry::sameGrid(const VolumeGeometry &other, double toleranceMm) const
@@ -57,7 +57,8 @@ bool VolumeGeometry::sameGrid(const VolumeGeometry &other, double toleranceMm) c
     if (dims != other.dims)
         return false;
     for (int a = 0; a < 3; ++a) {
-        if (std::abs(spacing[a] - other.spacing[a]) > toleranceMm || std::abs(origin[a] - other.origin[a]) > toleranceMm)
+        if (std::abs(spacing[a] - other.spacing[a]) > toleranceMm
+            || std::abs(origin[a] - other.origin[a]) > toleranceMm)
             return false;
         for (int b = 0; b < 3; ++b) {
             if (std::abs(direction[a][b] - other.direction[a][b]) > 1e-6)

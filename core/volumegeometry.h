@@ -11,10 +11,10 @@ namespace palpate {
 // Texture coordinate t in [0,1]^3 has voxel centre i at (i + 0.5) / dims (DESIGN.md, "Coordinates").
 struct VolumeGeometry
 {
-    glm::ivec3 dims{0};
-    glm::dvec3 spacing{1.0};
-    glm::dvec3 origin{0.0};
-    glm::dmat3 direction{1.0}; // columns: the LPS direction of the i, j and k axes
+    glm::ivec3 dims { 0 };
+    glm::dvec3 spacing { 1.0 };
+    glm::dvec3 origin { 0.0 };
+    glm::dmat3 direction { 1.0 }; // columns: the LPS direction of the i, j and k axes
 
     std::int64_t voxelCount() const;
     bool isValid() const; // positive dims and spacing, an orthonormal-ish direction

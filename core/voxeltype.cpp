@@ -11,13 +11,20 @@ std::size_t voxelTypeSize(VoxelType type)
 QString voxelTypeName(VoxelType type)
 {
     switch (type) {
-    case VoxelType::UInt8: return QStringLiteral("uint8");
-    case VoxelType::Int8: return QStringLiteral("int8");
-    case VoxelType::UInt16: return QStringLiteral("uint16");
-    case VoxelType::Int16: return QStringLiteral("int16");
-    case VoxelType::UInt32: return QStringLiteral("uint32");
-    case VoxelType::Int32: return QStringLiteral("int32");
-    case VoxelType::Float32: return QStringLiteral("float32");
+    case VoxelType::UInt8:
+        return QStringLiteral("uint8");
+    case VoxelType::Int8:
+        return QStringLiteral("int8");
+    case VoxelType::UInt16:
+        return QStringLiteral("uint16");
+    case VoxelType::Int16:
+        return QStringLiteral("int16");
+    case VoxelType::UInt32:
+        return QStringLiteral("uint32");
+    case VoxelType::Int32:
+        return QStringLiteral("int32");
+    case VoxelType::Float32:
+        return QStringLiteral("float32");
     }
     return QStringLiteral("float32");
 }
@@ -45,7 +52,7 @@ std::optional<VoxelType> voxelTypeFromName(const QString &name)
 bool voxelTypeIsSigned(VoxelType type)
 {
     return type == VoxelType::Int8 || type == VoxelType::Int16 || type == VoxelType::Int32
-           || type == VoxelType::Float32;
+        || type == VoxelType::Float32;
 }
 
 bool voxelTypeIsInteger(VoxelType type)

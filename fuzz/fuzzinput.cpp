@@ -21,7 +21,8 @@ QString writeInput(const std::uint8_t *data, std::size_t size, const char *fileN
 void quietLogging()
 {
     static const bool once = [] {
-        QLoggingCategory::setFilterRules(QStringLiteral("*.debug=false\n*.info=false\n*.warning=false\n*.critical=false"));
+        QLoggingCategory::setFilterRules(
+            QStringLiteral("*.debug=false\n*.info=false\n*.warning=false\n*.critical=false"));
         if (qEnvironmentVariableIsEmpty("PALPATE_MAX_VOLUME_MB"))
             qputenv("PALPATE_MAX_VOLUME_MB", "512");
         return true;

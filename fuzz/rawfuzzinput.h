@@ -3,9 +3,9 @@
 
 #include "core/io/loadoptions.h"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
-#include <array>
 #include <optional>
 
 namespace palpate::fuzz {
@@ -19,8 +19,8 @@ inline std::optional<RawParameters> rawParametersFromPrefix(const std::uint8_t *
 {
     if (size < kRawPrefixBytes)
         return std::nullopt;
-    constexpr VoxelType types[] = {VoxelType::UInt8, VoxelType::Int8, VoxelType::UInt16, VoxelType::Int16,
-                                   VoxelType::UInt32, VoxelType::Int32, VoxelType::Float32, VoxelType::Float32};
+    constexpr VoxelType types[] = { VoxelType::UInt8, VoxelType::Int8, VoxelType::UInt16, VoxelType::Int16,
+        VoxelType::UInt32, VoxelType::Int32, VoxelType::Float32, VoxelType::Float32 };
     RawParameters p;
     p.dims = glm::ivec3(1 + (data[0] & 15), 1 + (data[1] & 15), 1 + (data[2] & 15));
     p.type = types[data[3] & 7];
@@ -30,13 +30,14 @@ inline std::optional<RawParameters> rawParametersFromPrefix(const std::uint8_t *
 }
 
 // The prefix that rawParametersFromPrefix turns back into these parameters (for writing seeds).
-inline std::optional<std::array<std::uint8_t, kRawPrefixBytes>> rawPrefixFor(const glm::ivec3 &dims, int typeIndex, bool bigEndian, int skip)
+inline std::optional<std::array<std::uint8_t, kRawPrefixBytes>> rawPrefixFor(
+    const glm::ivec3 &dims, int typeIndex, bool bigEndian, int skip)
 {
-    if (glm::any(glm::lessThan(dims, glm::ivec3(1))) || glm::any(glm::greaterThan(dims, glm::ivec3(16))) || typeIndex < 0
-        || typeIndex > 6 || skip < 0 || skip > 15)
+    if (glm::any(glm::lessThan(dims, glm::ivec3(1))) || glm::any(glm::greaterThan(dims, glm::ivec3(16)))
+        || typeIndex < 0 || typeIndex > 6 || skip < 0 || skip > 15)
         return std::nullopt;
-    return std::array<std::uint8_t, kRawPrefixBytes>{std::uint8_t(dims.x - 1), std::uint8_t(dims.y - 1), std::uint8_t(dims.z - 1),
-                                                     std::uint8_t(typeIndex | (bigEndian ? 8 : 0) | (skip << 4))};
+    return std::array<std::uint8_t, kRawPrefixBytes> { std::uint8_t(dims.x - 1), std::uint8_t(dims.y - 1),
+        std::uint8_t(dims.z - 1), std::uint8_t(typeIndex | (bigEndian ? 8 : 0) | (skip << 4)) };
 }
 
 } // namespace palpate::fuzz

@@ -20,7 +20,8 @@ void DeformSplitPass::setFaces(GlFunctions &gl, const std::vector<glm::vec3> &tr
         gl.glBindVertexArray(0);
     }
     gl.glBindBuffer(GL_ARRAY_BUFFER, m_vbo);
-    gl.glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(glm::vec3)), triangles.data(), GL_DYNAMIC_DRAW);
+    gl.glBufferData(
+        GL_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(glm::vec3)), triangles.data(), GL_DYNAMIC_DRAW);
     gl.glBindBuffer(GL_ARRAY_BUFFER, 0);
     m_vertices = GLsizei(triangles.size());
 }
@@ -61,8 +62,10 @@ bool DeformSplitPass::ensureProgram(QString *error)
     if (m_program)
         return m_program->isLinked();
     m_program = std::make_unique<QOpenGLShaderProgram>();
-    const QString vert = RaycastProgramCache::assemble(RaycastProgramCache::shaderPath(QStringLiteral("deformproxy.vert")), QString(), error);
-    const QString frag = RaycastProgramCache::assemble(RaycastProgramCache::shaderPath(QStringLiteral("deformproxy.frag")), QString(), error);
+    const QString vert = RaycastProgramCache::assemble(
+        RaycastProgramCache::shaderPath(QStringLiteral("deformproxy.vert")), QString(), error);
+    const QString frag = RaycastProgramCache::assemble(
+        RaycastProgramCache::shaderPath(QStringLiteral("deformproxy.frag")), QString(), error);
     if (vert.isEmpty() || frag.isEmpty() || !m_program->addShaderFromSourceCode(QOpenGLShader::Vertex, vert)
         || !m_program->addShaderFromSourceCode(QOpenGLShader::Fragment, frag) || !m_program->link()) {
         if (error && !vert.isEmpty() && !frag.isEmpty())
@@ -122,7 +125,8 @@ void DeformSplitPass::end(GlFunctions &gl, GLuint target)
     gl.glStencilMask(0xff);
     gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, m_fbo);
     gl.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-    gl.glBlitFramebuffer(0, 0, m_size.width(), m_size.height(), 0, 0, m_size.width(), m_size.height(), GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl.glBlitFramebuffer(
+        0, 0, m_size.width(), m_size.height(), 0, 0, m_size.width(), m_size.height(), GL_COLOR_BUFFER_BIT, GL_NEAREST);
     gl.glBindFramebuffer(GL_FRAMEBUFFER, target);
 }
 

@@ -32,7 +32,7 @@ public:
     // cover for the camera of `frame`. False, with *error set, when the framebuffer or the program cannot be
     // made: the caller then draws in one pass.
     bool begin(GlFunctions &gl, const QSize &size, const RayFrame &frame, QString *error);
-    void selectDeformed(GlFunctions &gl);   // what draws next reaches the covered pixels only
+    void selectDeformed(GlFunctions &gl); // what draws next reaches the covered pixels only
     void selectUndeformed(GlFunctions &gl); // ... the others only
     // Copies the colour into framebuffer `target` (same size) and leaves it bound, the stencil test off.
     void end(GlFunctions &gl, GLuint target);

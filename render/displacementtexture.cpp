@@ -21,7 +21,8 @@ void DisplacementTexture::markDirty(const glm::ivec3 &nodeMin, const glm::ivec3 
     }
 }
 
-void DisplacementTexture::uploadBox(GlFunctions &gl, const DisplacementField &field, const glm::ivec3 &lo, const glm::ivec3 &hi)
+void DisplacementTexture::uploadBox(
+    GlFunctions &gl, const DisplacementField &field, const glm::ivec3 &lo, const glm::ivec3 &hi)
 {
     const glm::ivec3 size = hi - lo + 1;
     const std::size_t count = std::size_t(size.x) * std::size_t(size.y) * std::size_t(size.z);
@@ -37,7 +38,8 @@ void DisplacementTexture::uploadBox(GlFunctions &gl, const DisplacementField &fi
                 c[o] = glm::vec4(m[2][1], m[0][2], m[1][2], m[2][2]);
             }
     gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    const std::pair<GLuint, const std::vector<glm::vec4> *> parts[] = {{m_id, &a}, {m_corrB, &b}, {m_corrC, &c}};
+    const std::pair<GLuint, const std::vector<glm::vec4> *> parts[]
+        = { { m_id, &a }, { m_corrB, &b }, { m_corrC, &c } };
     for (const auto &[id, data] : parts) {
         gl.glBindTexture(GL_TEXTURE_3D, id);
         gl.glTexSubImage3D(GL_TEXTURE_3D, 0, lo.x, lo.y, lo.z, size.x, size.y, size.z, GL_RGBA, GL_FLOAT, data->data());
@@ -46,7 +48,8 @@ void DisplacementTexture::uploadBox(GlFunctions &gl, const DisplacementField &fi
     ++m_version;
 }
 
-void DisplacementTexture::uploadStartBox(GlFunctions &gl, const DisplacementField &field, const glm::ivec3 &lo, const glm::ivec3 &hi)
+void DisplacementTexture::uploadStartBox(
+    GlFunctions &gl, const DisplacementField &field, const glm::ivec3 &lo, const glm::ivec3 &hi)
 {
     const std::vector<glm::vec3> &start = field.inverseStart();
     const glm::ivec3 size = hi - lo + 1;
@@ -63,10 +66,11 @@ void DisplacementTexture::uploadStartBox(GlFunctions &gl, const DisplacementFiel
 void DisplacementTexture::uploadCellDistance(GlFunctions &gl)
 {
     gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    for (bool shading : {false, true}) {
+    for (bool shading : { false, true }) {
         const glm::ivec3 c = m_cells.marchCount;
         gl.glBindTexture(GL_TEXTURE_3D, cellDistance(shading));
-        gl.glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, c.x, c.y, c.z, GL_RED, GL_UNSIGNED_BYTE, m_cells.marks(shading).distance.data());
+        gl.glTexSubImage3D(
+            GL_TEXTURE_3D, 0, 0, 0, 0, c.x, c.y, c.z, GL_RED, GL_UNSIGNED_BYTE, m_cells.marks(shading).distance.data());
     }
     gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 }
@@ -95,12 +99,12 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
     const float newMaxMagnitude = field->maxMagnitude();
     glm::ivec3 startLo(0), startHi(n - 1);
     if (!sameGrid) {
-        for (GLuint id : {m_id, m_corrB, m_corrC, m_start}) {
+        for (GLuint id : { m_id, m_corrB, m_corrC, m_start }) {
             gl.glBindTexture(GL_TEXTURE_3D, id);
             gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA32F, n.x, n.y, n.z, 0, GL_RGBA, GL_FLOAT, nullptr);
         }
         const glm::ivec3 march = DeformedCells::marchCountFor(glm::max(n - 1, glm::ivec3(1))); // DeformedCells::count
-        for (GLuint id : {m_cellDistanceShaded, m_cellDistanceUnshaded}) {
+        for (GLuint id : { m_cellDistanceShaded, m_cellDistanceUnshaded }) {
             gl.glBindTexture(GL_TEXTURE_3D, id);
             gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, march.x, march.y, march.z, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
         }
@@ -108,7 +112,10 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
         if (!failure.isEmpty()) {
             // Drawn undeformed meanwhile (the renderer says so); the next sync tries again.
             m_allocationError = QStringLiteral("the %1×%2×%3 deformation grid's textures could not be allocated (%4)")
-                                    .arg(n.x).arg(n.y).arg(n.z).arg(failure);
+                                    .arg(n.x)
+                                    .arg(n.y)
+                                    .arg(n.z)
+                                    .arg(failure);
             gl.glBindTexture(GL_TEXTURE_3D, 0);
             release(gl);
             m_active = false;
@@ -124,7 +131,9 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
             uploadBox(gl, *field, lo, hi);
             // |s(y)| = |u(phi^-1(y))|: s changes only within the largest displacement (before or after) of the
             // cells around the changed nodes.
-            const glm::ivec3 reach = glm::ivec3(glm::ceil(glm::dvec3(double(std::max(oldMaxMagnitude, newMaxMagnitude))) / field->nodeSpacingMm())) + 1;
+            const glm::ivec3 reach = glm::ivec3(glm::ceil(glm::dvec3(double(std::max(oldMaxMagnitude, newMaxMagnitude)))
+                                         / field->nodeSpacingMm()))
+                + 1;
             startLo = glm::clamp(m_dirtyMin - reach, glm::ivec3(0), n - 1);
             startHi = glm::clamp(m_dirtyMax + reach, glm::ivec3(0), n - 1);
         } else {
@@ -150,7 +159,7 @@ bool DisplacementTexture::sync(GlFunctions &gl, const DisplacementField *field)
 
 void DisplacementTexture::release(GlFunctions &gl)
 {
-    for (GLuint *id : {&m_id, &m_corrB, &m_corrC, &m_start, &m_cellDistanceShaded, &m_cellDistanceUnshaded}) {
+    for (GLuint *id : { &m_id, &m_corrB, &m_corrC, &m_start, &m_cellDistanceShaded, &m_cellDistanceUnshaded }) {
         if (*id)
             gl.glDeleteTextures(1, id);
         *id = 0;

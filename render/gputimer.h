@@ -16,8 +16,8 @@ public:
     double lastMs() const { return m_lastMs; } // -1 until a result has arrived
 
 private:
-    GLuint m_queries[2] = {0, 0};
-    bool m_pending[2] = {false, false};
+    GLuint m_queries[2] = { 0, 0 };
+    bool m_pending[2] = { false, false };
     int m_current = 0;
     double m_lastMs = -1.0;
 };

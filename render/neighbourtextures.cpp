@@ -15,8 +15,7 @@ namespace palpate {
 namespace {
 
 // The same texel values VolumeTexture uploads: signed integers shifted to unsigned, 32-bit types as float.
-template <typename T>
-auto storageValue(T v)
+template<typename T> auto storageValue(T v)
 {
     if constexpr (std::is_same_v<T, std::uint8_t> || std::is_same_v<T, std::uint16_t>)
         return v;
@@ -32,13 +31,15 @@ std::size_t storageSize(VoxelType t)
 {
     switch (t) {
     case VoxelType::UInt8:
-    case VoxelType::Int8: return 1;
+    case VoxelType::Int8:
+        return 1;
     case VoxelType::UInt16:
-    case VoxelType::Int16: return 2;
-    default: return 4;
+    case VoxelType::Int16:
+        return 2;
+    default:
+        return 4;
     }
 }
-
 
 } // namespace
 
@@ -57,7 +58,7 @@ bool NeighbourTextures::upload(GlFunctions &gl, const Volume &v, std::int64_t bu
     bool ok = true;
     dispatchVoxelType(v.voxelType(), [&](auto tag) {
         using T = decltype(tag);
-        using S = decltype(storageValue(T{}));
+        using S = decltype(storageValue(T {}));
         const T *d = v.dataAs<T>();
         const std::size_t sliceLen = std::size_t(n.x) * std::size_t(n.y);
         // Slabs of z keep the temporary buffers small; each slab is filled in parallel over its slices.

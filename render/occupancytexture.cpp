@@ -12,7 +12,8 @@ namespace palpate {
 void OccupancyTexture::setVolume(const ConstVolumePtr &sampled)
 {
     m_volume = sampled;
-    m_ranges = sampled ? BrickRanges::compute(*sampled, BrickRanges::defaultBrickSize(sampled->dims())) : BrickRanges{};
+    m_ranges
+        = sampled ? BrickRanges::compute(*sampled, BrickRanges::defaultBrickSize(sampled->dims())) : BrickRanges {};
     m_dirty = true;
 }
 
@@ -31,8 +32,8 @@ glm::dvec3 OccupancyTexture::brickSizeMm() const
     return m_volume ? glm::dvec3(m_ranges.brickSize) * m_volume->geometry().spacing : glm::dvec3(1.0);
 }
 
-bool OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64_t tableBake, const DisplacementField *field,
-                              std::uint64_t fieldVersion, int iterations)
+bool OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64_t tableBake,
+    const DisplacementField *field, std::uint64_t fieldVersion, int iterations)
 {
     const std::uint64_t fieldRevision = field ? fieldVersion * 64 + std::uint64_t(std::clamp(iterations, 1, 63)) : 0;
     const bool restChanged = m_dirty || m_tableBake != tableBake;
@@ -46,22 +47,27 @@ bool OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64
         m_deformedDistance.clear();
     }
     // Switching the deformation off and back on (the same field, unchanged) re-uploads the kept classification.
-    const bool deformedStale = m_deformedDistance.empty() || m_deformedField != field || m_deformedRevision != fieldRevision;
+    const bool deformedStale
+        = m_deformedDistance.empty() || m_deformedField != field || m_deformedRevision != fieldRevision;
     if (field && deformedStale) {
         // Samples outside the box (the ray bounds grow by at most max|u| + a voxel) look up the edge bricks.
         const double outside = double(field->maxMagnitude()) + m_volume->geometry().minSpacing();
         const std::vector<ReachBox> reach = brickReach(*field, m_ranges, brickSizeMm(), iterations, outside);
-        const std::vector<std::uint8_t> classified = gatherOccupancy(m_ranges, m_rest, reach, brickSizeMm(), 0.5 * m_volume->geometry().spacing, outside);
-        m_deformedEmpty = classified.empty() ? 0.0
-                                             : double(std::count(classified.begin(), classified.end(), std::uint8_t(0))) / double(classified.size());
+        const std::vector<std::uint8_t> classified
+            = gatherOccupancy(m_ranges, m_rest, reach, brickSizeMm(), 0.5 * m_volume->geometry().spacing, outside);
+        m_deformedEmpty = classified.empty()
+            ? 0.0
+            : double(std::count(classified.begin(), classified.end(), std::uint8_t(0))) / double(classified.size());
         m_deformedDistance = m_ranges.emptyDistance(classified);
         m_deformedField = field;
         m_deformedRevision = fieldRevision;
     }
     m_field = field;
     m_fieldRevision = fieldRevision;
-    m_emptyFraction = field ? m_deformedEmpty
-                            : (m_rest.empty() ? 0.0 : double(std::count(m_rest.begin(), m_rest.end(), std::uint8_t(0))) / double(m_rest.size()));
+    m_emptyFraction = field
+        ? m_deformedEmpty
+        : (m_rest.empty() ? 0.0
+                          : double(std::count(m_rest.begin(), m_rest.end(), std::uint8_t(0))) / double(m_rest.size()));
     const std::vector<std::uint8_t> &occ = field ? m_deformedDistance : m_restDistance;
     clearGlErrors(gl);
     if (!m_id) {

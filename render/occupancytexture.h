@@ -20,13 +20,13 @@ public:
     // when to recompute. False when the texture could not be allocated (allocationError() says why): draw
     // without skipping then.
     bool update(GlFunctions &gl, const TfTable &table, std::uint64_t classificationKey, const DisplacementField *field,
-                std::uint64_t fieldVersion, int iterations);
+        std::uint64_t fieldVersion, int iterations);
     void release(GlFunctions &gl);
 
     GLuint id() const { return m_id; }
     const BrickRanges &ranges() const { return m_ranges; }
     glm::vec3 brickScale() const; // texture -> brick coordinates
-    glm::vec3 occScale() const;   // brick coordinates -> occupancy texture coordinates
+    glm::vec3 occScale() const; // brick coordinates -> occupancy texture coordinates
     glm::dvec3 brickSizeMm() const;
     double emptyFraction() const { return m_emptyFraction; }
     const QString &allocationError() const { return m_allocationError; }
@@ -37,7 +37,7 @@ private:
     BrickRanges m_ranges;
     std::uint64_t m_tableBake = 0;
     std::vector<std::uint8_t> m_rest; // classified in rest space
-    std::vector<std::uint8_t> m_restDistance;     // emptyDistance of m_rest
+    std::vector<std::uint8_t> m_restDistance; // emptyDistance of m_rest
     std::vector<std::uint8_t> m_deformedDistance; // and of the last deformed classification, kept for toggling
     const DisplacementField *m_deformedField = nullptr;
     std::uint64_t m_deformedRevision = 0;

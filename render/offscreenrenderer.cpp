@@ -89,8 +89,8 @@ QImage OffscreenRenderer::image()
     return m_fbo->toImage(true).convertToFormat(QImage::Format_RGB32);
 }
 
-QImage renderOffscreen(ConstVolumePtr volume, const TransferFunction &tf, const Camera &camera, const RenderSettings &settings,
-                       QSize size, QString *error, const DisplacementField *field)
+QImage renderOffscreen(ConstVolumePtr volume, const TransferFunction &tf, const Camera &camera,
+    const RenderSettings &settings, QSize size, QString *error, const DisplacementField *field)
 {
     OffscreenRenderer r;
     if (!r.create(size, error))

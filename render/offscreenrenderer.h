@@ -43,7 +43,7 @@ private:
 
 // One image, for the command line: `palpate --render out.png [--size WxH] [--view anterior] [--blend mip] FILE`.
 // `field`, when given, deforms the volume (palpate --strokes ... --render).
-QImage renderOffscreen(ConstVolumePtr volume, const TransferFunction &tf, const Camera &camera, const RenderSettings &settings,
-                       QSize size, QString *error, const DisplacementField *field = nullptr);
+QImage renderOffscreen(ConstVolumePtr volume, const TransferFunction &tf, const Camera &camera,
+    const RenderSettings &settings, QSize size, QString *error, const DisplacementField *field = nullptr);
 
 } // namespace palpate

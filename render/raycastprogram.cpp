@@ -13,11 +13,21 @@ QString RaycastFeatures::defines() const
 {
     QString d;
     switch (blend) {
-    case BlendMode::Composite: d += QStringLiteral("#define BLEND_COMPOSITE\n"); break;
-    case BlendMode::Maximum: d += QStringLiteral("#define BLEND_MIP\n"); break;
-    case BlendMode::Minimum: d += QStringLiteral("#define BLEND_MINIP\n"); break;
-    case BlendMode::Average: d += QStringLiteral("#define BLEND_AVERAGE\n"); break;
-    case BlendMode::Isosurface: d += QStringLiteral("#define BLEND_ISO\n"); break;
+    case BlendMode::Composite:
+        d += QStringLiteral("#define BLEND_COMPOSITE\n");
+        break;
+    case BlendMode::Maximum:
+        d += QStringLiteral("#define BLEND_MIP\n");
+        break;
+    case BlendMode::Minimum:
+        d += QStringLiteral("#define BLEND_MINIP\n");
+        break;
+    case BlendMode::Average:
+        d += QStringLiteral("#define BLEND_AVERAGE\n");
+        break;
+    case BlendMode::Isosurface:
+        d += QStringLiteral("#define BLEND_ISO\n");
+        break;
     }
     if (shading)
         d += QStringLiteral("#define SHADING\n");
@@ -78,7 +88,8 @@ QString RaycastProgramCache::assemble(const QString &resourcePath, const QString
         return {};
     // GLSL wants #version before anything but comments, and Qt adds its own lines at the top: move it first,
     // then the feature defines, so the files themselves can open with their licence line.
-    static const QRegularExpression version(QStringLiteral("^\\s*#version[^\n]*\n"), QRegularExpression::MultilineOption);
+    static const QRegularExpression version(
+        QStringLiteral("^\\s*#version[^\n]*\n"), QRegularExpression::MultilineOption);
     const QRegularExpressionMatch m = version.match(text);
     QString head = QStringLiteral("#version 330 core\n");
     if (m.hasMatch()) {
@@ -99,10 +110,11 @@ QOpenGLShaderProgram *RaycastProgramCache::program(const RaycastFeatures &featur
     const QString frag = assemble(shaderPath(QStringLiteral("raycast.frag")), features.defines(), error);
     if (vert.isEmpty() || frag.isEmpty())
         return nullptr;
-    if (!prog->addShaderFromSourceCode(QOpenGLShader::Vertex, vert) || !prog->addShaderFromSourceCode(QOpenGLShader::Fragment, frag)
-        || !prog->link()) {
+    if (!prog->addShaderFromSourceCode(QOpenGLShader::Vertex, vert)
+        || !prog->addShaderFromSourceCode(QOpenGLShader::Fragment, frag) || !prog->link()) {
         if (error)
-            *error = QStringLiteral("ray-casting shader (%1) failed to build: %2").arg(features.defines().simplified(), prog->log());
+            *error = QStringLiteral("ray-casting shader (%1) failed to build: %2")
+                         .arg(features.defines().simplified(), prog->log());
         qCWarning(lcRaycastProgram).noquote() << prog->log();
         return nullptr;
     }

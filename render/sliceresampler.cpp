@@ -38,7 +38,10 @@ public:
     {
     }
     glm::dvec3 sample(const glm::dvec3 &boxMm) const { return m_interpolation.at(m_u, boxMm); }
-    glm::dvec3 inverse(const glm::dvec3 &y, int iterations) const { return m_interpolation.inverse(m_u, m_s, y, iterations); }
+    glm::dvec3 inverse(const glm::dvec3 &y, int iterations) const
+    {
+        return m_interpolation.inverse(m_u, m_s, y, iterations);
+    }
 
 private:
     const glm::vec3 *m_u;

@@ -3,13 +3,14 @@
 
 namespace palpate {
 
-bool TfTexture::update(GlFunctions &gl, const TransferFunction &tf, double lo, double hi, double opacityExponent, int size)
+bool TfTexture::update(
+    GlFunctions &gl, const TransferFunction &tf, double lo, double hi, double opacityExponent, int size)
 {
     if (m_id && m_tfRevision == tf.revision() && m_table.lo == lo && m_table.hi == (hi > lo ? hi : lo + 1.0)
         && m_table.opacityExponent == opacityExponent && m_table.size() == size)
         return false;
-    const bool sameClasses = m_id && m_tfRevision == tf.revision() && m_table.lo == lo && m_table.hi == (hi > lo ? hi : lo + 1.0)
-        && m_table.size() == size;
+    const bool sameClasses = m_id && m_tfRevision == tf.revision() && m_table.lo == lo
+        && m_table.hi == (hi > lo ? hi : lo + 1.0) && m_table.size() == size;
     m_table = bakeTfTable(tf, lo, hi, size, opacityExponent);
     if (!sameClasses)
         ++m_classKey;

@@ -10,9 +10,10 @@
 
 namespace palpate {
 
-DownsampleResult downsampleToFit(const ConstVolumePtr &volume, int maxDim, std::int64_t budgetBytes, std::size_t bytesPerTexel)
+DownsampleResult downsampleToFit(
+    const ConstVolumePtr &volume, int maxDim, std::int64_t budgetBytes, std::size_t bytesPerTexel)
 {
-    DownsampleResult out{volume, {}};
+    DownsampleResult out { volume, {} };
     if (!volume)
         return out;
     const glm::ivec3 n = volume->dims();
@@ -24,7 +25,8 @@ DownsampleResult downsampleToFit(const ConstVolumePtr &volume, int maxDim, std::
         r = std::min(r, std::cbrt(double(budgetBytes) / bytes));
     if (r >= 1.0)
         return out;
-    const glm::ivec3 m = glm::clamp(glm::ivec3(glm::floor(glm::dvec3(n) * r)), glm::ivec3(1), glm::min(n, glm::ivec3(std::max(1, maxDim))));
+    const glm::ivec3 m = glm::clamp(
+        glm::ivec3(glm::floor(glm::dvec3(n) * r)), glm::ivec3(1), glm::min(n, glm::ivec3(std::max(1, maxDim))));
 
     VolumeGeometry g = volume->geometry();
     const glm::dvec3 spacing = glm::dvec3(n) * g.spacing / glm::dvec3(m);
@@ -70,7 +72,12 @@ DownsampleResult downsampleToFit(const ConstVolumePtr &volume, int maxDim, std::
     dst->metadata = volume->metadata;
     out.volume = dst;
     out.notice = QStringLiteral("Volume downsampled to fit the GPU: %1×%2×%3 → %4×%5×%6")
-                     .arg(n.x).arg(n.y).arg(n.z).arg(m.x).arg(m.y).arg(m.z);
+                     .arg(n.x)
+                     .arg(n.y)
+                     .arg(n.z)
+                     .arg(m.x)
+                     .arg(m.y)
+                     .arg(m.z);
     return out;
 }
 

@@ -13,9 +13,10 @@ namespace palpate {
 struct DownsampleResult
 {
     ConstVolumePtr volume; // the input itself when it fits
-    QString notice;        // empty when nothing was done
+    QString notice; // empty when nothing was done
 };
 
-DownsampleResult downsampleToFit(const ConstVolumePtr &volume, int maxDim, std::int64_t budgetBytes, std::size_t bytesPerTexel);
+DownsampleResult downsampleToFit(
+    const ConstVolumePtr &volume, int maxDim, std::int64_t budgetBytes, std::size_t bytesPerTexel);
 
 } // namespace palpate

@@ -18,7 +18,18 @@ Q_LOGGING_CATEGORY(lcRenderer, "palpate.render.renderer")
 namespace palpate {
 
 namespace {
-enum TextureUnit { VolumeUnit = 0, TfUnit = 1, OccupancyUnit = 2, FieldUnit = 3, PlusUnit = 4, MinusUnit = 5, CorrBUnit = 6, CorrCUnit = 7, StartUnit = 8, CellDistanceUnit = 9 };
+enum TextureUnit {
+    VolumeUnit = 0,
+    TfUnit = 1,
+    OccupancyUnit = 2,
+    FieldUnit = 3,
+    PlusUnit = 4,
+    MinusUnit = 5,
+    CorrBUnit = 6,
+    CorrCUnit = 7,
+    StartUnit = 8,
+    CellDistanceUnit = 9
+};
 
 QVector3D qv(const glm::vec3 &v)
 {
@@ -26,7 +37,7 @@ QVector3D qv(const glm::vec3 &v)
 }
 } // namespace
 
-VolumeRenderer::VolumeRenderer(QObject *parent) : QObject(parent) {}
+VolumeRenderer::VolumeRenderer(QObject *parent) : QObject(parent) { }
 
 VolumeRenderer::~VolumeRenderer()
 {
@@ -47,7 +58,9 @@ bool VolumeRenderer::initialize(QString *error)
         return fail(QStringLiteral("no current OpenGL context"));
     auto *gl = QOpenGLVersionFunctionsFactory::get<GlFunctions>(ctx);
     if (!gl || !gl->initializeOpenGLFunctions())
-        return fail(QStringLiteral("OpenGL 3.3 core is not available (have %1.%2)").arg(ctx->format().majorVersion()).arg(ctx->format().minorVersion()));
+        return fail(QStringLiteral("OpenGL 3.3 core is not available (have %1.%2)")
+                        .arg(ctx->format().majorVersion())
+                        .arg(ctx->format().minorVersion()));
     m_gl = gl;
     m_context = ctx;
     connect(ctx, &QOpenGLContext::aboutToBeDestroyed, this, &VolumeRenderer::onContextDestroyed, Qt::DirectConnection);
@@ -144,7 +157,8 @@ void VolumeRenderer::setNeighbourBudget(std::int64_t bytes)
 
 bool VolumeRenderer::syncVolume()
 {
-    if (!m_volumeDirty && m_volume == m_volumeTexture.source() && (!m_volume || m_volume->revision() == m_volumeTexture.sourceRevision()))
+    if (!m_volumeDirty && m_volume == m_volumeTexture.source()
+        && (!m_volume || m_volume->revision() == m_volumeTexture.sourceRevision()))
         return true;
     const QString before = m_volumeTexture.notice();
     QString error;
@@ -164,7 +178,7 @@ bool VolumeRenderer::syncVolume()
 QString VolumeRenderer::notice() const
 {
     QStringList parts;
-    for (const QString &p : {m_volumeTexture.notice(), m_gpuNotice})
+    for (const QString &p : { m_volumeTexture.notice(), m_gpuNotice })
         if (!p.isEmpty())
             parts << p;
     return parts.join(QLatin1Char(' '));
@@ -199,17 +213,17 @@ GLuint VolumeRenderer::lodFramebuffer(const QSize &size)
     return m_lodFbo;
 }
 
-RayFrame VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &camera, const RenderSettings &s, const QSize &size,
-                                     bool deform, bool skipping)
+RayFrame VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &camera, const RenderSettings &s,
+    const QSize &size, bool deform, bool skipping)
 {
     const ConstVolumePtr &sv = m_volumeTexture.sampled();
     const VolumeGeometry &g = sv->geometry();
     glm::dvec3 growLo(0.0), growHi(0.0);
     if (deform)
         rayGrowthMm(m_fieldTexture.outwardLo(), m_fieldTexture.outwardHi(), double(m_fieldTexture.maxMagnitude()),
-                    std::clamp(s.inverseIterations, 1, 16), m_volume->geometry().minSpacing(), growLo, growHi);
-    const RayFrame f = makeRayFrame(g, m_volume->geometry().minSpacing(), camera, double(size.width()) / double(size.height()), s,
-                                    growLo, growHi);
+            std::clamp(s.inverseIterations, 1, 16), m_volume->geometry().minSpacing(), growLo, growHi);
+    const RayFrame f = makeRayFrame(
+        g, m_volume->geometry().minSpacing(), camera, double(size.width()) / double(size.height()), s, growLo, growHi);
     p.setUniformValue("u_viewport", QVector2D(float(size.width()), float(size.height())));
     p.setUniformValue("u_eye", qv(f.eye));
     p.setUniformValue("u_forward", qv(f.forward));
@@ -235,7 +249,8 @@ RayFrame VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &came
     p.setUniformValue("u_gradDelta", qv(f.gradDelta));
     p.setUniformValue("u_gradScale", qv(f.gradScale));
     p.setUniformValue("u_lightDir", qv(f.lightDir));
-    p.setUniformValue("u_material", QVector4D(s.material.ambient, s.material.diffuse, s.material.specular, s.material.specularPower));
+    p.setUniformValue(
+        "u_material", QVector4D(s.material.ambient, s.material.diffuse, s.material.specular, s.material.specularPower));
     p.setUniformValue("u_background", QVector3D(s.background.r, s.background.g, s.background.b));
 
     p.setUniformValue("u_volume", int(VolumeUnit));
@@ -267,8 +282,8 @@ RayFrame VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &came
     return f;
 }
 
-bool VolumeRenderer::drawSplit(QOpenGLShaderProgram &deformed, const RaycastFeatures &features, const RayFrame &frame, const Camera &camera,
-                               const RenderSettings &settings, const QSize &size, bool skipping, GLuint target)
+bool VolumeRenderer::drawSplit(QOpenGLShaderProgram &deformed, const RaycastFeatures &features, const RayFrame &frame,
+    const Camera &camera, const RenderSettings &settings, const QSize &size, bool skipping, GLuint target)
 {
     GlFunctions &gl = *m_gl;
     RaycastFeatures outsideFeatures = features;
@@ -278,13 +293,14 @@ bool VolumeRenderer::drawSplit(QOpenGLShaderProgram &deformed, const RaycastFeat
     if (!outside)
         return false;
     const CellMarks &marks = m_fieldTexture.cells().marks(settings.shading);
-    const SplitFacesKey key{m_fieldTexture.version(), settings.shading, frame.boundsMin, frame.boundsMax};
+    const SplitFacesKey key { m_fieldTexture.version(), settings.shading, frame.boundsMin, frame.boundsMax };
     if (key != m_splitFaces) {
         // A hundredth of a voxel of margin (texture units), far less than a block. u is zero on the region's surface
         // (its faces border unmarked cells only), so a ray that grazes it within the rasterizer's rounding, should a
         // voxel project to less than a tenth of a pixel, still loses nothing it could show.
-        const float grow = 0.01f / float(std::max({m_volume->dims().x, m_volume->dims().y, m_volume->dims().z}));
-        m_split.setFaces(gl, deformedRegionFaces(m_fieldTexture.cells(), marks, frame.boundsMin, frame.boundsMax, grow));
+        const float grow = 0.01f / float(std::max({ m_volume->dims().x, m_volume->dims().y, m_volume->dims().z }));
+        m_split.setFaces(
+            gl, deformedRegionFaces(m_fieldTexture.cells(), marks, frame.boundsMin, frame.boundsMax, grow));
         m_splitFaces = key;
     }
     if (!m_split.begin(gl, size, frame, &error)) {
@@ -326,20 +342,22 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
 
     m_timer.begin(gl);
     const bool composite = settings.blendMode == BlendMode::Composite;
-    const RayFrame probe = makeRayFrame(m_volumeTexture.sampled()->geometry(), m_volume->geometry().minSpacing(), camera, 1.0, settings, 0.0);
+    const RayFrame probe = makeRayFrame(
+        m_volumeTexture.sampled()->geometry(), m_volume->geometry().minSpacing(), camera, 1.0, settings, 0.0);
     const bool rebaked = m_tfTexture.update(gl, m_tf, m_volume->minValue(), m_volume->maxValue(),
-                                            composite ? double(probe.opacityExponent) : 1.0, m_tableSize);
+        composite ? double(probe.opacityExponent) : 1.0, m_tableSize);
     Q_UNUSED(rebaked);
     const bool deform = m_fieldTexture.sync(gl, m_field);
     bool skipping = composite && settings.emptySpaceSkipping;
     if (skipping)
-        skipping = m_occupancy.update(gl, m_tfTexture.table(), m_tfTexture.classificationKey(), deform ? m_field : nullptr,
-                                      m_fieldTexture.version(), std::clamp(settings.inverseIterations, 1, 16));
+        skipping = m_occupancy.update(gl, m_tfTexture.table(), m_tfTexture.classificationKey(),
+            deform ? m_field : nullptr, m_fieldTexture.version(), std::clamp(settings.inverseIterations, 1, 16));
     QStringList gpu;
     if (m_field && !m_fieldTexture.allocationError().isEmpty())
         gpu << QStringLiteral("Deformation not shown: %1.").arg(m_fieldTexture.allocationError());
     if (composite && settings.emptySpaceSkipping && !skipping && !m_occupancy.allocationError().isEmpty())
-        gpu << QStringLiteral("Empty-space skipping off: its texture could not be allocated (%1).").arg(m_occupancy.allocationError());
+        gpu << QStringLiteral("Empty-space skipping off: its texture could not be allocated (%1).")
+                   .arg(m_occupancy.allocationError());
     setGpuNotice(gpu.join(QLatin1Char(' ')));
 
     RaycastFeatures features;
@@ -348,7 +366,8 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
     features.deform = deform;
     features.inverseIterations = std::clamp(settings.inverseIterations, 1, 16);
     // Under deformation too: the gradient is taken at the rest position and corrected by C = J^-T - I.
-    const bool shaded = settings.shading && (settings.blendMode == BlendMode::Composite || settings.blendMode == BlendMode::Isosurface);
+    const bool shaded = settings.shading
+        && (settings.blendMode == BlendMode::Composite || settings.blendMode == BlendMode::Isosurface);
     if (shaded && !m_neighbours.valid() && m_neighbourBudget > 0)
         m_neighbours.upload(gl, *m_volumeTexture.sampled(), m_neighbourBudget);
     features.neighbours = shaded && m_neighbours.valid();
@@ -363,7 +382,8 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
     }
 
     const double scale = std::clamp(settings.lodResolutionScale, 0.1, 1.0);
-    const QSize size = scale < 1.0 ? QSize(std::max(1, int(std::lround(viewport.width() * scale))), std::max(1, int(std::lround(viewport.height() * scale))))
+    const QSize size = scale < 1.0 ? QSize(std::max(1, int(std::lround(viewport.width() * scale))),
+                           std::max(1, int(std::lround(viewport.height() * scale))))
                                    : viewport;
     const GLuint target = size == viewport ? fbo : lodFramebuffer(size);
     gl.glBindFramebuffer(GL_FRAMEBUFFER, target);
@@ -395,7 +415,7 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
     gl.glActiveTexture(GL_TEXTURE0 + CellDistanceUnit);
     gl.glBindTexture(GL_TEXTURE_3D, deform ? m_fieldTexture.cellDistance(settings.shading) : 0);
     m_lastFrameSplit = deform && m_deformSplit && m_fieldTexture.cells().marks(settings.shading).marked > 0
-                       && drawSplit(*prog, features, frame, camera, settings, size, skipping, target);
+        && drawSplit(*prog, features, frame, camera, settings, size, skipping, target);
     if (!m_lastFrameSplit) {
         prog->bind();
         gl.glBindVertexArray(m_vao);
@@ -409,7 +429,8 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
         // Reduced resolution while interacting: stretch to the full viewport with linear filtering.
         gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, target);
         gl.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
-        gl.glBlitFramebuffer(0, 0, size.width(), size.height(), 0, 0, viewport.width(), viewport.height(), GL_COLOR_BUFFER_BIT, GL_LINEAR);
+        gl.glBlitFramebuffer(0, 0, size.width(), size.height(), 0, 0, viewport.width(), viewport.height(),
+            GL_COLOR_BUFFER_BIT, GL_LINEAR);
         gl.glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     }
     m_timer.end(gl);

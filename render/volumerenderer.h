@@ -73,7 +73,10 @@ public:
     std::int64_t uploadedDisplacementNodes() const { return m_fieldTexture.uploadedNodes(); }
     double emptyBrickFraction() const { return m_occupancy.emptyFraction(); }
     // Share of the field's cells where samples can move at all (DeformedCells; the rest are provably undeformed).
-    double deformedCellFraction(bool shading = true) const { return m_fieldTexture.cells().marks(shading).markedFraction(); }
+    double deformedCellFraction(bool shading = true) const
+    {
+        return m_fieldTexture.cells().marks(shading).markedFraction();
+    }
 
 Q_SIGNALS:
     void noticeChanged(const QString &notice);
@@ -81,10 +84,11 @@ Q_SIGNALS:
 private:
     bool syncVolume();
     // Returns the frame the uniforms describe.
-    RayFrame setUniforms(QOpenGLShaderProgram &p, const Camera &camera, const RenderSettings &s, const QSize &size, bool deform, bool skipping);
+    RayFrame setUniforms(QOpenGLShaderProgram &p, const Camera &camera, const RenderSettings &s, const QSize &size,
+        bool deform, bool skipping);
     // Both parts of a split deformed frame into `target`; false (nothing drawn) when the pass cannot be made.
-    bool drawSplit(QOpenGLShaderProgram &deformed, const RaycastFeatures &features, const RayFrame &frame, const Camera &camera,
-                   const RenderSettings &settings, const QSize &size, bool skipping, GLuint target);
+    bool drawSplit(QOpenGLShaderProgram &deformed, const RaycastFeatures &features, const RayFrame &frame,
+        const Camera &camera, const RenderSettings &settings, const QSize &size, bool skipping, GLuint target);
     GLuint lodFramebuffer(const QSize &size);
     void onContextDestroyed();
 
@@ -115,8 +119,8 @@ private:
     {
         std::uint64_t fieldVersion = 0;
         bool shading = false;
-        glm::vec3 boundsMin{0.0f};
-        glm::vec3 boundsMax{0.0f};
+        glm::vec3 boundsMin { 0.0f };
+        glm::vec3 boundsMax { 0.0f };
         bool operator==(const SplitFacesKey &) const = default;
     };
     SplitFacesKey m_splitFaces;

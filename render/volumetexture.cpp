@@ -27,20 +27,24 @@ struct TexFormat
 TexFormat formatFor(VoxelType t)
 {
     switch (t) {
-    case VoxelType::UInt8: return {GL_R8, GL_UNSIGNED_BYTE, 1, 255.0f, 0.0f};
-    case VoxelType::Int8: return {GL_R8, GL_UNSIGNED_BYTE, 1, 255.0f, -128.0f};
-    case VoxelType::UInt16: return {GL_R16, GL_UNSIGNED_SHORT, 2, 65535.0f, 0.0f};
-    case VoxelType::Int16: return {GL_R16, GL_UNSIGNED_SHORT, 2, 65535.0f, -32768.0f};
+    case VoxelType::UInt8:
+        return { GL_R8, GL_UNSIGNED_BYTE, 1, 255.0f, 0.0f };
+    case VoxelType::Int8:
+        return { GL_R8, GL_UNSIGNED_BYTE, 1, 255.0f, -128.0f };
+    case VoxelType::UInt16:
+        return { GL_R16, GL_UNSIGNED_SHORT, 2, 65535.0f, 0.0f };
+    case VoxelType::Int16:
+        return { GL_R16, GL_UNSIGNED_SHORT, 2, 65535.0f, -32768.0f };
     case VoxelType::UInt32:
     case VoxelType::Int32:
-    case VoxelType::Float32: break;
+    case VoxelType::Float32:
+        break;
     }
-    return {GL_R32F, GL_FLOAT, 4, 1.0f, 0.0f};
+    return { GL_R32F, GL_FLOAT, 4, 1.0f, 0.0f };
 }
 
 // One z-slab converted to the texture's storage type.
-template <typename T>
-void convertSlab(const T *src, std::size_t count, std::vector<std::byte> &dst)
+template<typename T> void convertSlab(const T *src, std::size_t count, std::vector<std::byte> &dst)
 {
     if constexpr (std::is_same_v<T, std::int8_t>) {
         dst.resize(count);
@@ -88,7 +92,8 @@ bool VolumeTexture::upload(GlFunctions &gl, const ConstVolumePtr &volume, std::i
     gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     const VoxelType vt = m_sampled->voxelType();
     const bool direct = vt == VoxelType::UInt8 || vt == VoxelType::UInt16 || vt == VoxelType::Float32;
-    gl.glTexImage3D(GL_TEXTURE_3D, 0, fmt.internal, n.x, n.y, n.z, 0, GL_RED, fmt.type, direct ? m_sampled->data() : nullptr);
+    gl.glTexImage3D(
+        GL_TEXTURE_3D, 0, fmt.internal, n.x, n.y, n.z, 0, GL_RED, fmt.type, direct ? m_sampled->data() : nullptr);
     if (!direct) {
         // Converted slab by slab so a large volume never needs a second full copy in memory.
         const std::size_t slice = std::size_t(n.x) * std::size_t(n.y);
@@ -107,7 +112,11 @@ bool VolumeTexture::upload(GlFunctions &gl, const ConstVolumePtr &volume, std::i
     gl.glBindTexture(GL_TEXTURE_3D, 0);
     if (!failure.isEmpty()) {
         if (error)
-            *error = QStringLiteral("could not upload a %1×%2×%3 volume texture (%4)").arg(n.x).arg(n.y).arg(n.z).arg(failure);
+            *error = QStringLiteral("could not upload a %1×%2×%3 volume texture (%4)")
+                         .arg(n.x)
+                         .arg(n.y)
+                         .arg(n.z)
+                         .arg(failure);
         release(gl);
         return false;
     }

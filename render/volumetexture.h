@@ -19,7 +19,7 @@ public:
     void release(GlFunctions &gl);
 
     GLuint id() const { return m_id; }
-    const ConstVolumePtr &source() const { return m_source; }   // what the user loaded
+    const ConstVolumePtr &source() const { return m_source; } // what the user loaded
     const ConstVolumePtr &sampled() const { return m_sampled; } // what the texture holds (maybe downsampled)
     std::uint64_t sourceRevision() const { return m_revision; }
     float valueScale() const { return m_scale; }

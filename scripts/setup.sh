@@ -8,7 +8,7 @@ build=${1:-$here/build}
 shift || true
 
 packages=(
-  g++ cmake ninja-build pkg-config
+  g++ cmake ninja-build pkg-config clang-format git
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libqt6openglwidgets6 qt6-qpa-plugins
   libgl-dev libgl1-mesa-dri libglm-dev zlib1g-dev
   libdcmtk-dev libnifti2-dev libteem-dev teem-apps

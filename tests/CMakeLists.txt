@@ -59,4 +59,8 @@ foreach(label unit integration gl gui)
   endforeach()
 endforeach()
 
+# The tree matches .clang-format (scripts/format.sh applies it); a change that does not fails here, hence in CI.
+add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
+set_tests_properties(format PROPERTIES LABELS unit)
+
 add_subdirectory(bench)

@@ -106,11 +106,10 @@ bool ChainMail::solve(DisplacementField &field, const std::vector<Seed> &seeds, 
     return ok;
 }
 
-template <bool Raise>
-bool ChainMail::sweepBox(int k, const glm::ivec3 &lo, const glm::ivec3 &hi)
+template<bool Raise> bool ChainMail::sweepBox(int k, const glm::ivec3 &lo, const glm::ivec3 &hi)
 {
     const glm::ivec3 B = hi - lo + 1;
-    const std::int64_t bs[3] = {1, B.x, std::int64_t(B.x) * B.y};
+    const std::int64_t bs[3] = { 1, B.x, std::int64_t(B.x) * B.y };
     float *V = m_box.data();
     const std::uint8_t *S = m_uniform ? nullptr : m_boxClass.data();
     bool changed = false;
@@ -124,24 +123,25 @@ bool ChainMail::sweepBox(int k, const glm::ivec3 &lo, const glm::ivec3 &hi)
     };
     // One step of the running max (min): dst = max(dst, src - w), over n contiguous values when the link
     // runs along y or z (so it vectorises), or one value along x.
-    auto step = [&](float *dst, const float *src, const std::uint8_t *cd, const std::uint8_t *cs, std::int64_t n, float w) {
-        if (!S) {
-            for (std::int64_t j = 0; j < n; ++j) {
-                const float cand = Raise ? src[j] - w : src[j] + w;
-                dst[j] = Raise ? std::max(dst[j], cand) : std::min(dst[j], cand);
-            }
-            return;
-        }
-        bool ch = false;
-        for (std::int64_t j = 0; j < n; ++j) {
-            const float ww = table[cd[j] * tissueClassCount + cs[j]];
-            const float cand = Raise ? src[j] - ww : src[j] + ww;
-            const bool better = Raise ? cand > dst[j] : cand < dst[j];
-            dst[j] = better ? cand : dst[j];
-            ch |= better;
-        }
-        changed |= ch;
-    };
+    auto step
+        = [&](float *dst, const float *src, const std::uint8_t *cd, const std::uint8_t *cs, std::int64_t n, float w) {
+              if (!S) {
+                  for (std::int64_t j = 0; j < n; ++j) {
+                      const float cand = Raise ? src[j] - w : src[j] + w;
+                      dst[j] = Raise ? std::max(dst[j], cand) : std::min(dst[j], cand);
+                  }
+                  return;
+              }
+              bool ch = false;
+              for (std::int64_t j = 0; j < n; ++j) {
+                  const float ww = table[cd[j] * tissueClassCount + cs[j]];
+                  const float cand = Raise ? src[j] - ww : src[j] + ww;
+                  const bool better = Raise ? cand > dst[j] : cand < dst[j];
+                  dst[j] = better ? cand : dst[j];
+                  ch |= better;
+              }
+              changed |= ch;
+          };
     for (int a = 0; a < 3; ++a) {
         if (B[a] < 2)
             continue;
@@ -203,18 +203,21 @@ bool ChainMail::sweepBox(int k, const glm::ivec3 &lo, const glm::ivec3 &hi)
             if (S)
                 fillTable(a, fwdSign);
             for (int i = 1; i < B[a]; ++i)
-                step(base + i * st, base + (i - 1) * st, sbase ? sbase + i * st : nullptr, sbase ? sbase + (i - 1) * st : nullptr, run, wf);
+                step(base + i * st, base + (i - 1) * st, sbase ? sbase + i * st : nullptr,
+                    sbase ? sbase + (i - 1) * st : nullptr, run, wf);
             if (S)
                 fillTable(a, -fwdSign);
             for (int i = B[a] - 2; i >= 0; --i)
-                step(base + i * st, base + (i + 1) * st, sbase ? sbase + i * st : nullptr, sbase ? sbase + (i + 1) * st : nullptr, run, wb);
+                step(base + i * st, base + (i + 1) * st, sbase ? sbase + i * st : nullptr,
+                    sbase ? sbase + (i + 1) * st : nullptr, run, wb);
         }
     }
     return changed;
 }
 
-template <bool Raise>
-ChainMail::SweepResult ChainMail::sweepWave(DisplacementField &field, int k, const std::vector<Seed> &seeds, DeltaRecorder &recorder)
+template<bool Raise>
+ChainMail::SweepResult ChainMail::sweepWave(
+    DisplacementField &field, int k, const std::vector<Seed> &seeds, DeltaRecorder &recorder)
 {
     std::vector<glm::vec3> &u = field.mutableValues();
     auto better = [](double cand, double cur) { return Raise ? cand > cur : cand < cur; };
@@ -338,7 +341,7 @@ ChainMail::SweepResult ChainMail::sweepWave(DisplacementField &field, int k, con
     return SweepResult::Done;
 }
 
-template <bool Raise>
+template<bool Raise>
 bool ChainMail::wave(DisplacementField &field, int k, const std::vector<Seed> &seeds, DeltaRecorder &recorder)
 {
     std::vector<glm::vec3> &u = field.mutableValues();
@@ -362,13 +365,13 @@ bool ChainMail::wave(DisplacementField &field, int k, const std::vector<Seed> &s
         m_seen[i] = w;
         m_best[i] = t;
         const std::int64_t n = s.node;
-        m_heap.push_back({Raise ? -t : t, std::int32_t(n), std::uint16_t(n % sx), std::uint16_t((n / sx) % m_nodes.y),
-                          std::uint16_t(n / (sx * m_nodes.y))});
+        m_heap.push_back({ Raise ? -t : t, std::int32_t(n), std::uint16_t(n % sx), std::uint16_t((n / sx) % m_nodes.y),
+            std::uint16_t(n / (sx * m_nodes.y)) });
     }
     if (m_heap.empty())
         return true;
     std::make_heap(m_heap.begin(), m_heap.end(), cmp);
-    const std::int64_t stride[3] = {1, sx, sx * m_nodes.y};
+    const std::int64_t stride[3] = { 1, sx, sx * m_nodes.y };
     while (!m_heap.empty()) {
         std::pop_heap(m_heap.begin(), m_heap.end(), cmp);
         const HeapEntry e = m_heap.back();
@@ -383,7 +386,7 @@ bool ChainMail::wave(DisplacementField &field, int k, const std::vector<Seed> &s
         recorder.note(e.node, u[j]);
         recorder.extendDirtyBox(glm::ivec3(e.x, e.y, e.z), glm::ivec3(e.x, e.y, e.z));
         u[j][k] = float(v);
-        const int c[3] = {e.x, e.y, e.z};
+        const int c[3] = { e.x, e.y, e.z };
         for (int a = 0; a < 3; ++a) {
             for (int sign = -1; sign <= 1; sign += 2) {
                 const int ca = c[a] + sign;
@@ -400,7 +403,7 @@ bool ChainMail::wave(DisplacementField &field, int k, const std::vector<Seed> &s
                     continue;
                 m_seen[ni] = w;
                 m_best[ni] = cand;
-                HeapEntry ne{Raise ? -cand : cand, std::int32_t(nb), e.x, e.y, e.z};
+                HeapEntry ne { Raise ? -cand : cand, std::int32_t(nb), e.x, e.y, e.z };
                 (a == 0 ? ne.x : a == 1 ? ne.y : ne.z) = std::uint16_t(ca);
                 m_heap.push_back(ne);
                 std::push_heap(m_heap.begin(), m_heap.end(), cmp);
@@ -410,12 +413,12 @@ bool ChainMail::wave(DisplacementField &field, int k, const std::vector<Seed> &s
     return true;
 }
 
-void ChainMail::relax(DisplacementField &field, const std::vector<std::int64_t> &nodes, const std::vector<std::uint8_t> &fixed,
-                      int iterations, DeltaRecorder &recorder) const
+void ChainMail::relax(DisplacementField &field, const std::vector<std::int64_t> &nodes,
+    const std::vector<std::uint8_t> &fixed, int iterations, DeltaRecorder &recorder) const
 {
     std::vector<glm::vec3> &u = field.mutableValues();
     const std::int64_t sx = m_nodes.x;
-    const std::int64_t stride[3] = {1, sx, sx * m_nodes.y};
+    const std::int64_t stride[3] = { 1, sx, sx * m_nodes.y };
     const glm::dvec3 h = field.nodeSpacingMm();
     const glm::dvec3 wgt = 1.0 / (h * h); // the physical Laplacian's weights
     for (int it = 0; it < iterations; ++it) {
@@ -423,7 +426,7 @@ void ChainMail::relax(DisplacementField &field, const std::vector<std::int64_t> 
             const std::int64_t j = nodes[idx];
             if (!fixed.empty() && fixed[idx])
                 continue;
-            const int c[3] = {int(j % sx), int((j / sx) % m_nodes.y), int(j / stride[2])};
+            const int c[3] = { int(j % sx), int((j / sx) % m_nodes.y), int(j / stride[2]) };
             const bool tissueOnly = tissueClass(j) != TissueClass::Void;
             glm::vec3 nu = u[std::size_t(j)];
             for (int k = 0; k < 3; ++k) {
@@ -461,12 +464,12 @@ double ChainMail::maxViolationMm(const DisplacementField &field) const
 {
     const std::vector<glm::vec3> &u = field.values();
     const std::int64_t sx = m_nodes.x;
-    const std::int64_t stride[3] = {1, sx, sx * m_nodes.y};
+    const std::int64_t stride[3] = { 1, sx, sx * m_nodes.y };
     double worst = 0.0;
     for (int z = 0; z < m_nodes.z; ++z)
         for (int y = 0; y < m_nodes.y; ++y)
             for (int x = 0; x < m_nodes.x; ++x) {
-                const int c[3] = {x, y, z};
+                const int c[3] = { x, y, z };
                 const std::int64_t i = field.nodeIndex(x, y, z);
                 for (int a = 0; a < 3; ++a) {
                     if (c[a] + 1 >= m_nodes[a])
@@ -474,7 +477,7 @@ double ChainMail::maxViolationMm(const DisplacementField &field) const
                     const std::int64_t j = i + stride[a];
                     for (int k = 0; k < 3; ++k) {
                         const double d = double(u[std::size_t(j)][k]) - double(u[std::size_t(i)][k]);
-                        worst = std::max({worst, d - slack(i, j, a, +1, k), -d - slack(j, i, a, -1, k)});
+                        worst = std::max({ worst, d - slack(i, j, a, +1, k), -d - slack(j, i, a, -1, k) });
                     }
                 }
             }

@@ -34,7 +34,7 @@ public:
     struct Seed
     {
         std::int64_t node = 0;
-        glm::vec3 target{0.0f}; // the displacement the node is moved to, mm
+        glm::vec3 target { 0.0f }; // the displacement the node is moved to, mm
     };
 
     void configure(const glm::ivec3 &nodes, const glm::dvec3 &nodeSpacingMm, const ChainMailParams &params);
@@ -46,7 +46,10 @@ public:
     void setPinned(std::vector<std::uint8_t> pinned);
     // Nodes whose own value is tissue (empty: all): on a box face these stay whole, the others slide along it.
     void setSolid(std::vector<std::uint8_t> solid) { m_solid = std::move(solid); }
-    TissueClass tissueClass(std::int64_t node) const { return m_class.empty() ? TissueClass::Soft : m_class[std::size_t(node)]; }
+    TissueClass tissueClass(std::int64_t node) const
+    {
+        return m_class.empty() ? TissueClass::Soft : m_class[std::size_t(node)];
+    }
     const std::vector<TissueClass> &classes() const { return m_class; }
     // Anchoring for the next operations: every tissue node whose rest position (box mm) lies farther than
     // radiusMm from centre is pinned too (air is not: it may give way anywhere, up to the pinned box faces). A
@@ -96,7 +99,7 @@ public:
     // constraints keep holding. Nodes flagged in `fixed` (same order as `nodes`, may be empty) and pinned
     // nodes stay.
     void relax(DisplacementField &field, const std::vector<std::int64_t> &nodes, const std::vector<std::uint8_t> &fixed,
-               int iterations, DeltaRecorder &recorder) const;
+        int iterations, DeltaRecorder &recorder) const;
 
     // The largest amount by which any link exceeds its limit, mm (0 when all hold). Whole grid; for tests.
     double maxViolationMm(const DisplacementField &field) const;
@@ -116,11 +119,11 @@ private:
     void updateBase();
 
     enum class SweepResult { Done, PinnedHit, NotConverged };
-    template <bool Raise>
-    SweepResult sweepWave(DisplacementField &field, int component, const std::vector<Seed> &seeds, DeltaRecorder &recorder);
-    template <bool Raise>
-    bool sweepBox(int component, const glm::ivec3 &lo, const glm::ivec3 &hi);
-    template <bool Raise>
+    template<bool Raise>
+    SweepResult sweepWave(
+        DisplacementField &field, int component, const std::vector<Seed> &seeds, DeltaRecorder &recorder);
+    template<bool Raise> bool sweepBox(int component, const glm::ivec3 &lo, const glm::ivec3 &hi);
+    template<bool Raise>
     bool wave(DisplacementField &field, int component, const std::vector<Seed> &seeds, DeltaRecorder &recorder);
 
     struct HeapEntry
@@ -130,16 +133,16 @@ private:
         std::uint16_t x, y, z;
     };
 
-    glm::ivec3 m_nodes{0};
+    glm::ivec3 m_nodes { 0 };
     ChainMailParams m_params;
     double m_base[3][3][2] = {}; // uniform class: [component][link axis][sign < 0, sign > 0], mm
     double m_reach[3][3][2] = {}; // the slack of the commonest class that gives way, mm (0: none): the first box
     double m_lim[tissueClassCount][3] = {}; // [class][compression, stretch, shear], fractions
-    glm::dvec3 m_h{1.0};
+    glm::dvec3 m_h { 1.0 };
     std::vector<TissueClass> m_class;
     std::vector<std::uint8_t> m_pinned;
     std::vector<std::uint8_t> m_solid;
-    glm::dvec3 m_anchorCentre{0.0};
+    glm::dvec3 m_anchorCentre { 0.0 };
     double m_anchorR2 = 0.0;
 
     // Scratch, valid for a node only when its stamp equals the current wave: no per-wave clearing.
@@ -151,8 +154,8 @@ private:
     std::vector<glm::vec3> m_seedStart;
     bool m_uniform = true; // every node of one class: one round of axis sweeps is exact
     TissueClass m_uniformClass = TissueClass::Soft;
-    std::vector<float> m_box;              // the sweep's values over its node box (float, as stored: one rounding per link)
-    std::vector<std::uint8_t> m_boxClass;  // and the classes there, when not uniform
+    std::vector<float> m_box; // the sweep's values over its node box (float, as stored: one rounding per link)
+    std::vector<std::uint8_t> m_boxClass; // and the classes there, when not uniform
 };
 
 } // namespace palpate

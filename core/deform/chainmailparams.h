@@ -18,10 +18,10 @@ namespace palpate {
 struct ChainMailParams
 {
     TissueLimits tissue = {
-        LinkLimits{0.34, 3.0, 0.32}, // void: gives way as soft tissue does, and stretches freely
-        LinkLimits{0.34, 0.5, 0.32}, // soft tissue
-        LinkLimits{0.1, 0.1, 0.08}, // stiff tissue
-        LinkLimits{0.0, 0.0, 0.0},  // bone: rigid
+        LinkLimits { 0.34, 3.0, 0.32 }, // void: gives way as soft tissue does, and stretches freely
+        LinkLimits { 0.34, 0.5, 0.32 }, // soft tissue
+        LinkLimits { 0.1, 0.1, 0.08 }, // stiff tissue
+        LinkLimits { 0.0, 0.0, 0.0 }, // bone: rigid
     };
     // Gauss-Seidel smoothing sweeps over the moved nodes after each drag step (Gibson's elastic relaxation,
     // clamped to every link's limits, seeds and anchored nodes fixed), and after release (settle()).
@@ -38,7 +38,7 @@ struct ChainMailParams
     static ChainMailParams uniform(double compression, double stretch, double shear)
     {
         ChainMailParams p;
-        p.tissue.fill(LinkLimits{compression, stretch, shear});
+        p.tissue.fill(LinkLimits { compression, stretch, shear });
         return p;
     }
 
@@ -48,8 +48,8 @@ struct ChainMailParams
     bool isValid() const
     {
         for (const LinkLimits &l : tissue)
-            if (!(l.compression >= 0.0 && l.compression < 1.0 && l.stretch >= 0.0 && l.stretch <= 100.0 && l.shear >= 0.0
-                  && l.shear <= 100.0))
+            if (!(l.compression >= 0.0 && l.compression < 1.0 && l.stretch >= 0.0 && l.stretch <= 100.0
+                    && l.shear >= 0.0 && l.shear <= 100.0))
                 return false;
         return relaxIterations >= 0 && relaxIterations <= 1000 && settleIterations >= 0 && settleIterations <= 1000;
     }
@@ -57,7 +57,8 @@ struct ChainMailParams
     // limits that fail this; older state files may hold such limits and still load.
     bool isInvertible() const
     {
-        return std::all_of(tissue.begin(), tissue.end(), [](const LinkLimits &l) { return 1.0 - l.compression > 2.0 * l.shear; });
+        return std::all_of(
+            tissue.begin(), tissue.end(), [](const LinkLimits &l) { return 1.0 - l.compression > 2.0 * l.shear; });
     }
 };
 

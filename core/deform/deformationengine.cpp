@@ -22,7 +22,7 @@ DeformationEngine::DeformationEngine() = default;
 
 DeformationEngine::DeformationEngine(const VolumeGeometry &volume, int targetNodes, const ChainMailParams &params)
 {
-    m_mail.configure(glm::ivec3(0), glm::dvec3(1.0), params.isValid() ? params : ChainMailParams{});
+    m_mail.configure(glm::ivec3(0), glm::dvec3(1.0), params.isValid() ? params : ChainMailParams {});
     setVolume(volume, DeformationGrid::nodeCountsFor(volume, targetNodes));
 }
 
@@ -114,7 +114,7 @@ DeformationEngine::Contact DeformationEngine::contact(const glm::dvec3 &centre, 
     // Sample points on a lattice through the sphere, each taken back to its rest position by fixed-point
     // iteration (the field's limits keep it a contraction; a contact test needs no better than a voxel).
     const glm::dvec3 sp = m_volume.spacing;
-    const double step = std::max({std::min({sp.x, sp.y, sp.z}), radiusMm / 10.0, 0.25});
+    const double step = std::max({ std::min({ sp.x, sp.y, sp.z }), radiusMm / 10.0, 0.25 });
     const int n = int(std::ceil(radiusMm / step));
     const glm::dvec3 box = m_volume.boxSizeMm();
     int hits = 0;
@@ -144,7 +144,7 @@ DeformationEngine::Contact DeformationEngine::contact(const glm::dvec3 &centre, 
 
 void DeformationEngine::setPinnedNodes(std::vector<std::uint8_t> pinned)
 {
-    m_userPins = pinned.size() == std::size_t(m_field.nodeCount()) ? std::move(pinned) : std::vector<std::uint8_t>{};
+    m_userPins = pinned.size() == std::size_t(m_field.nodeCount()) ? std::move(pinned) : std::vector<std::uint8_t> {};
     updatePins();
 }
 
@@ -161,14 +161,15 @@ double DeformationEngine::grabWeight(double d, double r)
     return q * q;
 }
 
-DeformationDelta DeformationEngine::grab(const glm::dvec3 &point, double radiusMm, const glm::dvec3 &dragMm, double influenceMm)
+DeformationDelta DeformationEngine::grab(
+    const glm::dvec3 &point, double radiusMm, const glm::dvec3 &dragMm, double influenceMm)
 {
     if (m_field.isEmpty() || !std::isfinite(radiusMm) || !std::isfinite(point.x + point.y + point.z)
         || !std::isfinite(dragMm.x + dragMm.y + dragMm.z))
         return {};
     const glm::dvec3 h = m_field.nodeSpacingMm();
     // A radius below the node spacing would grab no node at all, or depend on where the nodes happen to be.
-    const double r = std::max(radiusMm, std::max({h.x, h.y, h.z}));
+    const double r = std::max(radiusMm, std::max({ h.x, h.y, h.z }));
     const glm::ivec3 n = m_field.nodes();
     const glm::ivec3 lo = glm::clamp(glm::ivec3(glm::ceil((point - r) / h)), glm::ivec3(0), n - 1);
     const glm::ivec3 hi = glm::clamp(glm::ivec3(glm::floor((point + r) / h)), glm::ivec3(0), n - 1);
@@ -177,13 +178,14 @@ DeformationDelta DeformationEngine::grab(const glm::dvec3 &point, double radiusM
         std::int64_t index;
         double weight;
     };
-    Stroke stroke{Stroke::Kind::Grab, point, dragMm, radiusMm};
+    Stroke stroke { Stroke::Kind::Grab, point, dragMm, radiusMm };
     stroke.influence = influenceMm < 0.0 ? defaultInfluenceMm(radiusMm) : influenceMm;
     anchorFor(point, radiusMm, stroke.influence);
     std::vector<Node> region;
     const bool grabbedBone = m_materialVolume && isTissueAt(point)
         && NodeMaterial::classOfTissue(m_materialTf.sampleStiffness(
-               m_materialVolume->sampleLinear(DeformationGrid::indexFromBoxMm(m_volume, point)))) == TissueClass::Bone;
+               m_materialVolume->sampleLinear(DeformationGrid::indexFromBoxMm(m_volume, point))))
+            == TissueClass::Bone;
     for (int c = lo.z; c <= hi.z; ++c)
         for (int b = lo.y; b <= hi.y; ++b)
             for (int a = lo.x; a <= hi.x; ++a) {
@@ -193,7 +195,7 @@ DeformationDelta DeformationEngine::grab(const glm::dvec3 &point, double radiusM
                 const TissueClass cls = nodeClass(m_field.nodeIndex(a, b, c));
                 if (w > 0.0 && cls != TissueClass::Void && (cls != TissueClass::Bone || grabbedBone)
                     && !m_mail.isPinned(m_field.nodeIndex(a, b, c)))
-                    region.push_back({m_field.nodeIndex(a, b, c), w});
+                    region.push_back({ m_field.nodeIndex(a, b, c), w });
             }
     // The grabbed material point follows the drag exactly, whatever the node spacing: the eight corners of its
     // cell are raised by the least common amount delta (capped at the full drag) for which they interpolate to 1
@@ -209,7 +211,7 @@ DeformationDelta DeformationEngine::grab(const glm::dvec3 &point, double radiusM
             continue;
         const glm::dvec3 o(c - i0);
         const glm::dvec3 bw = glm::mix(1.0 - fp, fp, o);
-        corners.push_back({&nd, bw.x * bw.y * bw.z});
+        corners.push_back({ &nd, bw.x * bw.y * bw.z });
     }
     auto atPoint = [&](double delta) {
         double sum = 0.0;
@@ -231,13 +233,14 @@ DeformationDelta DeformationEngine::grab(const glm::dvec3 &point, double radiusM
         std::vector<ChainMail::Seed> seeds;
         seeds.reserve(region.size());
         for (const Node &nd : region)
-            seeds.push_back({nd.index, m_field.at(nd.index) + glm::vec3(scale * nd.weight * dragMm)});
+            seeds.push_back({ nd.index, m_field.at(nd.index) + glm::vec3(scale * nd.weight * dragMm) });
         return seeds;
     };
     return runOperation(makeSeeds, stroke);
 }
 
-std::vector<ChainMail::Seed> DeformationEngine::pushSeeds(const glm::dvec3 &centre, double radiusMm, const glm::dvec3 &direction) const
+std::vector<ChainMail::Seed> DeformationEngine::pushSeeds(
+    const glm::dvec3 &centre, double radiusMm, const glm::dvec3 &direction) const
 {
     std::vector<ChainMail::Seed> seeds;
     const Contact touch = contact(centre, radiusMm);
@@ -254,7 +257,9 @@ std::vector<ChainMail::Seed> DeformationEngine::pushSeeds(const glm::dvec3 &cent
     // the sphere is buried (the tissue surrounds the centre).
     const bool driven = glm::length(direction) > 1e-9;
     const bool radial = !driven && glm::length(touch.meanOffset) < 0.25 * radiusMm;
-    const glm::dvec3 axis = driven ? glm::normalize(direction) : radial ? glm::dvec3(0.0) : glm::normalize(touch.meanOffset);
+    const glm::dvec3 axis = driven ? glm::normalize(direction)
+        : radial                   ? glm::dvec3(0.0)
+                                   : glm::normalize(touch.meanOffset);
     for (int c = lo.z; c <= hi.z; ++c)
         for (int b = lo.y; b <= hi.y; ++b)
             for (int a = lo.x; a <= hi.x; ++a) {
@@ -278,18 +283,19 @@ std::vector<ChainMail::Seed> DeformationEngine::pushSeeds(const glm::dvec3 &cent
                     const double root = std::sqrt(std::max(0.0, da * da - glm::dot(d, d) + radiusMm * radiusMm));
                     exit = d + (driven || da >= 0.0 ? -da + root : -da - root) * axis;
                 }
-                seeds.push_back({i, glm::vec3(centre + exit - rest)});
+                seeds.push_back({ i, glm::vec3(centre + exit - rest) });
             }
     return seeds;
 }
 
-DeformationDelta DeformationEngine::push(const glm::dvec3 &centre, double radiusMm, double influenceMm, const glm::dvec3 &direction,
-                                         const std::optional<glm::dvec3> &anchorBoxMm)
+DeformationDelta DeformationEngine::push(const glm::dvec3 &centre, double radiusMm, double influenceMm,
+    const glm::dvec3 &direction, const std::optional<glm::dvec3> &anchorBoxMm)
 {
-    if (m_field.isEmpty() || !(radiusMm > 0.0) || !std::isfinite(radiusMm) || !std::isfinite(centre.x + centre.y + centre.z))
+    if (m_field.isEmpty() || !(radiusMm > 0.0) || !std::isfinite(radiusMm)
+        || !std::isfinite(centre.x + centre.y + centre.z))
         return {};
     const glm::dvec3 along = glm::length(direction) > 1e-9 ? glm::normalize(direction) : glm::dvec3(0.0);
-    Stroke stroke{Stroke::Kind::Push, centre, along, radiusMm};
+    Stroke stroke { Stroke::Kind::Push, centre, along, radiusMm };
     stroke.influence = influenceMm < 0.0 ? defaultInfluenceMm(radiusMm) : influenceMm;
     anchorFor(anchorBoxMm ? *anchorBoxMm : centre, radiusMm, stroke.influence);
     // The seeds for every scale come from the field before the operation; follow-ups from the current one.
@@ -305,7 +311,8 @@ DeformationDelta DeformationEngine::push(const glm::dvec3 &centre, double radius
     return runOperation(makeSeeds, stroke, followUp);
 }
 
-DeformationDelta DeformationEngine::runOperation(const SeedMaker &makeSeeds, const Stroke &stroke, const FollowUp &followUp)
+DeformationDelta DeformationEngine::runOperation(
+    const SeedMaker &makeSeeds, const Stroke &stroke, const FollowUp &followUp)
 {
     m_recorder.begin(m_field.nodeCount());
     std::vector<ChainMail::Seed> seeds = makeSeeds(1.0);
@@ -377,7 +384,8 @@ void DeformationEngine::anchorFor(const glm::dvec3 &point, double radiusMm, doub
 {
     // Never closer than the probe's own reach plus two links, or the probe would pin itself.
     const glm::dvec3 hs = m_field.nodeSpacingMm();
-    const double influence = influenceMm > 0.0 ? std::max(influenceMm, radiusMm + 2.0 * std::max({hs.x, hs.y, hs.z})) : 0.0;
+    const double influence
+        = influenceMm > 0.0 ? std::max(influenceMm, radiusMm + 2.0 * std::max({ hs.x, hs.y, hs.z })) : 0.0;
     m_mail.setAnchor(point, influence);
     m_lastAnchor = point;
     m_lastInfluence = influence;
@@ -416,7 +424,7 @@ DeformationDelta DeformationEngine::settle(const std::vector<std::int64_t> &node
     DeformationDelta delta = m_recorder.finish(m_field);
     for (const NodeDelta &d : delta.nodes)
         m_maxDisplacementBound = std::max(m_maxDisplacementBound, glm::length(d.after));
-    delta.stroke = Stroke{Stroke::Kind::Settle, glm::dvec3(0.0), glm::dvec3(0.0), 0.0};
+    delta.stroke = Stroke { Stroke::Kind::Settle, glm::dvec3(0.0), glm::dvec3(0.0), 0.0 };
     delta.hasStroke = true;
     m_strokes.append(delta.stroke);
     m_field.touch(delta.dirtyMin, delta.dirtyMax);
@@ -434,7 +442,7 @@ DeformationDelta DeformationEngine::reset()
                 const std::int64_t i = m_field.nodeIndex(a, b, c);
                 if (m_field.at(i) == glm::vec3(0.0f))
                     continue;
-                delta.nodes.push_back({i, m_field.at(i), glm::vec3(0.0f)});
+                delta.nodes.push_back({ i, m_field.at(i), glm::vec3(0.0f) });
                 m_field.set(i, glm::vec3(0.0f));
                 lo = glm::min(lo, glm::ivec3(a, b, c));
                 hi = glm::max(hi, glm::ivec3(a, b, c));
@@ -443,7 +451,7 @@ DeformationDelta DeformationEngine::reset()
         delta.dirtyMin = lo;
         delta.dirtyMax = hi;
     }
-    delta.stroke = Stroke{Stroke::Kind::Reset, glm::dvec3(0.0), glm::dvec3(0.0), 0.0};
+    delta.stroke = Stroke { Stroke::Kind::Reset, glm::dvec3(0.0), glm::dvec3(0.0), 0.0 };
     delta.hasStroke = true;
     m_strokes.append(delta.stroke);
     m_field.touch(lo, hi);
@@ -494,7 +502,7 @@ void DeformationEngine::touchNodesOf(const DeformationDelta &delta)
 
 DeformationState DeformationEngine::state() const
 {
-    return DeformationState{m_volume, m_field, m_mail.params(), m_strokes};
+    return DeformationState { m_volume, m_field, m_mail.params(), m_strokes };
 }
 
 bool DeformationEngine::setState(DeformationState state, QString *error)
@@ -507,16 +515,25 @@ bool DeformationEngine::setState(DeformationState state, QString *error)
     if (!state.volume.sameGrid(m_volume)) {
         const auto dims = [](const VolumeGeometry &g) {
             return QStringLiteral("%1x%2x%3 voxels of %4x%5x%6 mm at (%7, %8, %9)")
-                .arg(g.dims.x).arg(g.dims.y).arg(g.dims.z)
-                .arg(g.spacing.x).arg(g.spacing.y).arg(g.spacing.z)
-                .arg(g.origin.x).arg(g.origin.y).arg(g.origin.z);
+                .arg(g.dims.x)
+                .arg(g.dims.y)
+                .arg(g.dims.z)
+                .arg(g.spacing.x)
+                .arg(g.spacing.y)
+                .arg(g.spacing.z)
+                .arg(g.origin.x)
+                .arg(g.origin.y)
+                .arg(g.origin.z);
         };
         return fail(QStringLiteral("the deformation was made for a volume of %1, but this volume is %2")
                         .arg(dims(state.volume), dims(m_volume)));
     }
     const glm::ivec3 n = state.field.nodes();
     if (DeformationGrid::clampNodeCounts(n) != n || state.field.values().size() != std::size_t(state.field.nodeCount()))
-        return fail(QStringLiteral("the deformation grid %1x%2x%3 is outside 4..128 nodes per axis").arg(n.x).arg(n.y).arg(n.z));
+        return fail(QStringLiteral("the deformation grid %1x%2x%3 is outside 4..128 nodes per axis")
+                        .arg(n.x)
+                        .arg(n.y)
+                        .arg(n.z));
     if (glm::any(glm::greaterThan(glm::abs(state.field.boxSizeMm() - m_volume.boxSizeMm()), glm::dvec3(1e-4))))
         return fail(QStringLiteral("the deformation grid does not span the volume box"));
     if (!state.params.isValid())

@@ -4,8 +4,8 @@
 #include "core/deform/chainmail.h"
 #include "core/deform/deformationstate.h"
 #include "core/deform/deltarecorder.h"
-#include "core/deform/nodematerial.h"
 #include "core/deform/nodedelta.h"
+#include "core/deform/nodematerial.h"
 #include "core/tf/transferfunction.h"
 #include "core/volume.h"
 
@@ -61,8 +61,8 @@ public:
     // point move by w(d) * dragMm, w(d) = (1 - (d/r)^2)^2, then ChainMail spreads the move. When the anchored
     // surroundings (beyond influenceMm, and the box faces) would have to move, the largest fraction of the
     // drag that leaves them be is applied: the tissue stretches to its limit and stays there.
-    DeformationDelta grab(const glm::dvec3 &materialPointBoxMm, double radiusMm, const glm::dvec3 &dragMm,
-                          double influenceMm = -1.0);
+    DeformationDelta grab(
+        const glm::dvec3 &materialPointBoxMm, double radiusMm, const glm::dvec3 &dragMm, double influenceMm = -1.0);
     // Push: acts only on contact, when the sphere (deformed space) holds visible tissue (isTissueAt at the
     // rest position of sample points in it); a sphere in air moves nothing. In contact, the nodes inside the
     // sphere go to its surface: ahead along `direction` when given (the way the probe is driven: tissue in
@@ -72,7 +72,7 @@ public:
     // (a sweep passes where it began, so that however far the probe is driven, what lay beyond the influence
     // distance from its start stays), else around the centre.
     DeformationDelta push(const glm::dvec3 &centreBoxMm, double radiusMm, double influenceMm = -1.0,
-                          const glm::dvec3 &direction = glm::dvec3(0.0), const std::optional<glm::dvec3> &anchorBoxMm = std::nullopt);
+        const glm::dvec3 &direction = glm::dvec3(0.0), const std::optional<glm::dvec3> &anchorBoxMm = std::nullopt);
     // After release: ChainMailParams::settleIterations sweeps of elastic relaxation over `nodes` (a stroke's
     // touched nodes), every node the stroke's operations held and the anchored nodes fixed. Logged as a Settle stroke,
     // which marks where a stroke ends.
@@ -85,7 +85,7 @@ public:
     struct Contact
     {
         bool touching = false;
-        glm::dvec3 meanOffset{0.0};
+        glm::dvec3 meanOffset { 0.0 };
     };
     Contact contact(const glm::dvec3 &centreBoxMm, double radiusMm) const;
 
@@ -109,7 +109,8 @@ private:
     // Seeds the field (scaled down when pinned nodes stop the full operation), propagates, then asks followUp
     // (when given) for seeds that still need moving, a few times, and relaxes.
     DeformationDelta runOperation(const SeedMaker &makeSeeds, const Stroke &stroke, const FollowUp &followUp = {});
-    std::vector<ChainMail::Seed> pushSeeds(const glm::dvec3 &centre, double radiusMm, const glm::dvec3 &direction) const;
+    std::vector<ChainMail::Seed> pushSeeds(
+        const glm::dvec3 &centre, double radiusMm, const glm::dvec3 &direction) const;
     void rebuildMail();
     void classifyNodes();
     void updatePins();
@@ -125,9 +126,9 @@ private:
     TransferFunction m_materialTf;
     bool m_ctAir = false;
     NodeMaterial m_material; // built for m_materialVolume on the current grid
-    std::vector<std::int64_t> m_lastSeeds;   // the last operation's seed nodes: its relaxation keeps them
+    std::vector<std::int64_t> m_lastSeeds; // the last operation's seed nodes: its relaxation keeps them
     std::vector<std::int64_t> m_strokeSeeds; // every seed since the last settle(), which keeps them all
-    glm::dvec3 m_lastAnchor{0.0};
+    glm::dvec3 m_lastAnchor { 0.0 };
     double m_lastInfluence = 0.0;
     std::vector<std::uint8_t> m_userPins;
     std::vector<std::uint8_t> m_isSeed; // scratch, set and cleared for the seeds only

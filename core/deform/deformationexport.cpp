@@ -61,7 +61,8 @@ bool DeformationExport::write(const QString &path, const InverseDisplacement &fi
     return write(path, field, *f, error, compress);
 }
 
-bool DeformationExport::write(const QString &path, const InverseDisplacement &field, Format format, QString *error, bool compress)
+bool DeformationExport::write(
+    const QString &path, const InverseDisplacement &field, Format format, QString *error, bool compress)
 {
     if (!checkField(path, field, error))
         return false;
@@ -80,7 +81,9 @@ bool DeformationExport::writeNrrd(const QString &path, const InverseDisplacement
 {
     std::unique_ptr<Nrrd, NrrdDeleter> n(nrrdNew());
     void *data = const_cast<glm::vec3 *>(f.d.data());
-    if (nrrdWrap_va(n.get(), data, nrrdTypeFloat, 4u, std::size_t(3), std::size_t(f.dims.x), std::size_t(f.dims.y), std::size_t(f.dims.z)) != 0) {
+    if (nrrdWrap_va(n.get(), data, nrrdTypeFloat, 4u, std::size_t(3), std::size_t(f.dims.x), std::size_t(f.dims.y),
+            std::size_t(f.dims.z))
+        != 0) {
         *error = QStringLiteral("%1: %2").arg(path, teemio::takeError());
         return false;
     }
@@ -128,9 +131,11 @@ bool DeformationExport::writeMetaImage(const QString &path, const InverseDisplac
     // ElementDataFile must come last, the data follows its line.
     QString header;
     header += QStringLiteral("ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n");
-    header += compress ? QStringLiteral("CompressedData = True\nCompressedDataSize = %1\n").arg(packed.size()) : QStringLiteral("CompressedData = False\n");
+    header += compress ? QStringLiteral("CompressedData = True\nCompressedDataSize = %1\n").arg(packed.size())
+                       : QStringLiteral("CompressedData = False\n");
     header += QStringLiteral("TransformMatrix = %1 %2 %3 %4 %5 %6 %7 %8 %9\n")
-                  .arg(num(d[0][0]), num(d[0][1]), num(d[0][2]), num(d[1][0]), num(d[1][1]), num(d[1][2]), num(d[2][0]), num(d[2][1]), num(d[2][2]));
+                  .arg(num(d[0][0]), num(d[0][1]), num(d[0][2]), num(d[1][0]), num(d[1][1]), num(d[1][2]), num(d[2][0]),
+                      num(d[2][1]), num(d[2][2]));
     header += QStringLiteral("Offset = %1 %2 %3\n").arg(num(f.origin.x), num(f.origin.y), num(f.origin.z));
     header += QStringLiteral("CenterOfRotation = 0 0 0\nAnatomicalOrientation = RAI\n");
     header += QStringLiteral("ElementSpacing = %1 %2 %3\n").arg(num(f.spacing.x), num(f.spacing.y), num(f.spacing.z));
@@ -141,8 +146,9 @@ bool DeformationExport::writeMetaImage(const QString &path, const InverseDisplac
 
 bool DeformationExport::writeNifti(const QString &path, const InverseDisplacement &f, QString *error)
 {
-    const std::int64_t dim[8] = {5, f.dims.x, f.dims.y, f.dims.z, 1, 3, 1, 1};
-    std::unique_ptr<nifti_image, void (*)(nifti_image *)> nim(nifti_make_new_nim(dim, NIFTI_TYPE_FLOAT32, 1), nifti_image_free);
+    const std::int64_t dim[8] = { 5, f.dims.x, f.dims.y, f.dims.z, 1, 3, 1, 1 };
+    std::unique_ptr<nifti_image, void (*)(nifti_image *)> nim(
+        nifti_make_new_nim(dim, NIFTI_TYPE_FLOAT32, 1), nifti_image_free);
     if (!nim) {
         *error = QStringLiteral("%1: nifticlib could not make the image").arg(path);
         return false;
@@ -161,7 +167,7 @@ bool DeformationExport::writeNifti(const QString &path, const InverseDisplacemen
     nim->pixdim[2] = nim->dy = f.spacing.y;
     nim->pixdim[3] = nim->dz = f.spacing.z;
     // Grid geometry in RAS: negate the L and P rows of the LPS affine.
-    nifti_dmat44 m{};
+    nifti_dmat44 m {};
     for (int r = 0; r < 3; ++r) {
         const double flip = r < 2 ? -1.0 : 1.0;
         for (int c = 0; c < 3; ++c)
@@ -173,10 +179,10 @@ bool DeformationExport::writeNifti(const QString &path, const InverseDisplacemen
     nim->sto_xyz = m;
     nim->sto_ijk = nifti_dmat44_inverse(m);
     nim->qform_code = NIFTI_XFORM_SCANNER_ANAT;
-    nifti_dmat44_to_quatern(m, &nim->quatern_b, &nim->quatern_c, &nim->quatern_d, &nim->qoffset_x, &nim->qoffset_y, &nim->qoffset_z,
-                           nullptr, nullptr, nullptr, &nim->qfac);
-    nim->qto_xyz = nifti_quatern_to_dmat44(nim->quatern_b, nim->quatern_c, nim->quatern_d, nim->qoffset_x, nim->qoffset_y, nim->qoffset_z,
-                                          nim->dx, nim->dy, nim->dz, nim->qfac);
+    nifti_dmat44_to_quatern(m, &nim->quatern_b, &nim->quatern_c, &nim->quatern_d, &nim->qoffset_x, &nim->qoffset_y,
+        &nim->qoffset_z, nullptr, nullptr, nullptr, &nim->qfac);
+    nim->qto_xyz = nifti_quatern_to_dmat44(nim->quatern_b, nim->quatern_c, nim->quatern_d, nim->qoffset_x,
+        nim->qoffset_y, nim->qoffset_z, nim->dx, nim->dy, nim->dz, nim->qfac);
     nim->qto_ijk = nifti_dmat44_inverse(nim->qto_xyz);
     nim->pixdim[0] = nim->qfac;
 

@@ -24,8 +24,10 @@ public:
 
     static std::optional<Format> formatForPath(const QString &path); // by extension
     // compress = false writes raw NRRD / uncompressed MHA data (.nii.gz is gzip by its name).
-    static bool write(const QString &path, const InverseDisplacement &field, Format format, QString *error, bool compress = true);
-    static bool write(const QString &path, const InverseDisplacement &field, QString *error, bool compress = true); // by extension
+    static bool write(
+        const QString &path, const InverseDisplacement &field, Format format, QString *error, bool compress = true);
+    static bool write(
+        const QString &path, const InverseDisplacement &field, QString *error, bool compress = true); // by extension
 
 private:
     static bool writeNrrd(const QString &path, const InverseDisplacement &field, bool compress, QString *error);

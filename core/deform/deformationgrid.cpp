@@ -14,7 +14,7 @@ glm::ivec3 DeformationGrid::clampNodeCounts(const glm::ivec3 &nodes)
 glm::ivec3 DeformationGrid::nodeCountsFor(const VolumeGeometry &g, int target)
 {
     const glm::dvec3 box = g.boxSizeMm();
-    const double longest = std::max({box.x, box.y, box.z});
+    const double longest = std::max({ box.x, box.y, box.z });
     const int t = std::clamp(target, minNodes, maxNodes);
     if (!(longest > 0.0))
         return glm::ivec3(t);

@@ -22,8 +22,14 @@ public:
     static glm::ivec3 nodeCountsFor(const VolumeGeometry &g, int target);
     static glm::ivec3 clampNodeCounts(const glm::ivec3 &nodes);
 
-    static glm::dvec3 boxMmFromIndex(const VolumeGeometry &g, const glm::dvec3 &index) { return (index + 0.5) * g.spacing; }
-    static glm::dvec3 indexFromBoxMm(const VolumeGeometry &g, const glm::dvec3 &boxMm) { return boxMm / g.spacing - 0.5; }
+    static glm::dvec3 boxMmFromIndex(const VolumeGeometry &g, const glm::dvec3 &index)
+    {
+        return (index + 0.5) * g.spacing;
+    }
+    static glm::dvec3 indexFromBoxMm(const VolumeGeometry &g, const glm::dvec3 &boxMm)
+    {
+        return boxMm / g.spacing - 0.5;
+    }
     static glm::dvec3 lpsFromBoxMm(const VolumeGeometry &g, const glm::dvec3 &boxMm);
     static glm::dvec3 boxMmFromLps(const VolumeGeometry &g, const glm::dvec3 &lps);
     // Vectors (displacements): only the rotation applies.

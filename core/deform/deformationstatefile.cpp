@@ -92,7 +92,7 @@ bool addClassKeys(Nrrd *n, const ChainMailParams &p)
 {
     for (int c = 0; c < tissueClassCount; ++c) {
         const LinkLimits &l = p.tissue[std::size_t(c)];
-        if (!addKey(n, classKey(TissueClass(c)).constData(), nums({l.compression, l.stretch, l.shear})))
+        if (!addKey(n, classKey(TissueClass(c)).constData(), nums({ l.compression, l.stretch, l.shear })))
             return false;
     }
     return true;
@@ -114,7 +114,7 @@ bool readClassKeys(const Nrrd *n, ChainMailParams *p, QString *why)
         double v[3];
         if (!readNumbers(n, classKey(TissueClass(c)).constData(), 3, v, why))
             return false;
-        p->tissue[std::size_t(c)] = LinkLimits{v[0], v[1], v[2]};
+        p->tissue[std::size_t(c)] = LinkLimits { v[0], v[1], v[2] };
     }
     return true;
 }
@@ -133,7 +133,9 @@ bool DeformationStateFile::save(const QString &path, const DeformationState &sta
     // nrrdWrap does not copy: the field's own buffer is written, so saving costs no extra copy.
     void *data = const_cast<glm::vec3 *>(f.values().data());
     const glm::ivec3 nodes = f.nodes();
-    if (nrrdWrap_va(n.get(), data, nrrdTypeFloat, 4u, std::size_t(3), std::size_t(nodes.x), std::size_t(nodes.y), std::size_t(nodes.z)) != 0) {
+    if (nrrdWrap_va(n.get(), data, nrrdTypeFloat, 4u, std::size_t(3), std::size_t(nodes.x), std::size_t(nodes.y),
+            std::size_t(nodes.z))
+        != 0) {
         *error = QStringLiteral("%1: %2").arg(path, teemio::takeError());
         return false;
     }
@@ -154,14 +156,14 @@ bool DeformationStateFile::save(const QString &path, const DeformationState &sta
     const glm::dmat3 &d = g.direction;
     const bool ok = addKey(n.get(), formatKey, QString::number(formatVersion))
         && addKey(n.get(), "volume_dims", QStringLiteral("%1 %2 %3").arg(g.dims.x).arg(g.dims.y).arg(g.dims.z))
-        && addKey(n.get(), "volume_spacing", nums({g.spacing.x, g.spacing.y, g.spacing.z}))
-        && addKey(n.get(), "volume_origin", nums({g.origin.x, g.origin.y, g.origin.z}))
-        && addKey(n.get(), "volume_direction", nums({d[0][0], d[0][1], d[0][2], d[1][0], d[1][1], d[1][2], d[2][0], d[2][1], d[2][2]}))
+        && addKey(n.get(), "volume_spacing", nums({ g.spacing.x, g.spacing.y, g.spacing.z }))
+        && addKey(n.get(), "volume_origin", nums({ g.origin.x, g.origin.y, g.origin.z }))
+        && addKey(n.get(), "volume_direction",
+            nums({ d[0][0], d[0][1], d[0][2], d[1][0], d[1][1], d[1][2], d[2][0], d[2][1], d[2][2] }))
         && addKey(n.get(), "displacement", QStringLiteral("forward u(X), phi(X) = X + u(X), mm along the volume axes"))
         && addKey(n.get(), "chainmail_compression", num(p.limits(TissueClass::Soft).compression))
         && addKey(n.get(), "chainmail_stretch", num(p.limits(TissueClass::Soft).stretch))
-        && addKey(n.get(), "chainmail_shear", num(p.limits(TissueClass::Soft).shear))
-        && addClassKeys(n.get(), p)
+        && addKey(n.get(), "chainmail_shear", num(p.limits(TissueClass::Soft).shear)) && addClassKeys(n.get(), p)
         && addKey(n.get(), "chainmail_settle_iterations", QString::number(p.settleIterations))
         && addKey(n.get(), "chainmail_relax_iterations", QString::number(p.relaxIterations))
         && addKey(n.get(), "chainmail_pin_border", QString::number(p.pinBorder ? 1 : 0))
@@ -209,10 +211,14 @@ std::optional<DeformationState> DeformationStateFile::load(const QString &path, 
         if (n->dim != 4 || n->type != nrrdTypeFloat || n->axis[0].size != 3)
             return fail(QStringLiteral("expected 3-component float vectors on a 3D grid"));
         for (int a = 1; a < 4; ++a)
-            if (n->axis[a].size < std::size_t(DeformationGrid::minNodes) || n->axis[a].size > std::size_t(DeformationGrid::maxNodes))
+            if (n->axis[a].size < std::size_t(DeformationGrid::minNodes)
+                || n->axis[a].size > std::size_t(DeformationGrid::maxNodes))
                 return fail(QStringLiteral("the grid %1x%2x%3 is outside %4..%5 nodes per axis")
-                                .arg(n->axis[1].size).arg(n->axis[2].size).arg(n->axis[3].size)
-                                .arg(DeformationGrid::minNodes).arg(DeformationGrid::maxNodes));
+                                .arg(n->axis[1].size)
+                                .arg(n->axis[2].size)
+                                .arg(n->axis[3].size)
+                                .arg(DeformationGrid::minNodes)
+                                .arg(DeformationGrid::maxNodes));
     }
     n.reset(nrrdNew());
     if (nrrdLoad(n.get(), QFile::encodeName(path).constData(), nullptr) != 0)
@@ -223,21 +229,29 @@ std::optional<DeformationState> DeformationStateFile::load(const QString &path, 
     if (v.isEmpty())
         return fail(QStringLiteral("not a Palpate deformation state (no %1 field)").arg(QLatin1String(formatKey)));
     if (v.toInt() != formatVersion)
-        return fail(QStringLiteral("deformation state version %1 is not supported (expected %2)").arg(v).arg(formatVersion));
+        return fail(
+            QStringLiteral("deformation state version %1 is not supported (expected %2)").arg(v).arg(formatVersion));
     if (n->dim != 4 || n->type != nrrdTypeFloat || n->axis[0].size != 3)
         return fail(QStringLiteral("expected 3-component float vectors on a 3D grid"));
     const glm::ivec3 nodes(int(n->axis[1].size), int(n->axis[2].size), int(n->axis[3].size));
     if (DeformationGrid::clampNodeCounts(nodes) != nodes)
-        return fail(QStringLiteral("the grid %1x%2x%3 is outside 4..128 nodes per axis").arg(nodes.x).arg(nodes.y).arg(nodes.z));
+        return fail(QStringLiteral("the grid %1x%2x%3 is outside 4..128 nodes per axis")
+                        .arg(nodes.x)
+                        .arg(nodes.y)
+                        .arg(nodes.z));
 
     DeformationState s;
     QString why;
     double dims[3], spacing[3], origin[3], dir[9], comp, stretch, shear, relax, pin, count, crc;
     if (!readNumbers(n.get(), "volume_dims", 3, dims, &why) || !readNumbers(n.get(), "volume_spacing", 3, spacing, &why)
-        || !readNumbers(n.get(), "volume_origin", 3, origin, &why) || !readNumbers(n.get(), "volume_direction", 9, dir, &why)
-        || !readNumbers(n.get(), "chainmail_compression", 1, &comp, &why) || !readNumbers(n.get(), "chainmail_stretch", 1, &stretch, &why)
-        || !readNumbers(n.get(), "chainmail_shear", 1, &shear, &why) || !readNumbers(n.get(), "chainmail_relax_iterations", 1, &relax, &why)
-        || !readNumbers(n.get(), "chainmail_pin_border", 1, &pin, &why) || !readNumbers(n.get(), "stroke_count", 1, &count, &why)
+        || !readNumbers(n.get(), "volume_origin", 3, origin, &why)
+        || !readNumbers(n.get(), "volume_direction", 9, dir, &why)
+        || !readNumbers(n.get(), "chainmail_compression", 1, &comp, &why)
+        || !readNumbers(n.get(), "chainmail_stretch", 1, &stretch, &why)
+        || !readNumbers(n.get(), "chainmail_shear", 1, &shear, &why)
+        || !readNumbers(n.get(), "chainmail_relax_iterations", 1, &relax, &why)
+        || !readNumbers(n.get(), "chainmail_pin_border", 1, &pin, &why)
+        || !readNumbers(n.get(), "stroke_count", 1, &count, &why)
         || !readNumbers(n.get(), "field_crc32", 1, &crc, &why))
         return fail(why);
     for (int a = 0; a < 3; ++a) {
@@ -282,7 +296,8 @@ std::optional<DeformationState> DeformationStateFile::load(const QString &path, 
     s.field = DisplacementField(nodes, s.volume.boxSizeMm());
     std::vector<glm::vec3> &u = s.field.mutableValues();
     if (nrrdElementNumber(n.get()) != u.size() * 3)
-        return fail(QStringLiteral("the data holds %1 values, expected %2").arg(nrrdElementNumber(n.get())).arg(u.size() * 3));
+        return fail(
+            QStringLiteral("the data holds %1 values, expected %2").arg(nrrdElementNumber(n.get())).arg(u.size() * 3));
     std::memcpy(u.data(), n->data, u.size() * sizeof(glm::vec3));
     if (fieldCrc(u) != std::uint32_t(crc))
         return fail(QStringLiteral("the displacement data is corrupt (checksum mismatch)"));

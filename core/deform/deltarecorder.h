@@ -20,7 +20,7 @@ public:
         if (m_stamp[std::size_t(node)] == m_op)
             return;
         m_stamp[std::size_t(node)] = m_op;
-        m_nodes.push_back({node, before, before});
+        m_nodes.push_back({ node, before, before });
     }
     // Callers that change nodes also widen the dirty box (they know the node coordinates; finish() then need
     // not divide every index back into them). The box may hold nodes that ended up unchanged.
@@ -41,7 +41,7 @@ private:
     std::vector<std::uint32_t> m_stamp;
     std::uint32_t m_op = 0;
     std::vector<NodeDelta> m_nodes;
-    glm::ivec3 m_lo{0}, m_hi{-1};
+    glm::ivec3 m_lo { 0 }, m_hi { -1 };
 };
 
 } // namespace palpate

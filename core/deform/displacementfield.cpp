@@ -11,7 +11,7 @@ namespace palpate {
 namespace {
 std::uint64_t nextRevision()
 {
-    static std::atomic<std::uint64_t> counter{1};
+    static std::atomic<std::uint64_t> counter { 1 };
     return ++counter;
 }
 } // namespace
@@ -52,7 +52,8 @@ glm::dvec3 DisplacementField::inverse(const glm::dvec3 &deformedBoxMm, int itera
             *lastArg = deformedBoxMm;
         return deformedBoxMm;
     }
-    return NodeInterpolation(m_nodes, nodeSpacingMm()).inverse(m_u.data(), inverseStart().data(), deformedBoxMm, iterations, lastArg);
+    return NodeInterpolation(m_nodes, nodeSpacingMm())
+        .inverse(m_u.data(), inverseStart().data(), deformedBoxMm, iterations, lastArg);
 }
 
 glm::dvec3 DisplacementField::newtonStep(const glm::dvec3 &y, const glm::dvec3 &x) const

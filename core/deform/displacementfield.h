@@ -30,12 +30,15 @@ public:
     std::int64_t nodeCount() const { return std::int64_t(m_nodes.x) * m_nodes.y * m_nodes.z; }
     bool isEmpty() const { return nodeCount() == 0; }
 
-    std::int64_t nodeIndex(int a, int b, int c) const { return a + std::int64_t(m_nodes.x) * (b + std::int64_t(m_nodes.y) * c); }
+    std::int64_t nodeIndex(int a, int b, int c) const
+    {
+        return a + std::int64_t(m_nodes.x) * (b + std::int64_t(m_nodes.y) * c);
+    }
     glm::dvec3 nodeRestPosition(int a, int b, int c) const; // box mm
     const glm::vec3 &at(std::int64_t node) const { return m_u[std::size_t(node)]; }
     void set(std::int64_t node, const glm::vec3 &u);
     const std::vector<glm::vec3> &values() const { return m_u; } // x fastest, mm
-    std::vector<glm::vec3> &mutableValues() { return m_u; }      // caller must call touch() after writing
+    std::vector<glm::vec3> &mutableValues() { return m_u; } // caller must call touch() after writing
 
     // u at a rest position (box mm), trilinear between nodes, clamped to the border nodes.
     glm::dvec3 sample(const glm::dvec3 &boxMm) const { return sampleNodes(m_u, boxMm); }
@@ -67,11 +70,14 @@ public:
     // The same when only the nodes in [lo, hi] changed: the inverse start is then solved again only near them.
     void touch(const glm::ivec3 &lo, const glm::ivec3 &hi);
 
-    bool operator==(const DisplacementField &o) const { return m_nodes == o.m_nodes && m_box == o.m_box && m_u == o.m_u; }
+    bool operator==(const DisplacementField &o) const
+    {
+        return m_nodes == o.m_nodes && m_box == o.m_box && m_u == o.m_u;
+    }
 
 private:
-    glm::ivec3 m_nodes{0};
-    glm::dvec3 m_box{1.0};
+    glm::ivec3 m_nodes { 0 };
+    glm::dvec3 m_box { 1.0 };
     std::vector<glm::vec3> m_u;
     std::uint64_t m_revision = 1;
     InverseStart m_start;

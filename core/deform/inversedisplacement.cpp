@@ -20,8 +20,8 @@ glm::ivec3 InverseDisplacement::defaultDims(const VolumeGeometry &volume, std::i
     return d;
 }
 
-InverseDisplacement InverseDisplacement::compute(const DisplacementField &field, const VolumeGeometry &volume, const glm::ivec3 &dims,
-                                                 int maxIterations, double toleranceMm)
+InverseDisplacement InverseDisplacement::compute(const DisplacementField &field, const VolumeGeometry &volume,
+    const glm::ivec3 &dims, int maxIterations, double toleranceMm)
 {
     InverseDisplacement out;
     out.dims = glm::max(dims, glm::ivec3(1));
@@ -44,7 +44,8 @@ InverseDisplacement InverseDisplacement::compute(const DisplacementField &field,
                     if (step < toleranceMm)
                         break;
                 }
-                const std::size_t idx = std::size_t(x) + std::size_t(out.dims.x) * (std::size_t(y) + std::size_t(out.dims.y) * std::size_t(z));
+                const std::size_t idx = std::size_t(x)
+                    + std::size_t(out.dims.x) * (std::size_t(y) + std::size_t(out.dims.y) * std::size_t(z));
                 out.d[idx] = glm::vec3(DeformationGrid::lpsVectorFromBox(volume, X - p));
             }
     });

@@ -18,11 +18,11 @@ namespace palpate {
 // samples are the voxel centres and the grid is the volume's own.
 struct InverseDisplacement
 {
-    glm::ivec3 dims{0};
-    glm::dvec3 spacing{1.0};   // mm
-    glm::dvec3 origin{0.0};    // LPS of sample 0
-    glm::dmat3 direction{1.0}; // columns: LPS direction of the grid axes (the volume's)
-    std::vector<glm::vec3> d;  // LPS mm, x fastest
+    glm::ivec3 dims { 0 };
+    glm::dvec3 spacing { 1.0 }; // mm
+    glm::dvec3 origin { 0.0 }; // LPS of sample 0
+    glm::dmat3 direction { 1.0 }; // columns: LPS direction of the grid axes (the volume's)
+    std::vector<glm::vec3> d; // LPS mm, x fastest
 
     std::int64_t sampleCount() const { return std::int64_t(dims.x) * dims.y * dims.z; }
 
@@ -31,8 +31,8 @@ struct InverseDisplacement
 
     // Inverts by the fixed-point iteration X <- y - u(X) until it moves less than toleranceMm (at most
     // maxIterations), in parallel over slices.
-    static InverseDisplacement compute(const DisplacementField &field, const VolumeGeometry &volume, const glm::ivec3 &dims,
-                                       int maxIterations = 60, double toleranceMm = 1e-5);
+    static InverseDisplacement compute(const DisplacementField &field, const VolumeGeometry &volume,
+        const glm::ivec3 &dims, int maxIterations = 60, double toleranceMm = 1e-5);
 };
 
 } // namespace palpate

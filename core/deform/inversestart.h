@@ -50,8 +50,8 @@ private:
     mutable std::mutex m_mutex;
     mutable std::vector<glm::vec3> m_s;
     mutable bool m_allStale = true;
-    mutable glm::ivec3 m_lo{0}, m_hi{-1}; // nodes changed since the last update
-    mutable float m_maxOffsetMm = 0.0f;   // max |s| after the last update
+    mutable glm::ivec3 m_lo { 0 }, m_hi { -1 }; // nodes changed since the last update
+    mutable float m_maxOffsetMm = 0.0f; // max |s| after the last update
     mutable std::int64_t m_lastSolved = 0;
 };
 

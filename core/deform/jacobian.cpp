@@ -9,7 +9,8 @@ namespace {
 
 // The derivative of the trilinear field of cell i0 at local coordinates f ∈ [0,1]³ (node units / spacing);
 // `value`, when given, gets u there from the same corners.
-glm::dmat3 cellJacobian(const DisplacementField &field, const glm::ivec3 &i0, const glm::dvec3 &f, glm::dvec3 *value = nullptr)
+glm::dmat3 cellJacobian(
+    const DisplacementField &field, const glm::ivec3 &i0, const glm::dvec3 &f, glm::dvec3 *value = nullptr)
 {
     const glm::dvec3 h = field.nodeSpacingMm();
     auto u = [&](int dx, int dy, int dz) {

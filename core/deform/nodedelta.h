@@ -14,8 +14,8 @@ namespace palpate {
 struct NodeDelta
 {
     std::int64_t node = 0;
-    glm::vec3 before{0.0f};
-    glm::vec3 after{0.0f};
+    glm::vec3 before { 0.0f };
+    glm::vec3 after { 0.0f };
 
     bool operator==(const NodeDelta &) const = default;
 };
@@ -25,8 +25,8 @@ struct NodeDelta
 struct DeformationDelta
 {
     std::vector<NodeDelta> nodes;
-    glm::ivec3 dirtyMin{0};
-    glm::ivec3 dirtyMax{-1}; // empty when any component of dirtyMax < dirtyMin
+    glm::ivec3 dirtyMin { 0 };
+    glm::ivec3 dirtyMax { -1 }; // empty when any component of dirtyMax < dirtyMin
     Stroke stroke;
     bool hasStroke = false;
     double appliedScale = 1.0; // < 1 when pinned nodes limited the operation

@@ -72,7 +72,8 @@ public:
         const glm::dvec3 x00 = glm::mix(c000, c100, f.x), x10 = glm::mix(c010, c110, f.x);
         const glm::dvec3 x01 = glm::mix(c001, c101, f.x), x11 = glm::mix(c011, c111, f.x);
         const glm::dvec3 v = glm::mix(glm::mix(x00, x10, f.y), glm::mix(x01, x11, f.y), f.z);
-        const glm::dvec3 dx = glm::mix(glm::mix(c100 - c000, c110 - c010, f.y), glm::mix(c101 - c001, c111 - c011, f.y), f.z);
+        const glm::dvec3 dx
+            = glm::mix(glm::mix(c100 - c000, c110 - c010, f.y), glm::mix(c101 - c001, c111 - c011, f.y), f.z);
         const glm::dvec3 dy = glm::mix(x10 - x00, x11 - x01, f.z);
         const glm::dvec3 dz = glm::mix(x01, x11, f.y) - glm::mix(x00, x10, f.y);
         auto in = [&](int a) { return gRaw[a] >= 0.0 && gRaw[a] <= m_hi[a] ? 1.0 / m_spacing[a] : 0.0; };

@@ -31,10 +31,12 @@ void NodeMaterial::build(const Volume &volume, const glm::ivec3 &nodes)
         for (int b = 0; b < nodes.y; ++b)
             for (int a = 0; a < nodes.x; ++a) {
                 const glm::dvec3 rest = glm::dvec3(a, b, c) * h;
-                const std::size_t i = std::size_t(a) + std::size_t(nodes.x) * (std::size_t(b) + std::size_t(nodes.y) * std::size_t(c));
+                const std::size_t i
+                    = std::size_t(a) + std::size_t(nodes.x) * (std::size_t(b) + std::size_t(nodes.y) * std::size_t(c));
                 m_centre[i] = float(volume.sampleLinear(rest / g.spacing - 0.5));
                 // The voxels whose centres lie within one node spacing of the node: its trilinear support.
-                const glm::ivec3 lo = glm::clamp(glm::ivec3(glm::ceil((rest - h) / g.spacing - 0.5)), glm::ivec3(0), g.dims - 1);
+                const glm::ivec3 lo
+                    = glm::clamp(glm::ivec3(glm::ceil((rest - h) / g.spacing - 0.5)), glm::ivec3(0), g.dims - 1);
                 const glm::ivec3 hi = glm::clamp(glm::ivec3(glm::floor((rest + h) / g.spacing - 0.5)), lo, g.dims - 1);
                 const glm::ivec3 step = glm::max(glm::ivec3(1), (hi - lo + 1 + maxReadsPerAxis - 1) / maxReadsPerAxis);
                 double vmin = m_centre[i], vmax = m_centre[i];

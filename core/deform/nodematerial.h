@@ -17,8 +17,8 @@ namespace palpate {
 //
 // A node is tissue when its own value is, and also when any voxel within one node spacing is (its trilinear
 // support: so every cell that holds tissue has tissue corners, and a surface is never interpolated from void
-// nodes that the probe does not hold); its class then comes from the stiffness curve at its own value. CT volumes (modality CT) also treat air and lung, below -400 HU, as
-// void whatever the TF says.
+// nodes that the probe does not hold); its class then comes from the stiffness curve at its own value. CT volumes
+// (modality CT) also treat air and lung, below -400 HU, as void whatever the TF says.
 class NodeMaterial
 {
 public:
@@ -42,7 +42,7 @@ public:
     static bool isCt(const Volume &volume);
 
 private:
-    glm::ivec3 m_nodes{0};
+    glm::ivec3 m_nodes { 0 };
     std::vector<float> m_centre, m_min, m_max;
 };
 

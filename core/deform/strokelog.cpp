@@ -31,8 +31,8 @@ const char *kindName(Stroke::Kind k)
 
 QString Stroke::toText() const
 {
-    QStringList parts{QString::fromLatin1(kindName(kind))};
-    for (double v : {point.x, point.y, point.z, vector.x, vector.y, vector.z, radius})
+    QStringList parts { QString::fromLatin1(kindName(kind)) };
+    for (double v : { point.x, point.y, point.z, vector.x, vector.y, vector.z, radius })
         parts << num(v);
     if (influence > 0.0)
         parts << num(influence);

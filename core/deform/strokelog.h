@@ -16,14 +16,15 @@ struct Stroke
 {
     enum class Kind { Grab, Push, Reset, Settle }; // Settle: the relaxation after release that ends a stroke
     Kind kind = Kind::Grab;
-    glm::dvec3 point{0.0};
-    glm::dvec3 vector{0.0}; // grab: the drag in mm; push: the unit direction it was driven in (0: none)
+    glm::dvec3 point { 0.0 };
+    glm::dvec3 vector { 0.0 }; // grab: the drag in mm; push: the unit direction it was driven in (0: none)
     double radius = 0.0;
     double influence = 0.0; // mm from the stroke's point beyond which nothing moves; 0: not anchored
 
     bool operator==(const Stroke &) const = default;
 
-    // "grab px py pz vx vy vz r [influence]": doubles printed with 17 significant digits, so parsing gives them back exactly.
+    // "grab px py pz vx vy vz r [influence]": doubles printed with 17 significant digits, so parsing gives them back
+    // exactly.
     QString toText() const;
     static std::optional<Stroke> fromText(const QString &text);
 };

@@ -17,9 +17,12 @@ namespace {
 const char *toolName(ScriptedStroke::Tool t)
 {
     switch (t) {
-    case ScriptedStroke::Tool::Grab: return "grab";
-    case ScriptedStroke::Tool::Push: return "push";
-    case ScriptedStroke::Tool::Reset: return "reset";
+    case ScriptedStroke::Tool::Grab:
+        return "grab";
+    case ScriptedStroke::Tool::Push:
+        return "push";
+    case ScriptedStroke::Tool::Reset:
+        return "reset";
     }
     return "grab";
 }
@@ -40,7 +43,7 @@ std::optional<glm::dvec3> vec3Of(const QJsonValue &v)
 
 QJsonArray arrayOf(const glm::dvec3 &v)
 {
-    return QJsonArray{v.x, v.y, v.z};
+    return QJsonArray { v.x, v.y, v.z };
 }
 
 bool insideBox(const VolumeGeometry &g, const glm::dvec3 &lps)
@@ -53,7 +56,8 @@ bool insideBox(const VolumeGeometry &g, const glm::dvec3 &lps)
 
 } // namespace
 
-std::optional<std::vector<ScriptedStroke>> StrokeScript::parse(const QByteArray &json, const VolumeGeometry &volume, QString *error)
+std::optional<std::vector<ScriptedStroke>> StrokeScript::parse(
+    const QByteArray &json, const VolumeGeometry &volume, QString *error)
 {
     auto fail = [&](const QString &why) -> std::optional<std::vector<ScriptedStroke>> {
         if (error)
@@ -71,7 +75,10 @@ std::optional<std::vector<ScriptedStroke>> StrokeScript::parse(const QByteArray 
     for (int i = 0; i < list.size(); ++i) {
         const QJsonObject o = list[i].toObject();
         const QString tool = o.value(QStringLiteral("tool")).toString();
-        auto bad = [&](const QString &why) { return fail(QStringLiteral("stroke %1 (%2): %3").arg(i + 1).arg(tool.isEmpty() ? QStringLiteral("?") : tool, why)); };
+        auto bad = [&](const QString &why) {
+            return fail(
+                QStringLiteral("stroke %1 (%2): %3").arg(i + 1).arg(tool.isEmpty() ? QStringLiteral("?") : tool, why));
+        };
         if (!list[i].isObject())
             return bad(QStringLiteral("not an object"));
         ScriptedStroke s;
@@ -89,13 +96,19 @@ std::optional<std::vector<ScriptedStroke>> StrokeScript::parse(const QByteArray 
             const std::optional<glm::dvec3> a = vec3Of(o.value(QLatin1String(ka)));
             const std::optional<glm::dvec3> b = vec3Of(o.value(QLatin1String(kb)));
             if (!a || !b)
-                return bad(QStringLiteral("\"%1\" and \"%2\" must each be three numbers").arg(QLatin1String(ka), QLatin1String(kb)));
+                return bad(QStringLiteral("\"%1\" and \"%2\" must each be three numbers")
+                               .arg(QLatin1String(ka), QLatin1String(kb)));
             s.a = *a;
             s.b = *b;
             if (!insideBox(volume, s.a))
-                return bad(QStringLiteral("\"%1\" (%2, %3, %4) lies outside the volume box").arg(QLatin1String(ka)).arg(s.a.x).arg(s.a.y).arg(s.a.z));
+                return bad(QStringLiteral("\"%1\" (%2, %3, %4) lies outside the volume box")
+                               .arg(QLatin1String(ka))
+                               .arg(s.a.x)
+                               .arg(s.a.y)
+                               .arg(s.a.z));
             if (s.tool == ScriptedStroke::Tool::Push && !insideBox(volume, s.b))
-                return bad(QStringLiteral("\"to\" (%1, %2, %3) lies outside the volume box").arg(s.b.x).arg(s.b.y).arg(s.b.z));
+                return bad(
+                    QStringLiteral("\"to\" (%1, %2, %3) lies outside the volume box").arg(s.b.x).arg(s.b.y).arg(s.b.z));
             const QJsonValue r = o.value(QStringLiteral("radius"));
             if (!r.isDouble() || !(r.toDouble() > 0.0) || !std::isfinite(r.toDouble()))
                 return bad(QStringLiteral("\"radius\" must be a positive number of mm"));
@@ -117,7 +130,7 @@ QByteArray StrokeScript::write(const std::vector<ScriptedStroke> &strokes)
 {
     QJsonArray list;
     for (const ScriptedStroke &s : strokes) {
-        QJsonObject o{{QStringLiteral("tool"), QLatin1String(toolName(s.tool))}};
+        QJsonObject o { { QStringLiteral("tool"), QLatin1String(toolName(s.tool)) } };
         if (s.tool == ScriptedStroke::Tool::Grab) {
             o.insert(QStringLiteral("at"), arrayOf(s.a));
             o.insert(QStringLiteral("drag"), arrayOf(s.b));
@@ -132,7 +145,7 @@ QByteArray StrokeScript::write(const std::vector<ScriptedStroke> &strokes)
         }
         list.append(o);
     }
-    return QJsonDocument(QJsonObject{{QStringLiteral("strokes"), list}}).toJson(QJsonDocument::Indented);
+    return QJsonDocument(QJsonObject { { QStringLiteral("strokes"), list } }).toJson(QJsonDocument::Indented);
 }
 
 std::vector<ScriptedStroke> StrokeScript::fromLog(const StrokeLog &log, const VolumeGeometry &volume)
@@ -148,19 +161,19 @@ std::vector<ScriptedStroke> StrokeScript::fromLog(const StrokeLog &log, const Vo
         switch (s.kind) {
         case Stroke::Kind::Grab:
             flush();
-            out.push_back({ScriptedStroke::Tool::Grab, DeformationGrid::lpsFromBoxMm(volume, s.point),
-                           DeformationGrid::lpsVectorFromBox(volume, s.vector), s.radius, s.influence});
+            out.push_back({ ScriptedStroke::Tool::Grab, DeformationGrid::lpsFromBoxMm(volume, s.point),
+                DeformationGrid::lpsVectorFromBox(volume, s.vector), s.radius, s.influence });
             break;
         case Stroke::Kind::Push: {
             const glm::dvec3 c = DeformationGrid::lpsFromBoxMm(volume, s.point);
             if (!sweep)
-                sweep = ScriptedStroke{ScriptedStroke::Tool::Push, c, c, s.radius, s.influence};
+                sweep = ScriptedStroke { ScriptedStroke::Tool::Push, c, c, s.radius, s.influence };
             sweep->b = c;
             break;
         }
         case Stroke::Kind::Reset:
             flush();
-            out.push_back({ScriptedStroke::Tool::Reset, glm::dvec3(0.0), glm::dvec3(0.0), 0.0, 0.0});
+            out.push_back({ ScriptedStroke::Tool::Reset, glm::dvec3(0.0), glm::dvec3(0.0), 0.0, 0.0 });
             break;
         case Stroke::Kind::Settle:
             flush();

@@ -24,8 +24,8 @@ struct ScriptedStroke
 {
     enum class Tool { Grab, Push, Reset };
     Tool tool = Tool::Grab;
-    glm::dvec3 a{0.0}; // grab: at; push: from
-    glm::dvec3 b{0.0}; // grab: drag; push: to
+    glm::dvec3 a { 0.0 }; // grab: at; push: from
+    glm::dvec3 b { 0.0 }; // grab: drag; push: to
     double radius = 0.0;
     double influence = 0.0;
 
@@ -37,7 +37,8 @@ class StrokeScript
 public:
     // Parses and checks against the volume (every point inside its box, radius and influence positive); on any
     // error returns nullopt with a message naming the stroke ("stroke 3 (push): ...") in *error.
-    static std::optional<std::vector<ScriptedStroke>> parse(const QByteArray &json, const VolumeGeometry &volume, QString *error);
+    static std::optional<std::vector<ScriptedStroke>> parse(
+        const QByteArray &json, const VolumeGeometry &volume, QString *error);
     static QByteArray write(const std::vector<ScriptedStroke> &strokes);
 
     // The strokes of an engine's log, in the script's terms: each grab as itself, each run of pushes up to the

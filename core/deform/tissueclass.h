@@ -9,10 +9,10 @@ namespace palpate {
 // What a deformation node is made of, from the volume's values through the transfer function and the
 // stiffness curve (NodeMaterial). Each class has its own ChainMail limits (ChainMailParams::tissue).
 enum class TissueClass : std::uint8_t {
-    Void = 0,  // shown as empty by the TF (and, for CT, air and lung): carries no force, never a probe seed
-    Soft = 1,  // stiffness below 0.5
+    Void = 0, // shown as empty by the TF (and, for CT, air and lung): carries no force, never a probe seed
+    Soft = 1, // stiffness below 0.5
     Stiff = 2, // stiffness 0.5 up to rigid
-    Bone = 3,  // rigid (stiffness 1): moves as one body or stays
+    Bone = 3, // rigid (stiffness 1): moves as one body or stays
 };
 inline constexpr int tissueClassCount = 4;
 

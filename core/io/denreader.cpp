@@ -39,25 +39,39 @@ std::optional<DenHeader> probeLevoy(const QByteArray &head, qint64 fileSize, QSt
     const QString order = bigEndian ? QStringLiteral("big-endian") : QStringLiteral("little-endian");
     if (fileSize < kLevoyHeaderBytes) {
         *why = QStringLiteral("a %1 Levoy magic, but the file (%2 bytes) is shorter than the 62-byte header")
-                   .arg(order).arg(fileSize);
+                   .arg(order)
+                   .arg(fileSize);
         return std::nullopt;
     }
-    const std::array<int, 3> len{s16(p + 50, bigEndian), s16(p + 52, bigEndian), s16(p + 54, bigEndian)};
+    const std::array<int, 3> len { s16(p + 50, bigEndian), s16(p + 52, bigEndian), s16(p + 54, bigEndian) };
     const qint32 mapLength = bigEndian ? qFromBigEndian<qint32>(p + 58) : qFromLittleEndian<qint32>(p + 58);
     if (len[0] <= 0 || len[1] <= 0 || len[2] <= 0) {
         *why = QStringLiteral("%1 Levoy header with map_len %2 %3 %4: every dimension must be positive")
-                   .arg(order).arg(len[0]).arg(len[1]).arg(len[2]);
+                   .arg(order)
+                   .arg(len[0])
+                   .arg(len[1])
+                   .arg(len[2]);
         return std::nullopt;
     }
     const std::int64_t product = std::int64_t(len[0]) * len[1] * len[2]; // ≤ 32767³, fits
     if (mapLength != product) {
         *why = QStringLiteral("%1 Levoy header is inconsistent: map_length %2 ≠ %3×%4×%5 = %6")
-                   .arg(order).arg(mapLength).arg(len[0]).arg(len[1]).arg(len[2]).arg(product);
+                   .arg(order)
+                   .arg(mapLength)
+                   .arg(len[0])
+                   .arg(len[1])
+                   .arg(len[2])
+                   .arg(product);
         return std::nullopt;
     }
     if (fileSize != kLevoyHeaderBytes + product) {
         *why = QStringLiteral("%1 Levoy header %2×%3×%4 expects %5 bytes, the file has %6")
-                   .arg(order).arg(len[0]).arg(len[1]).arg(len[2]).arg(kLevoyHeaderBytes + product).arg(fileSize);
+                   .arg(order)
+                   .arg(len[0])
+                   .arg(len[1])
+                   .arg(len[2])
+                   .arg(kLevoyHeaderBytes + product)
+                   .arg(fileSize);
         return std::nullopt;
     }
     DenHeader h;
@@ -76,8 +90,8 @@ std::optional<DenHeader> probeSixByte(const QString &path, const QByteArray &hea
         return std::nullopt;
     }
     const auto *p = reinterpret_cast<const uchar *>(head.constData());
-    const std::array<int, 3> v{qFromLittleEndian<quint16>(p), qFromLittleEndian<quint16>(p + 2),
-                               qFromLittleEndian<quint16>(p + 4)};
+    const std::array<int, 3> v { qFromLittleEndian<quint16>(p), qFromLittleEndian<quint16>(p + 2),
+        qFromLittleEndian<quint16>(p + 4) };
     const std::int64_t n = std::int64_t(v[0]) * v[1] * v[2];
     const std::int64_t payload = fileSize - kSixByteHeaderBytes;
     std::int64_t element = 0;
@@ -87,7 +101,10 @@ std::optional<DenHeader> probeSixByte(const QString &path, const QByteArray &hea
     const bool fits = voreen ? element == 2 : (element == 1 || element == 2 || element == 4 || element == 8);
     if (!fits) {
         *why = QStringLiteral("no 6-byte header (%1×%2×%3 with %4 bytes per voxel does not make %5 bytes)")
-                   .arg(v[0]).arg(v[1]).arg(v[2]).arg(voreen ? QStringLiteral("2") : QStringLiteral("1, 2, 4 or 8"))
+                   .arg(v[0])
+                   .arg(v[1])
+                   .arg(v[2])
+                   .arg(voreen ? QStringLiteral("2") : QStringLiteral("1, 2, 4 or 8"))
                    .arg(fileSize);
         return std::nullopt;
     }
@@ -105,9 +122,15 @@ std::optional<DenHeader> probeSixByte(const QString &path, const QByteArray &hea
             h.warnings << QStringLiteral("6-byte header read in KCT order (y, x, z); a Voreen file stores x, y, z");
     }
     switch (element) {
-    case 1: h.layout.type = VoxelType::UInt8; break;
-    case 2: h.layout.type = VoxelType::UInt16; break;
-    case 4: h.layout.type = VoxelType::Float32; break;
+    case 1:
+        h.layout.type = VoxelType::UInt8;
+        break;
+    case 2:
+        h.layout.type = VoxelType::UInt16;
+        break;
+    case 4:
+        h.layout.type = VoxelType::Float32;
+        break;
     default:
         h.layout.type = VoxelType::Float32;
         h.layout.float64Source = true;

@@ -4,9 +4,9 @@
 // Small typed accessors over DCMTK items, shared by the DICOM header reader and the pixel loaders.
 // Include only after "dcmtk/config/osconfig.h".
 
+#include "dcmtk/dcmdata/dcdeftag.h"
 #include "dcmtk/dcmdata/dcitem.h"
 #include "dcmtk/dcmdata/dcsequen.h"
-#include "dcmtk/dcmdata/dcdeftag.h"
 
 #include <QString>
 
@@ -61,10 +61,9 @@ inline std::vector<double> dicomDoubles(DcmItem *item, const DcmTagKey &tag)
     return out;
 }
 
-template <std::size_t N>
-std::optional<std::array<double, N>> dicomVector(DcmItem *item, const DcmTagKey &tag)
+template<std::size_t N> std::optional<std::array<double, N>> dicomVector(DcmItem *item, const DcmTagKey &tag)
 {
-    std::array<double, N> a{};
+    std::array<double, N> a {};
     for (std::size_t i = 0; i < N; ++i) {
         const auto v = dicomDouble(item, tag, i);
         if (!v)
@@ -83,9 +82,9 @@ inline DcmItem *dicomSequenceItem(DcmItem *item, const DcmTagKey &seq, unsigned 
 }
 
 // Enhanced multi-frame: a per-frame functional group overrides the shared one (PS3.3 C.7.6.16).
-template <std::size_t N>
-std::optional<std::array<double, N>> functionalGroupVector(DcmItem *perFrame, DcmItem *shared, const DcmTagKey &macro,
-                                                           const DcmTagKey &tag)
+template<std::size_t N>
+std::optional<std::array<double, N>> functionalGroupVector(
+    DcmItem *perFrame, DcmItem *shared, const DcmTagKey &macro, const DcmTagKey &tag)
 {
     if (auto v = dicomVector<N>(dicomSequenceItem(perFrame, macro, 0), tag))
         return v;

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "dcmtk/config/osconfig.h" // DCMTK requires its configuration first
 
-#include "core/io/dicomheader.h"
 #include "core/io/allocationlimit.h"
 #include "core/io/dicomdataset.h"
+#include "core/io/dicomheader.h"
 
 #include "dcmtk/dcmdata/dcrledrg.h"
 #include "dcmtk/dcmdata/dctk.h"
@@ -42,7 +42,8 @@ QString DicomHeader::unsupportedSyntaxReason() const
     const QString ts = transferSyntaxUid;
     if (ts.startsWith(u"1.2.840.10008.1.2.4.9") || ts.startsWith(u"1.2.840.10008.1.2.4.20"))
         return QStringLiteral("JPEG 2000 compressed DICOM (transfer syntax %1) is not supported: Debian's DCMTK has no "
-                              "JPEG 2000 decoder; convert it first, e.g. with gdcmconv --raw").arg(ts);
+                              "JPEG 2000 decoder; convert it first, e.g. with gdcmconv --raw")
+            .arg(ts);
     if (ts.startsWith(u"1.2.840.10008.1.2.4.10") || ts == u"1.2.840.10008.1.2.4.100")
         return QStringLiteral("MPEG video DICOM (transfer syntax %1) is not supported").arg(ts);
     return {};
@@ -91,8 +92,8 @@ void fillDicomHeader(DcmDataset *ds, DcmMetaInfo *meta, DicomHeader &h)
     h.bitsAllocated = dicomInt(ds, DCM_BitsAllocated).value_or(0);
     h.bitsStored = dicomInt(ds, DCM_BitsStored).value_or(h.bitsAllocated);
     h.pixelRepresentation = dicomInt(ds, DCM_PixelRepresentation).value_or(0);
-    h.hasPixelData = ds->tagExists(DCM_PixelData) || ds->tagExists(DCM_FloatPixelData)
-        || ds->tagExists(DCM_DoubleFloatPixelData);
+    h.hasPixelData
+        = ds->tagExists(DCM_PixelData) || ds->tagExists(DCM_FloatPixelData) || ds->tagExists(DCM_DoubleFloatPixelData);
     h.hasModalityLut = ds->tagExists(DCM_ModalityLUTSequence);
     h.hasPerFrameGroups = ds->tagExists(DCM_PerFrameFunctionalGroupsSequence);
 
@@ -106,7 +107,8 @@ void fillDicomHeader(DcmDataset *ds, DcmMetaInfo *meta, DicomHeader &h)
         h.position = glm::dvec3((*ipp)[0], (*ipp)[1], (*ipp)[2]);
     h.orientation = dicomVector<6>(ds, DCM_ImageOrientationPatient);
     if (!h.orientation)
-        h.orientation = functionalGroupVector<6>(first, shared, DCM_PlaneOrientationSequence, DCM_ImageOrientationPatient);
+        h.orientation
+            = functionalGroupVector<6>(first, shared, DCM_PlaneOrientationSequence, DCM_ImageOrientationPatient);
     auto ps = dicomVector<2>(ds, DCM_PixelSpacing);
     if (!ps)
         ps = functionalGroupVector<2>(first, shared, DCM_PixelMeasuresSequence, DCM_PixelSpacing);
@@ -119,7 +121,8 @@ void fillDicomHeader(DcmDataset *ds, DcmMetaInfo *meta, DicomHeader &h)
     if (!ds->tagExists(DCM_RescaleSlope)) {
         if (auto s = functionalGroupVector<1>(first, shared, DCM_PixelValueTransformationSequence, DCM_RescaleSlope))
             h.slope = (*s)[0];
-        if (auto i = functionalGroupVector<1>(first, shared, DCM_PixelValueTransformationSequence, DCM_RescaleIntercept))
+        if (auto i
+            = functionalGroupVector<1>(first, shared, DCM_PixelValueTransformationSequence, DCM_RescaleIntercept))
             h.intercept = (*i)[0];
     }
     if (h.slope == 0.0 || !std::isfinite(h.slope))
@@ -151,7 +154,8 @@ bool loadDeflatedDicom(DcmFileFormat &ff, const QString &path, Uint32 maxReadLen
     if (meta.loadFile(name, EXS_Unknown, EGL_noChange, maxReadLength, ERM_metaOnly).bad())
         return false;
     OFString ts;
-    if (meta.getMetaInfo()->findAndGetOFString(DCM_TransferSyntaxUID, ts).bad() || ts != UID_DeflatedExplicitVRLittleEndianTransferSyntax)
+    if (meta.getMetaInfo()->findAndGetOFString(DCM_TransferSyntaxUID, ts).bad()
+        || ts != UID_DeflatedExplicitVRLittleEndianTransferSyntax)
         return false;
     Uint32 groupLength = 0;
     if (meta.getMetaInfo()->findAndGetUint32(DCM_FileMetaInformationGroupLength, groupLength).bad()) {
@@ -166,8 +170,9 @@ bool loadDeflatedDicom(DcmFileFormat &ff, const QString &path, Uint32 maxReadLen
         return true;
     }
     const QByteArray packed = in.readAll();
-    const std::int64_t cap = std::min<std::int64_t>(kMaxDeflateRatio * (std::int64_t(packed.size()) + 64), volumeByteLimit());
-    z_stream z{};
+    const std::int64_t cap
+        = std::min<std::int64_t>(kMaxDeflateRatio * (std::int64_t(packed.size()) + 64), volumeByteLimit());
+    z_stream z {};
     if (inflateInit2(&z, -MAX_WBITS) != Z_OK) { // DICOM's deflate is raw (PS3.5 A.5)
         c = dicomError("zlib cannot inflate");
         return true;
@@ -192,7 +197,8 @@ bool loadDeflatedDicom(DcmFileFormat &ff, const QString &path, Uint32 maxReadLen
     }
     inflateEnd(&z);
     if (rc == Z_MEM_ERROR || rc == Z_DATA_ERROR || rc == Z_NEED_DICT || rc == Z_STREAM_ERROR) {
-        c = dicomError(rc == Z_MEM_ERROR ? "deflated DICOM inflates past what its size or memory allows" : "deflated DICOM is corrupt");
+        c = dicomError(rc == Z_MEM_ERROR ? "deflated DICOM inflates past what its size or memory allows"
+                                         : "deflated DICOM is corrupt");
         return true;
     }
     QTemporaryFile tmp;
@@ -202,8 +208,8 @@ bool loadDeflatedDicom(DcmFileFormat &ff, const QString &path, Uint32 maxReadLen
     }
     plain = QByteArray();
     DcmFileFormat inflated;
-    c = inflated.loadFile(OFFilename(QFile::encodeName(tmp.fileName()).constData()), EXS_LittleEndianExplicit, EGL_noChange,
-                          DCM_MaxReadLength, ERM_dataset);
+    c = inflated.loadFile(OFFilename(QFile::encodeName(tmp.fileName()).constData()), EXS_LittleEndianExplicit,
+        EGL_noChange, DCM_MaxReadLength, ERM_dataset);
     if (c.good()) {
         // Every value is in memory (DCM_MaxReadLength: no delayed loading from the temporary file, which goes now).
         inflated.loadAllDataIntoMemory();
@@ -227,10 +233,11 @@ OFCondition loadDicomFileFormat(DcmFileFormat &ff, const QString &path, Uint32 m
         return c;
     // DCMTK's guess of the syntax of a preamble-less dataset (pydicom's no_meta.dcm) can fail where an
     // explicit choice works; try the common ones before giving up, and report the first error.
-    for (E_TransferSyntax x : {EXS_LittleEndianExplicit, EXS_LittleEndianImplicit, EXS_BigEndianExplicit}) {
+    for (E_TransferSyntax x : { EXS_LittleEndianExplicit, EXS_LittleEndianImplicit, EXS_BigEndianExplicit }) {
         DcmFileFormat attempt; // a fresh object: a failed load leaves the first one in an odd state
         if (attempt.loadFile(name, x, EGL_noChange, maxReadLength, ERM_dataset).good()
-            && (attempt.getDataset()->tagExists(DCM_SOPClassUID) || attempt.getDataset()->tagExists(DCM_SeriesInstanceUID)
+            && (attempt.getDataset()->tagExists(DCM_SOPClassUID)
+                || attempt.getDataset()->tagExists(DCM_SeriesInstanceUID)
                 || attempt.getDataset()->tagExists(DCM_Rows))) {
             ff = attempt;
             return EC_Normal;
@@ -280,14 +287,16 @@ std::optional<std::vector<QString>> readDicomDirectory(const QString &path, QStr
         if (!rec || rec->findAndGetOFStringArray(DCM_ReferencedFileID, fileId).bad() || fileId.empty())
             continue;
         // File IDs are backslash-separated components, upper case on the medium; disks may differ in case.
-        const QStringList parts = QString::fromLatin1(fileId.c_str()).trimmed().split(QLatin1Char('\\'), Qt::SkipEmptyParts);
+        const QStringList parts
+            = QString::fromLatin1(fileId.c_str()).trimmed().split(QLatin1Char('\\'), Qt::SkipEmptyParts);
         QDir dir = base;
         QString resolved;
         for (int p = 0; p < parts.size(); ++p) {
             QString name = parts[p].trimmed();
             if (!dir.exists(name)) {
                 const auto all = dir.entryList(QDir::AllEntries | QDir::NoDotAndDotDot);
-                auto it = std::find_if(all.begin(), all.end(), [&](const QString &e) { return e.compare(name, Qt::CaseInsensitive) == 0; });
+                auto it = std::find_if(all.begin(), all.end(),
+                    [&](const QString &e) { return e.compare(name, Qt::CaseInsensitive) == 0; });
                 if (it == all.end())
                     break;
                 name = *it;

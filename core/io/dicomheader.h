@@ -40,12 +40,12 @@ struct DicomHeader
     int bitsStored = 0;
     int pixelRepresentation = 0;
     bool hasPixelData = false;
-    bool isDirectory = false;       // a DICOMDIR (media storage directory)
-    bool hasModalityLut = false;    // (0028,3000): a table instead of slope/intercept
+    bool isDirectory = false; // a DICOMDIR (media storage directory)
+    bool hasModalityLut = false; // (0028,3000): a table instead of slope/intercept
     bool hasPerFrameGroups = false; // enhanced multi-frame
-    std::optional<glm::dvec3> position;          // ImagePositionPatient, LPS mm
+    std::optional<glm::dvec3> position; // ImagePositionPatient, LPS mm
     std::optional<std::array<double, 6>> orientation; // ImageOrientationPatient: row cosines, column cosines
-    std::optional<glm::dvec2> pixelSpacing;      // as stored: (row spacing, column spacing)
+    std::optional<glm::dvec2> pixelSpacing; // as stored: (row spacing, column spacing)
     double slope = 1.0;
     double intercept = 0.0;
     double sliceThickness = 0.0;

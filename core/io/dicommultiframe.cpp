@@ -25,7 +25,7 @@ struct FrameGeometry
     std::vector<glm::dvec3> positions;
     std::vector<double> slopes;
     std::vector<double> intercepts;
-    std::array<double, 6> orientation{1, 0, 0, 0, 1, 0};
+    std::array<double, 6> orientation { 1, 0, 0, 0, 1, 0 };
     std::optional<glm::dvec2> pixelSpacing;
     QStringList warnings;
     QString error;
@@ -44,11 +44,13 @@ void enhancedFrames(DcmDataset *ds, const DicomHeader &h, FrameGeometry &fg)
     for (int f = 0; f < h.frames; ++f) {
         DcmItem *pf = dicomSequenceItem(ds, DCM_PerFrameFunctionalGroupsSequence, unsigned(f));
         if (!pf) {
-            fg.error = QStringLiteral("PerFrameFunctionalGroupsSequence has fewer items than the %1 frames").arg(h.frames);
+            fg.error
+                = QStringLiteral("PerFrameFunctionalGroupsSequence has fewer items than the %1 frames").arg(h.frames);
             return;
         }
         const auto pos = functionalGroupVector<3>(pf, shared, DCM_PlanePositionSequence, DCM_ImagePositionPatient);
-        const auto iop = functionalGroupVector<6>(pf, shared, DCM_PlaneOrientationSequence, DCM_ImageOrientationPatient);
+        const auto iop
+            = functionalGroupVector<6>(pf, shared, DCM_PlaneOrientationSequence, DCM_ImageOrientationPatient);
         if (!pos || !iop) {
             fg.error = QStringLiteral("frame %1 has no PlanePosition/PlaneOrientation functional group").arg(f + 1);
             return;
@@ -57,17 +59,21 @@ void enhancedFrames(DcmDataset *ds, const DicomHeader &h, FrameGeometry &fg)
             firstIop = iop;
         for (int i = 0; i < 6; ++i) {
             if (std::abs((*iop)[std::size_t(i)] - (*firstIop)[std::size_t(i)]) > 1e-3) {
-                fg.error = QStringLiteral("frames have different orientations (frame %1 differs from frame 1): not one volume").arg(f + 1);
+                fg.error = QStringLiteral(
+                    "frames have different orientations (frame %1 differs from frame 1): not one volume")
+                               .arg(f + 1);
                 return;
             }
         }
         fg.positions.push_back(glm::dvec3((*pos)[0], (*pos)[1], (*pos)[2]));
         const auto slope = functionalGroupVector<1>(pf, shared, DCM_PixelValueTransformationSequence, DCM_RescaleSlope);
-        const auto inter = functionalGroupVector<1>(pf, shared, DCM_PixelValueTransformationSequence, DCM_RescaleIntercept);
+        const auto inter
+            = functionalGroupVector<1>(pf, shared, DCM_PixelValueTransformationSequence, DCM_RescaleIntercept);
         fg.slopes.push_back(slope && (*slope)[0] != 0.0 ? (*slope)[0] : h.slope);
         fg.intercepts.push_back(inter ? (*inter)[0] : h.intercept);
         if (!fg.pixelSpacing) {
-            if (auto ps = functionalGroupVector<2>(pf, shared, DCM_PixelMeasuresSequence, DCM_PixelSpacing); ps && (*ps)[0] > 0 && (*ps)[1] > 0)
+            if (auto ps = functionalGroupVector<2>(pf, shared, DCM_PixelMeasuresSequence, DCM_PixelSpacing);
+                ps && (*ps)[0] > 0 && (*ps)[1] > 0)
                 fg.pixelSpacing = glm::dvec2((*ps)[0], (*ps)[1]);
         }
     }
@@ -94,11 +100,16 @@ FrameGeometry frameGeometry(DcmDataset *ds, const DicomHeader &h)
         for (double off : h.gridFrameOffsets)
             fg.positions.push_back(ipp + n * (off - h.gridFrameOffsets.front()));
     } else {
-        const double step = h.spacingBetweenSlices > 0 ? h.spacingBetweenSlices : (h.sliceThickness > 0 ? h.sliceThickness : 1.0);
+        const double step
+            = h.spacingBetweenSlices > 0 ? h.spacingBetweenSlices : (h.sliceThickness > 0 ? h.sliceThickness : 1.0);
         if (!h.gridFrameOffsets.empty())
-            fg.warnings << QStringLiteral("GridFrameOffsetVector has %1 values for %2 frames: ignored").arg(h.gridFrameOffsets.size()).arg(h.frames);
-        fg.warnings << QStringLiteral("the %1 frames carry no positions: stacked %2 mm apart (SpacingBetweenSlices/SliceThickness)")
-                           .arg(h.frames).arg(step);
+            fg.warnings << QStringLiteral("GridFrameOffsetVector has %1 values for %2 frames: ignored")
+                               .arg(h.gridFrameOffsets.size())
+                               .arg(h.frames);
+        fg.warnings << QStringLiteral(
+            "the %1 frames carry no positions: stacked %2 mm apart (SpacingBetweenSlices/SliceThickness)")
+                           .arg(h.frames)
+                           .arg(step);
         for (int f = 0; f < h.frames; ++f)
             fg.positions.push_back(ipp + n * (step * f));
     }
@@ -129,9 +140,10 @@ LoadResult readDicomMultiFrame(const QString &path, const DicomHeader &scanned, 
     // the file (an item header when compressed), and the volume must fit in memory.
     const qint64 fileBytes = QFileInfo(path).size();
     if (h.frames > fileBytes)
-        return LoadResult::failure(path, QStringLiteral("NumberOfFrames %1 is more than a %2-byte file can hold").arg(h.frames).arg(fileBytes));
+        return LoadResult::failure(path,
+            QStringLiteral("NumberOfFrames %1 is more than a %2-byte file can hold").arg(h.frames).arg(fileBytes));
     if (const QString why = checkVolumeAllocation(std::int64_t(h.rows) * h.columns * h.frames * 4,
-                                                  QStringLiteral("%1 frames of %2×%3").arg(h.frames).arg(h.columns).arg(h.rows));
+            QStringLiteral("%1 frames of %2×%3").arg(h.frames).arg(h.columns).arg(h.rows));
         !why.isEmpty())
         return LoadResult::failure(path, why);
     FrameGeometry fg = frameGeometry(file->getDataset(), h);
@@ -174,9 +186,10 @@ LoadResult readDicomMultiFrame(const QString &path, const DicomHeader &scanned, 
     for (std::size_t k = 0; k < stack.order.size(); ++k) {
         const std::size_t f = std::size_t(stack.order[k]);
         pixels->convert(f * frameVoxels, frameVoxels, slopes[k], intercepts[k], vol->voxelType(),
-                        static_cast<char *>(vol->data()) + k * frameVoxels * outSize);
+            static_cast<char *>(vol->data()) + k * frameVoxels * outSize);
     }
-    const bool eightBit = h.bitsAllocated == 8 && h.pixelRepresentation == 0 && !useFloat && slopes.front() == 1.0 && intercepts.front() == 0.0;
+    const bool eightBit = h.bitsAllocated == 8 && h.pixelRepresentation == 0 && !useFloat && slopes.front() == 1.0
+        && intercepts.front() == 0.0;
     vol = narrowDicomVolume(vol, eightBit, &error);
     if (!vol)
         return LoadResult::failure(path, error);

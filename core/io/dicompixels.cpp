@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "dcmtk/config/osconfig.h" // DCMTK requires its configuration first
 
-#include "core/io/dicompixels.h"
 #include "core/io/dicomdataset.h"
+#include "core/io/dicompixels.h"
 
 #include "dcmtk/dcmdata/dctk.h"
 #include "dcmtk/dcmimgle/dcmimage.h"
@@ -46,12 +46,15 @@ QString dicomUnsupportedReason(const DicomHeader &h)
     if (!syntax.isEmpty())
         return syntax;
     if (!h.hasPixelData)
-        return QStringLiteral("the file has no pixel data (%1 object, not an image)").arg(h.modality.isEmpty() ? h.sopClassUid : h.modality);
+        return QStringLiteral("the file has no pixel data (%1 object, not an image)")
+            .arg(h.modality.isEmpty() ? h.sopClassUid : h.modality);
     if (h.rows <= 0 || h.columns <= 0)
         return QStringLiteral("Rows/Columns missing or zero");
     if (h.samplesPerPixel != 1)
-        return QStringLiteral("colour images (%1, %2 samples per pixel) are not supported; Palpate loads grey-scale volumes")
-            .arg(h.photometric).arg(h.samplesPerPixel);
+        return QStringLiteral(
+            "colour images (%1, %2 samples per pixel) are not supported; Palpate loads grey-scale volumes")
+            .arg(h.photometric)
+            .arg(h.samplesPerPixel);
     return {};
 }
 
@@ -71,23 +74,32 @@ std::unique_ptr<DicomPixels> DicomPixels::decode(DcmFileFormat &file, const Dico
             * std::uint64_t(std::max(1, h.bitsAllocated)) / 8u;
         if (std::uint64_t(pixel->getLength()) < need)
             return fail(QStringLiteral("pixel data is truncated: %1 bytes present, %2 needed for %3×%4×%5 at %6 bits")
-                            .arg(pixel->getLength()).arg(need).arg(h.columns).arg(h.rows).arg(h.frames).arg(h.bitsAllocated));
+                            .arg(pixel->getLength())
+                            .arg(need)
+                            .arg(h.columns)
+                            .arg(h.rows)
+                            .arg(h.frames)
+                            .arg(h.bitsAllocated));
     }
     // Rows, Columns and NumberOfFrames of a compressed file are not bounded by its length; refuse sizes no
     // scanner makes before DCMTK allocates them (64 Gi pixels).
     const std::uint64_t pixels = std::uint64_t(h.rows) * std::uint64_t(h.columns) * std::uint64_t(h.frames);
     if (pixels > (std::uint64_t(1) << 36))
-        return fail(QStringLiteral("implausible image size %1×%2 with %3 frames").arg(h.columns).arg(h.rows).arg(h.frames));
+        return fail(
+            QStringLiteral("implausible image size %1×%2 with %3 frames").arg(h.columns).arg(h.rows).arg(h.frames));
     std::unique_ptr<DicomPixels> out(new DicomPixels);
     out->m = std::make_unique<Impl>();
     try {
-        out->m->image = std::make_unique<DicomImage>(&file, ds->getOriginalXfer(), CIF_IgnoreModalityTransformation, 0UL, 0UL);
+        out->m->image
+            = std::make_unique<DicomImage>(&file, ds->getOriginalXfer(), CIF_IgnoreModalityTransformation, 0UL, 0UL);
     } catch (const std::bad_alloc &) {
-        return fail(QStringLiteral("not enough memory to decode %1×%2×%3 pixels").arg(h.columns).arg(h.rows).arg(h.frames));
+        return fail(
+            QStringLiteral("not enough memory to decode %1×%2×%3 pixels").arg(h.columns).arg(h.rows).arg(h.frames));
     }
     const EI_Status st = out->m->image->getStatus();
     if (st != EIS_Normal)
-        return fail(QStringLiteral("DCMTK could not decode the pixel data (%1)").arg(QString::fromLatin1(DicomImage::getString(st))));
+        return fail(QStringLiteral("DCMTK could not decode the pixel data (%1)")
+                        .arg(QString::fromLatin1(DicomImage::getString(st))));
     const DiPixel *inter = out->m->image->getInterData();
     if (!inter || !inter->getData())
         return fail(QStringLiteral("DCMTK returned no pixel values"));
@@ -97,13 +109,17 @@ std::unique_ptr<DicomPixels> DicomPixels::decode(DcmFileFormat &file, const Dico
     const std::size_t need = std::size_t(h.rows) * std::size_t(h.columns) * std::size_t(h.frames);
     if (out->m_count < need)
         return fail(QStringLiteral("decoded %1 pixel values, %2 expected (%3 frame(s) of %4×%5)")
-                        .arg(out->m_count).arg(need).arg(h.frames).arg(h.columns).arg(h.rows));
+                        .arg(out->m_count)
+                        .arg(need)
+                        .arg(h.frames)
+                        .arg(h.columns)
+                        .arg(h.rows));
     return out;
 }
 
 namespace {
 
-template <typename Out, typename Src>
+template<typename Out, typename Src>
 void convertRun(const Src *src, std::size_t n, double slope, double intercept, Out *out)
 {
     if constexpr (std::is_floating_point_v<Out>) {
@@ -117,22 +133,30 @@ void convertRun(const Src *src, std::size_t n, double slope, double intercept, O
     }
 }
 
-template <typename Out>
-void convertAs(const void *data, EP_Representation rep, std::size_t offset, std::size_t n, double slope, double intercept, Out *out)
+template<typename Out>
+void convertAs(const void *data, EP_Representation rep, std::size_t offset, std::size_t n, double slope,
+    double intercept, Out *out)
 {
     switch (rep) {
-    case EPR_Uint8: return convertRun(static_cast<const Uint8 *>(data) + offset, n, slope, intercept, out);
-    case EPR_Sint8: return convertRun(static_cast<const Sint8 *>(data) + offset, n, slope, intercept, out);
-    case EPR_Uint16: return convertRun(static_cast<const Uint16 *>(data) + offset, n, slope, intercept, out);
-    case EPR_Sint16: return convertRun(static_cast<const Sint16 *>(data) + offset, n, slope, intercept, out);
-    case EPR_Uint32: return convertRun(static_cast<const Uint32 *>(data) + offset, n, slope, intercept, out);
-    case EPR_Sint32: return convertRun(static_cast<const Sint32 *>(data) + offset, n, slope, intercept, out);
+    case EPR_Uint8:
+        return convertRun(static_cast<const Uint8 *>(data) + offset, n, slope, intercept, out);
+    case EPR_Sint8:
+        return convertRun(static_cast<const Sint8 *>(data) + offset, n, slope, intercept, out);
+    case EPR_Uint16:
+        return convertRun(static_cast<const Uint16 *>(data) + offset, n, slope, intercept, out);
+    case EPR_Sint16:
+        return convertRun(static_cast<const Sint16 *>(data) + offset, n, slope, intercept, out);
+    case EPR_Uint32:
+        return convertRun(static_cast<const Uint32 *>(data) + offset, n, slope, intercept, out);
+    case EPR_Sint32:
+        return convertRun(static_cast<const Sint32 *>(data) + offset, n, slope, intercept, out);
     }
 }
 
 } // namespace
 
-void DicomPixels::convert(std::size_t offset, std::size_t n, double slope, double intercept, VoxelType outType, void *out) const
+void DicomPixels::convert(
+    std::size_t offset, std::size_t n, double slope, double intercept, VoxelType outType, void *out) const
 {
     Q_ASSERT(offset + n <= m_count);
     if (outType == VoxelType::Float32)

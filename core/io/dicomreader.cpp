@@ -41,7 +41,8 @@ bool looksLikeDicom(const QString &path)
     if (!groupLe && !groupBe)
         return false;
     const bool vr = std::isupper(b[4]) && std::isupper(b[5]);
-    const quint32 len = groupLe ? quint32(b[4]) | quint32(b[5]) << 8 | quint32(b[6]) << 16 | quint32(b[7]) << 24 : 0xffffffffu;
+    const quint32 len
+        = groupLe ? quint32(b[4]) | quint32(b[5]) << 8 | quint32(b[6]) << 16 | quint32(b[7]) << 24 : 0xffffffffu;
     return vr || len < 1024;
 }
 
@@ -53,7 +54,10 @@ LoadResult fail(const QString &path, const QString &why)
     return LoadResult::failure(path, why);
 }
 
-bool reportProgress(const LoadOptions &o, double p) { return !o.progress || o.progress(p); }
+bool reportProgress(const LoadOptions &o, double p)
+{
+    return !o.progress || o.progress(p);
+}
 
 LoadResult cancelled(const QString &path)
 {
@@ -74,21 +78,30 @@ LoadResult readDicomSlices(const QString &path, const std::vector<DicomHeader> &
         if (!why.isEmpty())
             return fail(h.path, why);
         if (h.rows != first.rows || h.columns != first.columns)
-            return fail(path, QStringLiteral("images differ in size (%1×%2 and %3×%4)").arg(first.columns).arg(first.rows).arg(h.columns).arg(h.rows));
+            return fail(path,
+                QStringLiteral("images differ in size (%1×%2 and %3×%4)")
+                    .arg(first.columns)
+                    .arg(first.rows)
+                    .arg(h.columns)
+                    .arg(h.rows));
     }
     if (headers.size() == 1 && first.frames > 1)
         return readDicomMultiFrame(path, first, options);
     if (std::any_of(headers.begin(), headers.end(), [](const DicomHeader &h) { return h.frames > 1; }))
-        return fail(path, QStringLiteral("the series mixes %1 files with multi-frame objects; open one multi-frame file on its own").arg(headers.size()));
+        return fail(path,
+            QStringLiteral("the series mixes %1 files with multi-frame objects; open one multi-frame file on its own")
+                .arg(headers.size()));
 
     QStringList warnings;
-    std::array<double, 6> iop{1, 0, 0, 0, 1, 0};
+    std::array<double, 6> iop { 1, 0, 0, 0, 1, 0 };
     if (first.orientation)
         iop = *first.orientation;
     else
         warnings << QStringLiteral("no ImageOrientationPatient: assuming axial slices");
-    const bool havePositions = std::all_of(headers.begin(), headers.end(), [](const DicomHeader &h) { return h.position.has_value(); });
-    const double fallback = first.spacingBetweenSlices > 0 ? first.spacingBetweenSlices : (first.sliceThickness > 0 ? first.sliceThickness : 1.0);
+    const bool havePositions
+        = std::all_of(headers.begin(), headers.end(), [](const DicomHeader &h) { return h.position.has_value(); });
+    const double fallback = first.spacingBetweenSlices > 0 ? first.spacingBetweenSlices
+                                                           : (first.sliceThickness > 0 ? first.sliceThickness : 1.0);
     std::vector<glm::dvec3> positions;
     std::vector<int> instances;
     for (const DicomHeader &h : headers) {
@@ -96,14 +109,17 @@ LoadResult readDicomSlices(const QString &path, const std::vector<DicomHeader> &
         positions.push_back(havePositions ? *h.position : glm::dvec3(0.0, 0.0, fallback * h.instanceNumber));
     }
     if (!havePositions && headers.size() > 1)
-        warnings << QStringLiteral("no ImagePositionPatient: slices ordered by InstanceNumber, %1 mm apart (from SliceThickness)").arg(fallback);
+        warnings << QStringLiteral(
+            "no ImagePositionPatient: slices ordered by InstanceNumber, %1 mm apart (from SliceThickness)")
+                        .arg(fallback);
     DicomStack stack = sortDicomStack(positions, iop, instances, fallback);
     warnings += stack.warnings;
 
     VolumeGeometry g;
     g.dims = glm::ivec3(first.columns, first.rows, int(stack.order.size()));
     if (first.pixelSpacing)
-        g.spacing = glm::dvec3(first.pixelSpacing->y, first.pixelSpacing->x, stack.sliceSpacing); // PixelSpacing = row\column
+        g.spacing
+            = glm::dvec3(first.pixelSpacing->y, first.pixelSpacing->x, stack.sliceSpacing); // PixelSpacing = row\column
     else {
         g.spacing = glm::dvec3(1.0, 1.0, stack.sliceSpacing);
         warnings << QStringLiteral("no PixelSpacing: assuming 1 mm pixels");
@@ -135,11 +151,13 @@ LoadResult readDicomSlices(const QString &path, const std::vector<DicomHeader> &
         auto pixels = DicomPixels::decode(*file, h, &error);
         if (!pixels)
             return fail(h.path, error);
-        eightBit = eightBit && h.bitsAllocated == 8 && h.pixelRepresentation == 0 && h.slope == 1.0 && h.intercept == 0.0;
+        eightBit
+            = eightBit && h.bitsAllocated == 8 && h.pixelRepresentation == 0 && h.slope == 1.0 && h.intercept == 0.0;
         pixels->convert(0, sliceVoxels, h.slope, h.intercept, vol->voxelType(),
-                        static_cast<char *>(vol->data()) + k * sliceVoxels * outSize);
+            static_cast<char *>(vol->data()) + k * sliceVoxels * outSize);
         if (h.hasModalityLut && k == 0)
-            warnings << QStringLiteral("the images carry a Modality LUT, which is not applied: values are stored pixel values");
+            warnings << QStringLiteral(
+                "the images carry a Modality LUT, which is not applied: values are stored pixel values");
     }
     vol = narrowDicomVolume(vol, eightBit, &error);
     if (!vol)
@@ -171,7 +189,7 @@ LoadResult readDicom(const QString &path, const LoadOptions &options)
             why = dicomUnsupportedReason(*h);
             if (!why.isEmpty())
                 return fail(path, why);
-            return h->frames > 1 ? readDicomMultiFrame(path, *h, options) : readDicomSlices(path, {*h}, options);
+            return h->frames > 1 ? readDicomMultiFrame(path, *h, options) : readDicomSlices(path, { *h }, options);
         }
     }
     // Scanning takes the first fifth of the progress bar, loading the rest.
@@ -187,15 +205,19 @@ LoadResult readDicom(const QString &path, const LoadOptions &options)
         return fail(path, report.error);
     std::size_t pick = 0;
     if (!options.seriesId.isEmpty()) {
-        auto it = std::find_if(series.begin(), series.end(), [&](const DicomSeriesInfo &s) { return s.id == options.seriesId; });
+        auto it = std::find_if(
+            series.begin(), series.end(), [&](const DicomSeriesInfo &s) { return s.id == options.seriesId; });
         if (it == series.end())
-            return fail(path, QStringLiteral("series %1 is not here (%2 series found)").arg(options.seriesId).arg(series.size()));
+            return fail(path,
+                QStringLiteral("series %1 is not here (%2 series found)").arg(options.seriesId).arg(series.size()));
         pick = std::size_t(it - series.begin());
     } else if (series.size() > 1) {
         QStringList names;
         for (const DicomSeriesInfo &s : series)
-            names << QStringLiteral("%1 (%2 %3, %4 images)").arg(s.id, s.modality, s.seriesDescription).arg(s.sliceCount);
-        return fail(path, QStringLiteral("%1 series found; choose one: %2").arg(series.size()).arg(names.join(QStringLiteral("; "))));
+            names
+                << QStringLiteral("%1 (%2 %3, %4 images)").arg(s.id, s.modality, s.seriesDescription).arg(s.sliceCount);
+        return fail(path,
+            QStringLiteral("%1 series found; choose one: %2").arg(series.size()).arg(names.join(QStringLiteral("; "))));
     }
     LoadOptions inner = options;
     if (options.progress)

@@ -52,11 +52,11 @@ std::vector<QString> collectFiles(const QString &path, DicomScanReport &r)
 } // namespace
 
 std::vector<DicomSeriesInfo> scanDicomHeaders(const QString &path, const std::function<bool(double)> &progress,
-                                              DicomScanReport *reportOut, std::vector<std::vector<DicomHeader>> *headersOut)
+    DicomScanReport *reportOut, std::vector<std::vector<DicomHeader>> *headersOut)
 {
     DicomScanReport local;
     DicomScanReport &r = reportOut ? *reportOut : local;
-    r = DicomScanReport{};
+    r = DicomScanReport {};
     std::vector<QString> files = collectFiles(path, r);
     if (!r.error.isEmpty())
         return {};
@@ -82,7 +82,8 @@ std::vector<DicomSeriesInfo> scanDicomHeaders(const QString &path, const std::fu
             continue;
         }
         if (!h->hasPixelData || h->rows <= 0 || h->columns <= 0) {
-            skip(r, files[i], QStringLiteral("no image pixel data (%1)").arg(h->modality.isEmpty() ? h->sopClassUid : h->modality));
+            skip(r, files[i],
+                QStringLiteral("no image pixel data (%1)").arg(h->modality.isEmpty() ? h->sopClassUid : h->modality));
             continue;
         }
         if (h->seriesInstanceUid.isEmpty())
@@ -101,7 +102,8 @@ std::vector<DicomSeriesInfo> scanDicomHeaders(const QString &path, const std::fu
         const DicomHeader &h = hs.front();
         DicomSeriesInfo s;
         const int part = ++seen[h.seriesInstanceUid];
-        s.id = perUid[h.seriesInstanceUid] > 1 ? QStringLiteral("%1#%2").arg(h.seriesInstanceUid).arg(part) : h.seriesInstanceUid;
+        s.id = perUid[h.seriesInstanceUid] > 1 ? QStringLiteral("%1#%2").arg(h.seriesInstanceUid).arg(part)
+                                               : h.seriesInstanceUid;
         s.seriesInstanceUid = h.seriesInstanceUid;
         s.patientName = h.patientName;
         s.patientId = h.patientId;
@@ -127,7 +129,8 @@ std::vector<DicomSeriesInfo> scanDicomHeaders(const QString &path, const std::fu
     return out;
 }
 
-std::vector<DicomSeriesInfo> scanDicom(const QString &path, const std::function<bool(double)> &progress, DicomScanReport *report)
+std::vector<DicomSeriesInfo> scanDicom(
+    const QString &path, const std::function<bool(double)> &progress, DicomScanReport *report)
 {
     return scanDicomHeaders(path, progress, report, nullptr);
 }

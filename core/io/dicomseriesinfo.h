@@ -22,7 +22,7 @@ struct DicomSeriesInfo
     int rows = 0;
     int columns = 0;
     int sliceCount = 0; // images (frames of a multi-frame file count one each)
-    QStringList files;  // in scan order; the reader sorts them geometrically
+    QStringList files; // in scan order; the reader sorts them geometrically
 };
 
 } // namespace palpate

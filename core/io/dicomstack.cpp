@@ -11,12 +11,15 @@ namespace {
 
 // Slicer's DICOMUtils uses 0.01 mm between gaps; DS values carry about six significant digits, so allow
 // a relative part too for large coordinates.
-double gapTolerance(double gap) { return std::max(0.01, 1e-3 * std::abs(gap)); }
+double gapTolerance(double gap)
+{
+    return std::max(0.01, 1e-3 * std::abs(gap));
+}
 
 } // namespace
 
 DicomStack sortDicomStack(const std::vector<glm::dvec3> &positions, const std::array<double, 6> &iop,
-                          const std::vector<int> &instanceNumbers, double fallbackSpacing)
+    const std::vector<int> &instanceNumbers, double fallbackSpacing)
 {
     DicomStack s;
     const int n = int(positions.size());
@@ -52,7 +55,8 @@ DicomStack sortDicomStack(const std::vector<glm::dvec3> &positions, const std::a
         s.origin = positions[std::size_t(idx.front())];
         s.warnings << QStringLiteral("all %1 images share one position along the slice normal (projections or a time "
                                      "series?): stacked by InstanceNumber %2 mm apart, the geometry is not physical")
-                          .arg(n).arg(fallbackSpacing);
+                          .arg(n)
+                          .arg(fallbackSpacing);
         return s;
     }
 
@@ -67,8 +71,11 @@ DicomStack sortDicomStack(const std::vector<glm::dvec3> &positions, const std::a
         kept.push_back(i);
     }
     if (dropped > 0)
-        s.warnings << QStringLiteral("%1 image(s) repeat a slice position (multi-echo, 4D or duplicate files?): kept the "
-                                     "first image at each of the %2 positions").arg(dropped).arg(kept.size());
+        s.warnings << QStringLiteral(
+            "%1 image(s) repeat a slice position (multi-echo, 4D or duplicate files?): kept the "
+            "first image at each of the %2 positions")
+                          .arg(dropped)
+                          .arg(kept.size());
     s.order = kept;
     s.origin = positions[std::size_t(kept.front())];
     const int m = int(kept.size());
@@ -91,11 +98,18 @@ DicomStack sortDicomStack(const std::vector<glm::dvec3> &positions, const std::a
             missing += int(std::lround(g / median)) - 1;
     }
     if (missing > 0)
-        s.warnings << QStringLiteral("about %1 missing slice(s): gaps between slices range from %2 to %3 mm (typical %4 mm)")
-                          .arg(missing).arg(*minIt, 0, 'g', 6).arg(*maxIt, 0, 'g', 6).arg(median, 0, 'g', 6);
+        s.warnings << QStringLiteral(
+            "about %1 missing slice(s): gaps between slices range from %2 to %3 mm (typical %4 mm)")
+                          .arg(missing)
+                          .arg(*minIt, 0, 'g', 6)
+                          .arg(*maxIt, 0, 'g', 6)
+                          .arg(median, 0, 'g', 6);
     else if (*maxIt - *minIt > gapTolerance(median))
-        s.warnings << QStringLiteral("slices are not equally spaced (gaps from %1 to %2 mm); using the mean spacing %3 mm")
-                          .arg(*minIt, 0, 'g', 6).arg(*maxIt, 0, 'g', 6).arg(s.sliceSpacing, 0, 'g', 6);
+        s.warnings << QStringLiteral(
+            "slices are not equally spaced (gaps from %1 to %2 mm); using the mean spacing %3 mm")
+                          .arg(*minIt, 0, 'g', 6)
+                          .arg(*maxIt, 0, 'g', 6)
+                          .arg(s.sliceSpacing, 0, 'g', 6);
 
     // Gantry tilt: the slice vector leaves the normal; a direction matrix cannot hold the shear.
     const glm::dvec3 along = positions[std::size_t(kept.back())] - positions[std::size_t(kept.front())];
@@ -103,7 +117,8 @@ DicomStack sortDicomStack(const std::vector<glm::dvec3> &positions, const std::a
     if (len > 0.0) {
         const double angle = std::acos(std::clamp(glm::dot(along / len, normal), -1.0, 1.0)) * 180.0 / M_PI;
         if (angle > 0.5)
-            s.warnings << QStringLiteral("the stack is sheared by %1° (gantry tilt?): shown unsheared along the slice normal")
+            s.warnings << QStringLiteral(
+                "the stack is sheared by %1° (gantry tilt?): shown unsheared along the slice normal")
                               .arg(angle, 0, 'f', 1);
     }
     return s;

@@ -15,8 +15,8 @@ namespace palpate {
 struct DicomStack
 {
     std::vector<int> order; // indices into the input, first slice first; duplicates at one position dropped
-    glm::dvec3 origin{0.0};
-    glm::dmat3 direction{1.0};
+    glm::dvec3 origin { 0.0 };
+    glm::dmat3 direction { 1.0 };
     double sliceSpacing = 1.0;
     QStringList warnings;
 };
@@ -24,6 +24,6 @@ struct DicomStack
 // positions: one ImagePositionPatient per image (LPS mm); orientation: the shared IOP; instanceNumbers break
 // ties and order images without usable positions. fallbackSpacing is used when positions cannot give one.
 DicomStack sortDicomStack(const std::vector<glm::dvec3> &positions, const std::array<double, 6> &orientation,
-                          const std::vector<int> &instanceNumbers, double fallbackSpacing);
+    const std::vector<int> &instanceNumbers, double fallbackSpacing);
 
 } // namespace palpate

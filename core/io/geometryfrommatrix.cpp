@@ -6,7 +6,8 @@
 namespace palpate {
 
 namespace {
-const glm::dmat4 kFlipXY = glm::dmat4(glm::dvec4(-1, 0, 0, 0), glm::dvec4(0, -1, 0, 0), glm::dvec4(0, 0, 1, 0), glm::dvec4(0, 0, 0, 1));
+const glm::dmat4 kFlipXY
+    = glm::dmat4(glm::dvec4(-1, 0, 0, 0), glm::dvec4(0, -1, 0, 0), glm::dvec4(0, 0, 1, 0), glm::dvec4(0, 0, 0, 1));
 }
 
 bool geometryFromLpsAffine(const glm::dmat4 &a, VolumeGeometry &g, QStringList *warnings, QString *error)
@@ -33,10 +34,11 @@ bool geometryFromLpsAffine(const glm::dmat4 &a, VolumeGeometry &g, QStringList *
             *error = QStringLiteral("the orientation matrix is singular");
         return false;
     }
-    const double shear = std::max({std::abs(glm::dot(g.direction[0], g.direction[1])), std::abs(glm::dot(g.direction[0], g.direction[2])),
-                                   std::abs(glm::dot(g.direction[1], g.direction[2]))});
+    const double shear = std::max({ std::abs(glm::dot(g.direction[0], g.direction[1])),
+        std::abs(glm::dot(g.direction[0], g.direction[2])), std::abs(glm::dot(g.direction[1], g.direction[2])) });
     if (shear > 1e-3 && warnings)
-        *warnings << QStringLiteral("the axes are not orthogonal (sheared affine, cos %1): kept as written").arg(shear, 0, 'g', 3);
+        *warnings << QStringLiteral("the axes are not orthogonal (sheared affine, cos %1): kept as written")
+                         .arg(shear, 0, 'g', 3);
     return true;
 }
 
@@ -54,6 +56,9 @@ glm::dmat4 lpsAffine(const VolumeGeometry &g)
     return a;
 }
 
-glm::dmat4 rasAffine(const VolumeGeometry &g) { return kFlipXY * lpsAffine(g); }
+glm::dmat4 rasAffine(const VolumeGeometry &g)
+{
+    return kFlipXY * lpsAffine(g);
+}
 
 } // namespace palpate

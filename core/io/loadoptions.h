@@ -17,9 +17,9 @@ struct RawParameters
 {
     std::optional<glm::ivec3> dims;
     std::optional<VoxelType> type;
-    std::optional<bool> bigEndian;   // default little-endian
+    std::optional<bool> bigEndian; // default little-endian
     std::optional<std::int64_t> headerSkip; // bytes; default 0
-    std::optional<glm::dvec3> spacing;      // mm; default 1 1 1
+    std::optional<glm::dvec3> spacing; // mm; default 1 1 1
 
     bool complete() const { return dims.has_value() && type.has_value(); }
 };

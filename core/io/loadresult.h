@@ -14,8 +14,8 @@ struct LoadResult
 {
     VolumePtr volume;
     QString path;
-    QString error;           // empty on success; a sentence a user can act on
-    QStringList warnings;    // loaded, but something deserves attention (non-uniform spacing, ...)
+    QString error; // empty on success; a sentence a user can act on
+    QStringList warnings; // loaded, but something deserves attention (non-uniform spacing, ...)
     bool needsRawParameters = false; // a headerless file: ask for dims/type (the RAW import dialog)
     bool cancelled = false;
 
@@ -23,8 +23,8 @@ struct LoadResult
     QString message() const { return path.isEmpty() ? error : QStringLiteral("%1: %2").arg(path, error); }
 
     // A loaded volume; each warning is also logged under `category`, naming the file.
-    static LoadResult success(const QString &path, VolumePtr volume, QStringList warnings,
-                              const QLoggingCategory &category)
+    static LoadResult success(
+        const QString &path, VolumePtr volume, QStringList warnings, const QLoggingCategory &category)
     {
         for (const QString &w : warnings)
             qCWarning(category).noquote() << path << w;

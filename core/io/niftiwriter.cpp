@@ -17,13 +17,20 @@ namespace {
 int niftiType(VoxelType t)
 {
     switch (t) {
-    case VoxelType::UInt8: return NIFTI_TYPE_UINT8;
-    case VoxelType::Int8: return NIFTI_TYPE_INT8;
-    case VoxelType::UInt16: return NIFTI_TYPE_UINT16;
-    case VoxelType::Int16: return NIFTI_TYPE_INT16;
-    case VoxelType::UInt32: return NIFTI_TYPE_UINT32;
-    case VoxelType::Int32: return NIFTI_TYPE_INT32;
-    case VoxelType::Float32: break;
+    case VoxelType::UInt8:
+        return NIFTI_TYPE_UINT8;
+    case VoxelType::Int8:
+        return NIFTI_TYPE_INT8;
+    case VoxelType::UInt16:
+        return NIFTI_TYPE_UINT16;
+    case VoxelType::Int16:
+        return NIFTI_TYPE_INT16;
+    case VoxelType::UInt32:
+        return NIFTI_TYPE_UINT32;
+    case VoxelType::Int32:
+        return NIFTI_TYPE_INT32;
+    case VoxelType::Float32:
+        break;
     }
     return NIFTI_TYPE_FLOAT32;
 }
@@ -39,16 +46,17 @@ bool writeNiftiFile(const Volume &v, const QString &path, QString *error)
     (void)quiet;
     const glm::ivec3 d = v.dims();
     const bool big = d.x > 32767 || d.y > 32767 || d.z > 32767; // NIfTI-1 stores dims as int16
-    const int64_t dims[8] = {3, d.x, d.y, d.z, 1, 1, 1, 1};
+    const int64_t dims[8] = { 3, d.x, d.y, d.z, 1, 1, 1, 1 };
     // Header only (data_fill 0): the voxels are borrowed below and detached again before freeing.
-    std::unique_ptr<nifti_image, decltype(&nifti_image_free)> nim(nifti_make_new_nim(dims, niftiType(v.voxelType()), 0), &nifti_image_free);
+    std::unique_ptr<nifti_image, decltype(&nifti_image_free)> nim(
+        nifti_make_new_nim(dims, niftiType(v.voxelType()), 0), &nifti_image_free);
     if (!nim) {
         *error = QStringLiteral("nifticlib could not create a header");
         return false;
     }
     const VolumeGeometry &g = v.geometry();
     const glm::dmat4 ras = rasAffine(g);
-    nifti_dmat44 m{};
+    nifti_dmat44 m {};
     for (int r = 0; r < 4; ++r)
         for (int c = 0; c < 4; ++c)
             m.m[r][c] = ras[c][r];
@@ -88,12 +96,14 @@ bool writeNiftiFile(const Volume &v, const QString &path, QString *error)
     if (fp)
         znzclose(fp);
     // nifticlib reports write errors only on stderr: read the header back and check the length instead.
-    std::unique_ptr<nifti_image, decltype(&nifti_image_free)> back(nifti_image_read(name.constData(), 0), &nifti_image_free);
+    std::unique_ptr<nifti_image, decltype(&nifti_image_free)> back(
+        nifti_image_read(name.constData(), 0), &nifti_image_free);
     if (!back || back->nx != d.x || back->ny != d.y || back->nz != d.z) {
         *error = QStringLiteral("nifticlib could not write %1").arg(path);
         return false;
     }
-    if (!nifti_is_gzfile(name.constData()) && nifti_get_filesize(name.constData()) < back->iname_offset + v.byteSize()) {
+    if (!nifti_is_gzfile(name.constData())
+        && nifti_get_filesize(name.constData()) < back->iname_offset + v.byteSize()) {
         *error = QStringLiteral("nifticlib wrote a short file (disk full?)");
         return false;
     }

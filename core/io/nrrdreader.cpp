@@ -52,17 +52,27 @@ std::optional<VoxelType> volumeTypeFor(int t, bool *lossy)
 {
     *lossy = false;
     switch (t) {
-    case nrrdTypeChar: return VoxelType::Int8;
-    case nrrdTypeUChar: return VoxelType::UInt8;
-    case nrrdTypeShort: return VoxelType::Int16;
-    case nrrdTypeUShort: return VoxelType::UInt16;
-    case nrrdTypeInt: return VoxelType::Int32;
-    case nrrdTypeUInt: return VoxelType::UInt32;
-    case nrrdTypeFloat: return VoxelType::Float32;
+    case nrrdTypeChar:
+        return VoxelType::Int8;
+    case nrrdTypeUChar:
+        return VoxelType::UInt8;
+    case nrrdTypeShort:
+        return VoxelType::Int16;
+    case nrrdTypeUShort:
+        return VoxelType::UInt16;
+    case nrrdTypeInt:
+        return VoxelType::Int32;
+    case nrrdTypeUInt:
+        return VoxelType::UInt32;
+    case nrrdTypeFloat:
+        return VoxelType::Float32;
     case nrrdTypeLLong:
     case nrrdTypeULLong:
-    case nrrdTypeDouble: *lossy = true; return VoxelType::Float32;
-    default: return std::nullopt;
+    case nrrdTypeDouble:
+        *lossy = true;
+        return VoxelType::Float32;
+    default:
+        return std::nullopt;
     }
 }
 
@@ -96,7 +106,8 @@ bool hasNrrdMagicLine(const QString &path)
     if (!f.open(QIODevice::ReadOnly))
         return false;
     const QByteArray head = f.read(9);
-    return head.size() == 9 && head.startsWith("NRRD000") && head[7] >= '1' && head[7] <= '5' && (head[8] == '\n' || head[8] == '\r');
+    return head.size() == 9 && head.startsWith("NRRD000") && head[7] >= '1' && head[7] <= '5'
+        && (head[8] == '\n' || head[8] == '\r');
 }
 
 LoadResult readNrrd(const QString &path, const LoadOptions &options)
@@ -107,7 +118,8 @@ LoadResult readNrrd(const QString &path, const LoadOptions &options)
     if (!looksLikeNrrd(path))
         return LoadResult::failure(path, QStringLiteral("not a NRRD file (no NRRD000X magic)"));
     if (!hasNrrdMagicLine(path))
-        return LoadResult::failure(path, QStringLiteral("not a NRRD file this reader knows (the first line must be NRRD0001 to NRRD0005)"));
+        return LoadResult::failure(
+            path, QStringLiteral("not a NRRD file this reader knows (the first line must be NRRD0001 to NRRD0005)"));
     const QByteArray name = QFile::encodeName(path);
 
     // Header first (skipData), so the sizes are checked before teem allocates or reads anything.
@@ -118,17 +130,21 @@ LoadResult readNrrd(const QString &path, const LoadOptions &options)
         return LoadResult::failure(path, QStringLiteral("invalid NRRD header: %1").arg(teemError()));
     const unsigned dim = head->dim;
     if (dim < 2 || dim > 4)
-        return LoadResult::failure(path, QStringLiteral("%1-dimensional NRRD: Palpate loads 2D or 3D scalar images").arg(dim));
+        return LoadResult::failure(
+            path, QStringLiteral("%1-dimensional NRRD: Palpate loads 2D or 3D scalar images").arg(dim));
     unsigned first = 0;
     if (dim == 4) {
         if (head->axis[0].size != 1)
-            return LoadResult::failure(path, QStringLiteral("NRRD with %1 components per voxel (a vector or 4D image) is not supported").arg(head->axis[0].size));
+            return LoadResult::failure(path,
+                QStringLiteral("NRRD with %1 components per voxel (a vector or 4D image) is not supported")
+                    .arg(head->axis[0].size));
         first = 1;
     }
     bool lossy = false;
     const auto type = volumeTypeFor(head->type, &lossy);
     if (!type)
-        return LoadResult::failure(path, QStringLiteral("NRRD type %1 is not supported").arg(QString::fromLatin1(airEnumStr(nrrdType, head->type))));
+        return LoadResult::failure(path,
+            QStringLiteral("NRRD type %1 is not supported").arg(QString::fromLatin1(airEnumStr(nrrdType, head->type))));
     glm::ivec3 dims(1);
     for (unsigned a = first; a < dim; ++a) {
         if (head->axis[a].size < 1 || head->axis[a].size > size_t(std::numeric_limits<int>::max()))
@@ -141,9 +157,12 @@ LoadResult readNrrd(const QString &path, const LoadOptions &options)
         return LoadResult::failure(path, QStringLiteral("sizes %1×%2×%3 overflow").arg(dims.x).arg(dims.y).arg(dims.z));
     // teem allocates the whole array before it reads a byte: refuse what memory cannot hold, then sizes the data
     // cannot fill (a short raw file, a gzip stream too small to expand that far, a device or pipe as data file).
-    if (const QString why = checkVolumeAllocation(bytes, QStringLiteral("the NRRD array (%1×%2×%3 %4)")
-                                                             .arg(dims.x).arg(dims.y).arg(dims.z)
-                                                             .arg(QString::fromLatin1(airEnumStr(nrrdType, head->type))));
+    if (const QString why = checkVolumeAllocation(bytes,
+            QStringLiteral("the NRRD array (%1×%2×%3 %4)")
+                .arg(dims.x)
+                .arg(dims.y)
+                .arg(dims.z)
+                .arg(QString::fromLatin1(airEnumStr(nrrdType, head->type))));
         !why.isEmpty())
         return LoadResult::failure(path, why);
     if (nio->dataFNArr && nio->dataFNArr->len <= 1) {
@@ -157,19 +176,29 @@ LoadResult readNrrd(const QString &path, const LoadOptions &options)
         }
         const QFileInfo dataInfo(dataPath);
         if (!dataInfo.isFile())
-            return LoadResult::failure(path, QStringLiteral("the data file %1 is missing or not a regular file").arg(dataPath));
+            return LoadResult::failure(
+                path, QStringLiteral("the data file %1 is missing or not a regular file").arg(dataPath));
         const qint64 have = dataInfo.size() - std::max<qint64>(0, offset) - std::max<long>(0, nio->byteSkip);
         if (nio->encoding == nrrdEncodingRaw && nio->byteSkip >= 0 && nio->lineSkip == 0 && offset >= 0 && have < bytes)
-            return LoadResult::failure(path, QStringLiteral("truncated: %1 data bytes in %2, the header needs %3")
-                                                 .arg(std::max<qint64>(0, have)).arg(dataPath).arg(bytes));
+            return LoadResult::failure(path,
+                QStringLiteral("truncated: %1 data bytes in %2, the header needs %3")
+                    .arg(std::max<qint64>(0, have))
+                    .arg(dataPath)
+                    .arg(bytes));
         if (nio->encoding == nrrdEncodingGzip && !deflateCanHold(dataInfo.size(), bytes))
-            return LoadResult::failure(path, QStringLiteral("the gzip data in %1 (%2 bytes) cannot expand to the %3 bytes the header declares")
-                                                 .arg(dataPath).arg(dataInfo.size()).arg(bytes));
+            return LoadResult::failure(path,
+                QStringLiteral("the gzip data in %1 (%2 bytes) cannot expand to the %3 bytes the header declares")
+                    .arg(dataPath)
+                    .arg(dataInfo.size())
+                    .arg(bytes));
         // Text encodings spend at least two characters per value ("0 ") or per byte (hex).
         if ((nio->encoding == nrrdEncodingAscii && voxels > (dataInfo.size() + 1) / 2)
             || (nio->encoding == nrrdEncodingHex && bytes > dataInfo.size() / 2))
-            return LoadResult::failure(path, QStringLiteral("truncated: %1 holds %2 bytes of text, too few for the %3 values the header declares")
-                                                 .arg(dataPath).arg(dataInfo.size()).arg(voxels));
+            return LoadResult::failure(path,
+                QStringLiteral("truncated: %1 holds %2 bytes of text, too few for the %3 values the header declares")
+                    .arg(dataPath)
+                    .arg(dataInfo.size())
+                    .arg(voxels));
     }
     if (options.progress && !options.progress(0.0)) {
         LoadResult r = LoadResult::failure(path, QStringLiteral("loading cancelled"));
@@ -187,12 +216,18 @@ LoadResult readNrrd(const QString &path, const LoadOptions &options)
     bool ras = false;
     if (n->spaceDim == 3 || n->space != nrrdSpaceUnknown) {
         switch (n->space) {
-        case nrrdSpaceRightAnteriorSuperior: ras = true; break;
-        case nrrdSpaceLeftPosteriorSuperior: break;
-        case nrrdSpaceLeftAnteriorSuperior: break; // handled below: y flips
-        case nrrdSpaceScannerXYZ: break;           // DICOM scanner coordinates are LPS
-        default: warnings << QStringLiteral("space \"%1\" is not an anatomical space: taken as LPS")
-                                 .arg(QString::fromLatin1(airEnumStr(nrrdSpace, n->space)));
+        case nrrdSpaceRightAnteriorSuperior:
+            ras = true;
+            break;
+        case nrrdSpaceLeftPosteriorSuperior:
+            break;
+        case nrrdSpaceLeftAnteriorSuperior:
+            break; // handled below: y flips
+        case nrrdSpaceScannerXYZ:
+            break; // DICOM scanner coordinates are LPS
+        default:
+            warnings << QStringLiteral("space \"%1\" is not an anatomical space: taken as LPS")
+                            .arg(QString::fromLatin1(airEnumStr(nrrdSpace, n->space)));
         }
         for (unsigned a = first; a < dim; ++a) {
             const double *d = n->axis[a].spaceDirection;
@@ -207,9 +242,12 @@ LoadResult readNrrd(const QString &path, const LoadOptions &options)
         if (dim - first == 2)
             affine[2] = glm::dvec4(glm::normalize(glm::cross(glm::dvec3(affine[0]), glm::dvec3(affine[1]))), 0.0);
         const double *o = n->spaceOrigin;
-        affine[3] = glm::dvec4(std::isfinite(o[0]) ? o[0] : 0.0, std::isfinite(o[1]) ? o[1] : 0.0, std::isfinite(o[2]) ? o[2] : 0.0, 1.0);
+        affine[3] = glm::dvec4(
+            std::isfinite(o[0]) ? o[0] : 0.0, std::isfinite(o[1]) ? o[1] : 0.0, std::isfinite(o[2]) ? o[2] : 0.0, 1.0);
         if (n->space == nrrdSpaceLeftAnteriorSuperior)
-            affine = glm::dmat4(glm::dvec4(1, 0, 0, 0), glm::dvec4(0, -1, 0, 0), glm::dvec4(0, 0, 1, 0), glm::dvec4(0, 0, 0, 1)) * affine;
+            affine = glm::dmat4(glm::dvec4(1, 0, 0, 0), glm::dvec4(0, -1, 0, 0), glm::dvec4(0, 0, 1, 0),
+                         glm::dvec4(0, 0, 0, 1))
+                * affine;
     } else {
         // Old-style "spacings": no orientation, axis-aligned in LPS.
         for (unsigned a = first; a < dim; ++a) {
@@ -235,7 +273,8 @@ LoadResult readNrrd(const QString &path, const LoadOptions &options)
             dst[i] = T(nrrdDLookup[n->type](n->data, size_t(i)));
     });
     if (lossy)
-        warnings << QStringLiteral("%1 voxels converted to float32").arg(QString::fromLatin1(airEnumStr(nrrdType, n->type)));
+        warnings
+            << QStringLiteral("%1 voxels converted to float32").arg(QString::fromLatin1(airEnumStr(nrrdType, n->type)));
     vol->metadata.insert(QStringLiteral("Format"), QStringLiteral("NRRD"));
     for (unsigned i = 0; i < nrrdKeyValueSize(n.get()); ++i) {
         char *key = nullptr;

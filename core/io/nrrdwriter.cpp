@@ -14,13 +14,20 @@ namespace {
 int teemType(VoxelType t)
 {
     switch (t) {
-    case VoxelType::UInt8: return nrrdTypeUChar;
-    case VoxelType::Int8: return nrrdTypeChar;
-    case VoxelType::UInt16: return nrrdTypeUShort;
-    case VoxelType::Int16: return nrrdTypeShort;
-    case VoxelType::UInt32: return nrrdTypeUInt;
-    case VoxelType::Int32: return nrrdTypeInt;
-    case VoxelType::Float32: break;
+    case VoxelType::UInt8:
+        return nrrdTypeUChar;
+    case VoxelType::Int8:
+        return nrrdTypeChar;
+    case VoxelType::UInt16:
+        return nrrdTypeUShort;
+    case VoxelType::Int16:
+        return nrrdTypeShort;
+    case VoxelType::UInt32:
+        return nrrdTypeUInt;
+    case VoxelType::Int32:
+        return nrrdTypeInt;
+    case VoxelType::Float32:
+        break;
     }
     return nrrdTypeFloat;
 }
@@ -34,7 +41,10 @@ QString teemError()
 }
 
 // NRRD keys may not contain ":=" or newlines; values may not contain newlines.
-QByteArray cleanKey(const QString &k) { return k.simplified().replace(QLatin1String(":="), QLatin1String("_")).toUtf8(); }
+QByteArray cleanKey(const QString &k)
+{
+    return k.simplified().replace(QLatin1String(":="), QLatin1String("_")).toUtf8();
+}
 
 } // namespace
 
@@ -49,7 +59,7 @@ bool writeNrrdFile(const Volume &v, const QString &path, QString *error)
     std::unique_ptr<Nrrd, decltype(&nrrdNix)> n(nrrdNew(), &nrrdNix);
     std::unique_ptr<NrrdIoState, decltype(&nrrdIoStateNix)> nio(nrrdIoStateNew(), &nrrdIoStateNix);
     const glm::ivec3 d = v.dims();
-    size_t sizes[3] = {size_t(d.x), size_t(d.y), size_t(d.z)};
+    size_t sizes[3] = { size_t(d.x), size_t(d.y), size_t(d.z) };
     // teem takes a non-const pointer for reading and writing alike; writing does not modify the voxels.
     if (nrrdWrap_nva(n.get(), const_cast<void *>(v.data()), teemType(v.voxelType()), 3, sizes)) {
         *error = teemError();

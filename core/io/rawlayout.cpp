@@ -11,7 +11,7 @@ std::int64_t RawLayout::dataBytes() const
         return -1;
     const auto limit = std::numeric_limits<std::int64_t>::max();
     std::int64_t n = dims.x;
-    for (std::int64_t d : {std::int64_t(dims.y), std::int64_t(dims.z), std::int64_t(sampleBytes())}) {
+    for (std::int64_t d : { std::int64_t(dims.y), std::int64_t(dims.z), std::int64_t(sampleBytes()) }) {
         if (n > limit / d)
             return -1;
         n *= d;

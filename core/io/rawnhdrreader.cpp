@@ -125,7 +125,8 @@ std::optional<RawNhdrHeader> parseRawNhdr(const QString &nhdrPath, QString *erro
         for (auto it = vec.globalMatch(need("space directions")); it.hasNext();) {
             const auto v = parseVector(it.next().captured(0));
             if (!v)
-                return fail(QStringLiteral("space directions \"%1\" must be three vectors").arg(need("space directions")));
+                return fail(
+                    QStringLiteral("space directions \"%1\" must be three vectors").arg(need("space directions")));
             axes << *v;
         }
         if (axes.size() != 3)

@@ -26,17 +26,31 @@ void toHostOrder(void *p, std::size_t bytes, std::int64_t count, bool bigEndian)
     const auto n = qsizetype(count);
     if (bigEndian) {
         switch (bytes) {
-        case 2: qFromBigEndian<quint16>(p, n, p); break;
-        case 4: qFromBigEndian<quint32>(p, n, p); break;
-        case 8: qFromBigEndian<quint64>(p, n, p); break;
-        default: Q_ASSERT(false);
+        case 2:
+            qFromBigEndian<quint16>(p, n, p);
+            break;
+        case 4:
+            qFromBigEndian<quint32>(p, n, p);
+            break;
+        case 8:
+            qFromBigEndian<quint64>(p, n, p);
+            break;
+        default:
+            Q_ASSERT(false);
         }
     } else {
         switch (bytes) {
-        case 2: qFromLittleEndian<quint16>(p, n, p); break;
-        case 4: qFromLittleEndian<quint32>(p, n, p); break;
-        case 8: qFromLittleEndian<quint64>(p, n, p); break;
-        default: Q_ASSERT(false);
+        case 2:
+            qFromLittleEndian<quint16>(p, n, p);
+            break;
+        case 4:
+            qFromLittleEndian<quint32>(p, n, p);
+            break;
+        case 8:
+            qFromLittleEndian<quint64>(p, n, p);
+            break;
+        default:
+            Q_ASSERT(false);
         }
     }
 }
@@ -61,13 +75,12 @@ std::optional<RawLayout> rawLayoutFromParameters(const RawParameters &p)
     return layout;
 }
 
-LoadResult readRawVolume(const QString &dataPath, const RawLayout &layout, const LoadOptions &options,
-                         const QString &reportPath)
+LoadResult readRawVolume(
+    const QString &dataPath, const RawLayout &layout, const LoadOptions &options, const QString &reportPath)
 {
     const QString path = reportPath.isEmpty() ? dataPath : reportPath;
-    const QString dataNote = reportPath.isEmpty() || reportPath == dataPath
-                                 ? QString()
-                                 : QStringLiteral(" (data file %1)").arg(dataPath);
+    const QString dataNote
+        = reportPath.isEmpty() || reportPath == dataPath ? QString() : QStringLiteral(" (data file %1)").arg(dataPath);
     auto fail = [&](const QString &why) { return LoadResult::failure(path, why + dataNote); };
 
     Q_ASSERT(!layout.float64Source || layout.type == VoxelType::Float32);
@@ -80,7 +93,9 @@ LoadResult readRawVolume(const QString &dataPath, const RawLayout &layout, const
     for (int a = 0; a < 3; ++a) {
         if (!(layout.spacing[a] > 0.0) || !std::isfinite(layout.spacing[a]))
             return fail(QStringLiteral("spacing %1 %2 %3 must be positive")
-                            .arg(layout.spacing.x).arg(layout.spacing.y).arg(layout.spacing.z));
+                            .arg(layout.spacing.x)
+                            .arg(layout.spacing.y)
+                            .arg(layout.spacing.z));
     }
 
     const QFileInfo info(dataPath);
@@ -94,7 +109,12 @@ LoadResult readRawVolume(const QString &dataPath, const RawLayout &layout, const
         skip = fileSize - bytes; // NRRD "byte skip: -1": the voxels are the last bytes of the file
     if (skip < 0 && layout.headerSkip == -1)
         return fail(QStringLiteral("file is %1 bytes, smaller than the %2 bytes of voxel data (%3×%4×%5 %6)")
-                        .arg(fileSize).arg(bytes).arg(d.x).arg(d.y).arg(d.z).arg(voxelTypeName(layout.type)));
+                        .arg(fileSize)
+                        .arg(bytes)
+                        .arg(d.x)
+                        .arg(d.y)
+                        .arg(d.z)
+                        .arg(voxelTypeName(layout.type)));
     if (skip < 0)
         return fail(QStringLiteral("header skip %1 is negative").arg(skip));
     if (skip > fileSize)
@@ -103,7 +123,11 @@ LoadResult readRawVolume(const QString &dataPath, const RawLayout &layout, const
         const std::int64_t expected = skip > std::numeric_limits<std::int64_t>::max() - bytes ? -1 : skip + bytes;
         return fail(QStringLiteral("file size does not match: expected %1 bytes (%2-byte header + %3×%4×%5 %6%7), "
                                    "actual %8 bytes")
-                        .arg(expected).arg(skip).arg(d.x).arg(d.y).arg(d.z)
+                        .arg(expected)
+                        .arg(skip)
+                        .arg(d.x)
+                        .arg(d.y)
+                        .arg(d.z)
                         .arg(layout.float64Source ? QStringLiteral("float64") : voxelTypeName(layout.type))
                         .arg(layout.float64Source ? QStringLiteral(" read as float32") : QString())
                         .arg(fileSize));
@@ -137,7 +161,8 @@ LoadResult readRawVolume(const QString &dataPath, const RawLayout &layout, const
         const qint64 got = file.read(static_cast<char *>(dst), want);
         if (got != want)
             return fail(QStringLiteral("read failed at byte %1 of %2: %3")
-                            .arg(skip + done).arg(fileSize)
+                            .arg(skip + done)
+                            .arg(fileSize)
                             .arg(got < 0 ? file.errorString() : QStringLiteral("file ended early")));
         toHostOrder(dst, sample, want / std::int64_t(sample), layout.bigEndian);
         if (layout.float64Source) {
@@ -156,8 +181,8 @@ LoadResult readRawVolume(const QString &dataPath, const RawLayout &layout, const
     volume->metadata.insert(QStringLiteral("dataFile"), info.absoluteFilePath());
     if (!volume->metadata.contains(QStringLiteral("format")))
         volume->metadata.insert(QStringLiteral("format"), QStringLiteral("RAW"));
-    volume->metadata.insert(QStringLiteral("byteOrder"), layout.bigEndian ? QStringLiteral("big-endian")
-                                                                           : QStringLiteral("little-endian"));
+    volume->metadata.insert(
+        QStringLiteral("byteOrder"), layout.bigEndian ? QStringLiteral("big-endian") : QStringLiteral("little-endian"));
     if (skip > 0)
         volume->metadata.insert(QStringLiteral("headerSkip"), QString::number(skip));
     qCDebug(lcIo) << "read" << dataPath << d.x << d.y << d.z << voxelTypeName(layout.type) << mib(bytes) << "MiB";

@@ -19,13 +19,20 @@ constexpr std::int64_t kChunkBytes = 8 << 20;
 QString voreenFormat(VoxelType type)
 {
     switch (type) {
-    case VoxelType::UInt8: return QStringLiteral("UCHAR");
-    case VoxelType::Int8: return QStringLiteral("CHAR");
-    case VoxelType::UInt16: return QStringLiteral("USHORT");
-    case VoxelType::Int16: return QStringLiteral("SHORT");
-    case VoxelType::UInt32: return QStringLiteral("UINT");
-    case VoxelType::Int32: return QStringLiteral("INT");
-    case VoxelType::Float32: break;
+    case VoxelType::UInt8:
+        return QStringLiteral("UCHAR");
+    case VoxelType::Int8:
+        return QStringLiteral("CHAR");
+    case VoxelType::UInt16:
+        return QStringLiteral("USHORT");
+    case VoxelType::Int16:
+        return QStringLiteral("SHORT");
+    case VoxelType::UInt32:
+        return QStringLiteral("UINT");
+    case VoxelType::Int32:
+        return QStringLiteral("INT");
+    case VoxelType::Float32:
+        break;
     }
     return QStringLiteral("FLOAT");
 }
@@ -33,13 +40,20 @@ QString voreenFormat(VoxelType type)
 QString nrrdType(VoxelType type)
 {
     switch (type) {
-    case VoxelType::UInt8: return QStringLiteral("uchar");
-    case VoxelType::Int8: return QStringLiteral("signed char");
-    case VoxelType::UInt16: return QStringLiteral("ushort");
-    case VoxelType::Int16: return QStringLiteral("short");
-    case VoxelType::UInt32: return QStringLiteral("uint");
-    case VoxelType::Int32: return QStringLiteral("int");
-    case VoxelType::Float32: break;
+    case VoxelType::UInt8:
+        return QStringLiteral("uchar");
+    case VoxelType::Int8:
+        return QStringLiteral("signed char");
+    case VoxelType::UInt16:
+        return QStringLiteral("ushort");
+    case VoxelType::Int16:
+        return QStringLiteral("short");
+    case VoxelType::UInt32:
+        return QStringLiteral("uint");
+    case VoxelType::Int32:
+        return QStringLiteral("int");
+    case VoxelType::Float32:
+        break;
     }
     return QStringLiteral("float");
 }
@@ -72,12 +86,13 @@ QString headerText(const Volume &volume, const QString &dataName, RawHeaderKind 
     t += QStringLiteral("type: %1\ndimension: 3\nspace: left-posterior-superior\n").arg(nrrdType(volume.voxelType()));
     t += QStringLiteral("sizes: %1 %2 %3\n").arg(g.dims.x).arg(g.dims.y).arg(g.dims.z);
     t += QStringLiteral("space directions: %1 %2 %3\n")
-             .arg(vec(g.direction[0] * g.spacing.x), vec(g.direction[1] * g.spacing.y), vec(g.direction[2] * g.spacing.z));
+             .arg(vec(g.direction[0] * g.spacing.x), vec(g.direction[1] * g.spacing.y),
+                 vec(g.direction[2] * g.spacing.z));
     t += QStringLiteral("kinds: domain domain domain\nendian: little\nencoding: raw\n");
     t += QStringLiteral("space origin: %1\n").arg(vec(g.origin));
     // The keys that describe the file a volume was read from would be wrong for the file written here.
-    static const QStringList sourceKeys{QStringLiteral("dataFile"), QStringLiteral("format"),
-                                        QStringLiteral("byteOrder"), QStringLiteral("headerSkip")};
+    static const QStringList sourceKeys { QStringLiteral("dataFile"), QStringLiteral("format"),
+        QStringLiteral("byteOrder"), QStringLiteral("headerSkip") };
     for (auto it = volume.metadata.cbegin(); it != volume.metadata.cend(); ++it) {
         // key:=value may not hold a newline or ":=" in the key
         if (!sourceKeys.contains(it.key()) && !it.key().contains(QStringLiteral(":="))

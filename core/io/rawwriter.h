@@ -8,15 +8,15 @@
 namespace palpate {
 
 enum class RawHeaderKind {
-    Nhdr,      // NRRD0004 detached header: keeps spacing, origin and direction (LPS)
+    Nhdr, // NRRD0004 detached header: keeps spacing, origin and direction (LPS)
     VoreenDat, // Voreen .dat text header: keeps spacing only
 };
 
 struct WriteResult
 {
-    QString path;       // the file that failed, or the header written
-    QString error;      // empty on success
-    QString dataPath;   // the RAW file written
+    QString path; // the file that failed, or the header written
+    QString error; // empty on success
+    QString dataPath; // the RAW file written
     QString headerPath; // the header written beside it
     bool ok() const { return error.isEmpty(); }
     QString message() const { return QStringLiteral("%1: %2").arg(path, error); }

@@ -9,7 +9,7 @@ namespace palpate {
 std::optional<SciVisName> parseSciVisName(const QString &fileName)
 {
     static const QRegularExpression re(QStringLiteral("^(.*)_([0-9]+)x([0-9]+)x([0-9]+)_([a-z0-9]+)\\.raw$"),
-                                       QRegularExpression::CaseInsensitiveOption);
+        QRegularExpression::CaseInsensitiveOption);
     const QRegularExpressionMatch m = re.match(QFileInfo(fileName).fileName());
     if (!m.hasMatch())
         return std::nullopt;

@@ -16,7 +16,7 @@ namespace palpate {
 struct SciVisName
 {
     QString name;
-    glm::ivec3 dims{0};
+    glm::ivec3 dims { 0 };
     VoxelType type = VoxelType::UInt8;
     bool float64 = false; // "float64": narrowed to float32 when read (type is then Float32)
 };

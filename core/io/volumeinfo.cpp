@@ -9,7 +9,7 @@ namespace {
 
 QJsonArray toArray(const glm::dvec3 &v)
 {
-    return QJsonArray{v.x, v.y, v.z};
+    return QJsonArray { v.x, v.y, v.z };
 }
 
 QString vecText(const glm::dvec3 &v)
@@ -28,16 +28,16 @@ QJsonObject volumeInfoJson(const Volume &volume, const QString &source)
     QJsonArray direction;
     for (int col = 0; col < 3; ++col)
         direction.append(toArray(g.direction[col]));
-    return QJsonObject{
-        {QStringLiteral("source"), source},
-        {QStringLiteral("dims"), QJsonArray{g.dims.x, g.dims.y, g.dims.z}},
-        {QStringLiteral("voxel_type"), voxelTypeName(volume.voxelType())},
-        {QStringLiteral("spacing_mm"), toArray(g.spacing)},
-        {QStringLiteral("origin_lps_mm"), toArray(g.origin)},
-        {QStringLiteral("direction_columns_lps"), direction},
-        {QStringLiteral("value_range"), QJsonArray{volume.minValue(), volume.maxValue()}},
-        {QStringLiteral("bytes"), double(volume.byteSize())},
-        {QStringLiteral("metadata"), meta},
+    return QJsonObject {
+        { QStringLiteral("source"), source },
+        { QStringLiteral("dims"), QJsonArray { g.dims.x, g.dims.y, g.dims.z } },
+        { QStringLiteral("voxel_type"), voxelTypeName(volume.voxelType()) },
+        { QStringLiteral("spacing_mm"), toArray(g.spacing) },
+        { QStringLiteral("origin_lps_mm"), toArray(g.origin) },
+        { QStringLiteral("direction_columns_lps"), direction },
+        { QStringLiteral("value_range"), QJsonArray { volume.minValue(), volume.maxValue() } },
+        { QStringLiteral("bytes"), double(volume.byteSize()) },
+        { QStringLiteral("metadata"), meta },
     };
 }
 
@@ -62,9 +62,13 @@ QString volumeSummary(const Volume &volume)
 {
     const VolumeGeometry &g = volume.geometry();
     return QStringLiteral("%1×%2×%3 %4, %5×%6×%7 mm")
-        .arg(g.dims.x).arg(g.dims.y).arg(g.dims.z)
+        .arg(g.dims.x)
+        .arg(g.dims.y)
+        .arg(g.dims.z)
         .arg(voxelTypeName(volume.voxelType()))
-        .arg(g.spacing.x, 0, 'g', 4).arg(g.spacing.y, 0, 'g', 4).arg(g.spacing.z, 0, 'g', 4);
+        .arg(g.spacing.x, 0, 'g', 4)
+        .arg(g.spacing.y, 0, 'g', 4)
+        .arg(g.spacing.z, 0, 'g', 4);
 }
 
 } // namespace palpate

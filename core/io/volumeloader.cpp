@@ -3,9 +3,9 @@
 
 #include "core/io/denreader.h"
 #include "core/io/dicomreader.h"
+#include "core/io/iologging.h"
 #include "core/io/niftireader.h"
 #include "core/io/nrrdreader.h"
-#include "core/io/iologging.h"
 #include "core/io/rawnhdrreader.h"
 #include "core/io/rawreader.h"
 #include "core/io/scivisname.h"
@@ -39,7 +39,7 @@ using ReadFunction = LoadResult (*)(const QString &, const LoadOptions &);
 struct ReaderEntry
 {
     const char *name;
-    ProbeFunction probe;  // true: this reader owns the file, and its answer (volume or error) is final
+    ProbeFunction probe; // true: this reader owns the file, and its answer (volume or error) is final
     ReadFunction read;
 };
 
@@ -86,17 +86,17 @@ bool probeDicom(const FileProbe &f)
         return true;
     const QString name = QFileInfo(f.path).fileName();
     const bool dicomName = f.suffix.isEmpty() || f.suffix == u"dcm" || f.suffix == u"ima" || f.suffix == u"dicom"
-                           || name.compare(QStringLiteral("DICOMDIR"), Qt::CaseInsensitive) == 0;
+        || name.compare(QStringLiteral("DICOMDIR"), Qt::CaseInsensitive) == 0;
     return dicomName && looksLikeDicom(f.path);
 }
 
 // Readers in the order they are tried; the first probe that answers true reads the file.
 constexpr ReaderEntry kReaders[] = {
-    {"NRRD", &probeNrrd, &readNrrd},
-    {"NIfTI", &probeNifti, &readNifti},
-    {"DICOM", &probeDicom, &readDicom},
-    {"DEN", &probeDen, &readDen},
-    {"Voreen .dat", &probeVoreenText, &readVoreenDat},
+    { "NRRD", &probeNrrd, &readNrrd },
+    { "NIfTI", &probeNifti, &readNifti },
+    { "DICOM", &probeDicom, &readDicom },
+    { "DEN", &probeDen, &readDen },
+    { "Voreen .dat", &probeVoreenText, &readVoreenDat },
 };
 
 // A `.dat` or `.nhdr` beside a headerless file that names it: opening foo.raw then works like opening foo.dat.

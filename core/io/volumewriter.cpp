@@ -39,7 +39,9 @@ bool saveVolume(const Volume &volume, const QString &path, QString *error)
     QTemporaryDir tmp;
     if (!tmp.isValid())
         return fail(QStringLiteral("no temporary folder: %1").arg(tmp.errorString()));
-    const QString suffix = nrrd ? QStringLiteral("volume.nrrd") : (lower.endsWith(u".gz") ? QStringLiteral("volume.nii.gz") : QStringLiteral("volume.nii"));
+    const QString suffix = nrrd
+        ? QStringLiteral("volume.nrrd")
+        : (lower.endsWith(u".gz") ? QStringLiteral("volume.nii.gz") : QStringLiteral("volume.nii"));
     const QString tmpPath = tmp.filePath(suffix);
     QString why;
     if (!(nrrd ? writeNrrdFile(volume, tmpPath, &why) : writeNiftiFile(volume, tmpPath, &why)))

@@ -22,11 +22,15 @@ struct VoreenFormat
 
 // Voreen's Format names for scalar volumes; USHORT_12 is 12-bit data stored in 16 bits.
 constexpr VoreenFormat kFormats[] = {
-    {"UCHAR", VoxelType::UInt8, false},   {"CHAR", VoxelType::Int8, false},
-    {"USHORT", VoxelType::UInt16, false}, {"USHORT_12", VoxelType::UInt16, false},
-    {"SHORT", VoxelType::Int16, false},   {"UINT", VoxelType::UInt32, false},
-    {"INT", VoxelType::Int32, false},     {"FLOAT", VoxelType::Float32, false},
-    {"DOUBLE", VoxelType::Float32, true},
+    { "UCHAR", VoxelType::UInt8, false },
+    { "CHAR", VoxelType::Int8, false },
+    { "USHORT", VoxelType::UInt16, false },
+    { "USHORT_12", VoxelType::UInt16, false },
+    { "SHORT", VoxelType::Int16, false },
+    { "UINT", VoxelType::UInt32, false },
+    { "INT", VoxelType::Int32, false },
+    { "FLOAT", VoxelType::Float32, false },
+    { "DOUBLE", VoxelType::Float32, true },
 };
 
 std::optional<glm::dvec3> parseTriple(const QString &text, bool integers)
@@ -95,11 +99,13 @@ std::optional<VoreenDatHeader> parseVoreenDat(const QString &datPath, QString *e
         } else if (key == u"Resolution") {
             resolution = parseTriple(value, true);
             if (!resolution)
-                return fail(QStringLiteral("line %1: Resolution needs three integers, got \"%2\"").arg(lineNo).arg(value));
+                return fail(
+                    QStringLiteral("line %1: Resolution needs three integers, got \"%2\"").arg(lineNo).arg(value));
         } else if (key == u"SliceThickness") {
             const auto s = parseTriple(value, false);
             if (!s)
-                return fail(QStringLiteral("line %1: SliceThickness needs three numbers, got \"%2\"").arg(lineNo).arg(value));
+                return fail(
+                    QStringLiteral("line %1: SliceThickness needs three numbers, got \"%2\"").arg(lineNo).arg(value));
             h.layout.spacing = *s;
         } else if (key == u"Format") {
             for (const VoreenFormat &f : kFormats) {
@@ -113,7 +119,8 @@ std::optional<VoreenDatHeader> parseVoreenDat(const QString &datPath, QString *e
                 h.layout.bigEndian = true;
             else if (value.compare(u"little-endian", Qt::CaseInsensitive) != 0)
                 return fail(QStringLiteral("line %1: ByteOrder must be little-endian or big-endian, got \"%2\"")
-                                .arg(lineNo).arg(value));
+                                .arg(lineNo)
+                                .arg(value));
         } else if (key == u"ObjectModel") {
             if (value.compare(u"I", Qt::CaseInsensitive) != 0)
                 return fail(QStringLiteral("ObjectModel %1 is not a scalar volume (only I is supported)").arg(value));
@@ -132,8 +139,7 @@ std::optional<VoreenDatHeader> parseVoreenDat(const QString &datPath, QString *e
     h.layout.dims = glm::ivec3(*resolution);
     h.layout.type = format->type;
     h.layout.float64Source = format->float64;
-    h.dataPath = QFileInfo(objectFile).isAbsolute() ? objectFile
-                                                     : QFileInfo(datPath).dir().filePath(objectFile);
+    h.dataPath = QFileInfo(objectFile).isAbsolute() ? objectFile : QFileInfo(datPath).dir().filePath(objectFile);
     h.warnings.removeDuplicates();
     return h;
 }

@@ -36,8 +36,8 @@ VolumePtr hydrogenOrbital(int n, QString *error)
                 row[i] = float(hydrogenOrbitalDensity(glm::dvec3(phantomCoordinate(i, n) * kHalfBoxBohr, y, z)));
         }
     });
-    volume->metadata.insert(QStringLiteral("description"),
-                            QStringLiteral("hydrogen 3d_z² orbital |ψ|², ±20 Bohr radii, %1×%1×%1").arg(n));
+    volume->metadata.insert(
+        QStringLiteral("description"), QStringLiteral("hydrogen 3d_z² orbital |ψ|², ±20 Bohr radii, %1×%1×%1").arg(n));
     volume->metadata.insert(QStringLiteral("modality"), QStringLiteral("synthetic"));
     volume->metadata.insert(QStringLiteral("units"), QStringLiteral("|ψ|² / peak"));
     volume->metadata.insert(QStringLiteral("format"), QStringLiteral("built-in phantom"));

@@ -5,7 +5,6 @@
 #include "core/phantom/shepplogan.h"
 #include "core/phantom/sphericalshell.h"
 
-
 namespace palpate {
 
 namespace {
@@ -18,9 +17,9 @@ struct PhantomEntry
 };
 
 constexpr PhantomEntry kPhantoms[] = {
-    {"shepp-logan", 256, &sheppLogan3D},
-    {"shell", 128, &sphericalShell},
-    {"orbital", 128, &hydrogenOrbital},
+    { "shepp-logan", 256, &sheppLogan3D },
+    { "shell", 128, &sphericalShell },
+    { "orbital", 128, &hydrogenOrbital },
 };
 
 } // namespace
@@ -64,8 +63,8 @@ LoadResult loadPhantom(const QString &source)
             r.volume->metadata.insert(QStringLiteral("source"), source);
         return r;
     }
-    return LoadResult::failure(source, QStringLiteral("unknown phantom \"%1\" (known: %2)")
-                                           .arg(parts[1], phantomNames().join(QStringLiteral(", "))));
+    return LoadResult::failure(source,
+        QStringLiteral("unknown phantom \"%1\" (known: %2)").arg(parts[1], phantomNames().join(QStringLiteral(", "))));
 }
 
 } // namespace palpate

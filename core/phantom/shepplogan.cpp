@@ -15,32 +15,32 @@ constexpr double kAirHU = -1000.0;
 
 struct EllipsoidParameters
 {
-    double hu;               // what this ellipsoid adds (see shepplogan.h)
-    double a, b, c;          // semi-axes
-    double x0, y0, z0;       // centre in the rotated frame, as phantom3d subtracts it
-    double phi, theta, psi;  // Euler angles in degrees
+    double hu; // what this ellipsoid adds (see shepplogan.h)
+    double a, b, c; // semi-axes
+    double x0, y0, z0; // centre in the rotated frame, as phantom3d subtracts it
+    double phi, theta, psi; // Euler angles in degrees
 };
 
 // phantom3d's modified_shepp_logan table: A replaced by the HU column, the geometry verbatim.
-constexpr std::array<EllipsoidParameters, 10> kTable{{
-    {+2000, .6900, .920, .810, 0, 0, 0, 0, 0, 0},
-    {-970, .6624, .874, .780, 0, -.0184, 0, 0, 0, 0},
-    {-25, .1100, .310, .220, .22, 0, 0, -18, 0, 10},
-    {-25, .1600, .410, .280, -.22, 0, 0, 18, 0, 10},
-    {+20, .2100, .250, .410, 0, .35, -.15, 0, 0, 0},
-    {+20, .0460, .046, .050, 0, .1, .25, 0, 0, 0},
-    {+20, .0460, .046, .050, 0, -.1, .25, 0, 0, 0},
-    {+20, .0460, .023, .050, -.08, -.605, 0, 0, 0, 0},
-    {+20, .0230, .023, .020, 0, -.606, 0, 0, 0, 0},
-    {+20, .0230, .046, .020, .06, -.605, 0, 0, 0, 0},
-}};
+constexpr std::array<EllipsoidParameters, 10> kTable { {
+    { +2000, .6900, .920, .810, 0, 0, 0, 0, 0, 0 },
+    { -970, .6624, .874, .780, 0, -.0184, 0, 0, 0, 0 },
+    { -25, .1100, .310, .220, .22, 0, 0, -18, 0, 10 },
+    { -25, .1600, .410, .280, -.22, 0, 0, 18, 0, 10 },
+    { +20, .2100, .250, .410, 0, .35, -.15, 0, 0, 0 },
+    { +20, .0460, .046, .050, 0, .1, .25, 0, 0, 0 },
+    { +20, .0460, .046, .050, 0, -.1, .25, 0, 0, 0 },
+    { +20, .0460, .023, .050, -.08, -.605, 0, 0, 0, 0 },
+    { +20, .0230, .023, .020, 0, -.606, 0, 0, 0, 0 },
+    { +20, .0230, .046, .020, .06, -.605, 0, 0, 0, 0 },
+} };
 
 struct Ellipsoid
 {
     double hu;
-    glm::dmat3 rotation;   // phantom3d's alpha: rotated = alpha · p
-    glm::dvec3 centre;     // in the rotated frame
-    glm::dvec3 invAxesSq;  // 1 / a², 1 / b², 1 / c²
+    glm::dmat3 rotation; // phantom3d's alpha: rotated = alpha · p
+    glm::dvec3 centre; // in the rotated frame
+    glm::dvec3 invAxesSq; // 1 / a², 1 / b², 1 / c²
     glm::dvec3 boundCentre; // the centre in phantom coordinates, for the bounding-sphere cull
     double boundRadius;
 
@@ -53,7 +53,7 @@ struct Ellipsoid
 
 std::array<Ellipsoid, 10> makeEllipsoids()
 {
-    std::array<Ellipsoid, 10> out{};
+    std::array<Ellipsoid, 10> out {};
     for (std::size_t e = 0; e < kTable.size(); ++e) {
         const EllipsoidParameters &t = kTable[e];
         const double phi = glm::radians(t.phi), theta = glm::radians(t.theta), psi = glm::radians(t.psi);
@@ -70,7 +70,7 @@ std::array<Ellipsoid, 10> makeEllipsoids()
         o.centre = glm::dvec3(t.x0, t.y0, t.z0);
         o.invAxesSq = 1.0 / glm::dvec3(t.a * t.a, t.b * t.b, t.c * t.c);
         o.boundCentre = glm::transpose(o.rotation) * o.centre;
-        o.boundRadius = std::max({t.a, t.b, t.c});
+        o.boundRadius = std::max({ t.a, t.b, t.c });
     }
     return out;
 }
@@ -103,7 +103,7 @@ VolumePtr sheppLogan3D(int n, QString *error)
     parallelForSlices(n, [&](int k) {
         // Phantom y is anterior, LPS y posterior: voxel row j sits at phantom y = −u(j).
         const double z = phantomCoordinate(k, n);
-        std::array<const Ellipsoid *, 10> inSlice{};
+        std::array<const Ellipsoid *, 10> inSlice {};
         std::size_t sliceCount = 0;
         for (const Ellipsoid &e : all) {
             if (std::abs(z - e.boundCentre.z) <= e.boundRadius)
@@ -111,7 +111,7 @@ VolumePtr sheppLogan3D(int n, QString *error)
         }
         for (int j = 0; j < n; ++j) {
             const double y = -phantomCoordinate(j, n);
-            std::array<const Ellipsoid *, 10> inRow{};
+            std::array<const Ellipsoid *, 10> inRow {};
             std::size_t rowCount = 0;
             for (std::size_t s = 0; s < sliceCount; ++s) {
                 if (std::abs(y - inSlice[s]->boundCentre.y) <= inSlice[s]->boundRadius)
@@ -130,7 +130,7 @@ VolumePtr sheppLogan3D(int n, QString *error)
         }
     });
     volume->metadata.insert(QStringLiteral("description"),
-                            QStringLiteral("3D modified Shepp–Logan head phantom (phantom3d), %1×%1×%1").arg(n));
+        QStringLiteral("3D modified Shepp–Logan head phantom (phantom3d), %1×%1×%1").arg(n));
     volume->metadata.insert(QStringLiteral("modality"), QStringLiteral("CT"));
     volume->metadata.insert(QStringLiteral("units"), QStringLiteral("HU"));
     volume->metadata.insert(QStringLiteral("DefaultTransferFunction"), QStringLiteral("phantom-shepp-logan"));

@@ -31,12 +31,12 @@ VolumePtr sphericalShell(int n, QString *error)
         for (int j = 0; j < n; ++j) {
             std::uint8_t *row = out + volume->linearIndex(0, j, k);
             for (int i = 0; i < n; ++i)
-                row[i] = sphericalShellValue(glm::dvec3(phantomCoordinate(i, n), phantomCoordinate(j, n),
-                                                        phantomCoordinate(k, n)));
+                row[i] = sphericalShellValue(
+                    glm::dvec3(phantomCoordinate(i, n), phantomCoordinate(j, n), phantomCoordinate(k, n)));
         }
     });
     volume->metadata.insert(QStringLiteral("description"),
-                            QStringLiteral("spherical shell (radii 0.6–0.8 of the half box), %1×%1×%1").arg(n));
+        QStringLiteral("spherical shell (radii 0.6–0.8 of the half box), %1×%1×%1").arg(n));
     volume->metadata.insert(QStringLiteral("modality"), QStringLiteral("synthetic"));
     volume->metadata.insert(QStringLiteral("format"), QStringLiteral("built-in phantom"));
     return volume;

@@ -14,7 +14,7 @@ namespace palpate {
 
 glm::ivec3 BrickRanges::defaultBrickSize(const glm::ivec3 &dims)
 {
-    const int m = std::max({dims.x, dims.y, dims.z});
+    const int m = std::max({ dims.x, dims.y, dims.z });
     constexpr int per = 64; // bricks per axis at most (and 2..32 voxels per brick)
     return glm::ivec3(std::clamp((m + per - 1) / per, 2, 32));
 }

@@ -16,13 +16,16 @@ namespace palpate {
 // include that border: a brick whose range maps to zero opacity cannot contribute, whatever the ray.
 struct BrickRanges
 {
-    glm::ivec3 brickSize{8}; // voxels per brick along each axis
-    glm::ivec3 count{0};     // bricks per axis
-    std::vector<float> lo;   // data units, brick x fastest
+    glm::ivec3 brickSize { 8 }; // voxels per brick along each axis
+    glm::ivec3 count { 0 }; // bricks per axis
+    std::vector<float> lo; // data units, brick x fastest
     std::vector<float> hi;
 
     std::int64_t brickCount() const { return std::int64_t(count.x) * count.y * count.z; }
-    std::int64_t index(int x, int y, int z) const { return x + std::int64_t(count.x) * (y + std::int64_t(count.y) * z); }
+    std::int64_t index(int x, int y, int z) const
+    {
+        return x + std::int64_t(count.x) * (y + std::int64_t(count.y) * z);
+    }
 
     // Parallel over brick slabs (QtConcurrent); a 512^3 volume takes a fraction of a second.
     static BrickRanges compute(const Volume &volume, const glm::ivec3 &brickSize);

@@ -67,12 +67,30 @@ void Camera::setStandardView(StandardView view, const glm::dvec3 &centre, double
     glm::dvec3 eye(0.0, -1.0, 0.0);
     glm::dvec3 upVec(0.0, 0.0, 1.0);
     switch (view) {
-    case StandardView::Anterior: eye = {0, -1, 0}; upVec = {0, 0, 1}; break;
-    case StandardView::Posterior: eye = {0, 1, 0}; upVec = {0, 0, 1}; break;
-    case StandardView::Left: eye = {1, 0, 0}; upVec = {0, 0, 1}; break;  // patient's left is +X
-    case StandardView::Right: eye = {-1, 0, 0}; upVec = {0, 0, 1}; break;
-    case StandardView::Superior: eye = {0, 0, 1}; upVec = {0, -1, 0}; break; // anterior at the top
-    case StandardView::Inferior: eye = {0, 0, -1}; upVec = {0, -1, 0}; break;
+    case StandardView::Anterior:
+        eye = { 0, -1, 0 };
+        upVec = { 0, 0, 1 };
+        break;
+    case StandardView::Posterior:
+        eye = { 0, 1, 0 };
+        upVec = { 0, 0, 1 };
+        break;
+    case StandardView::Left:
+        eye = { 1, 0, 0 };
+        upVec = { 0, 0, 1 };
+        break; // patient's left is +X
+    case StandardView::Right:
+        eye = { -1, 0, 0 };
+        upVec = { 0, 0, 1 };
+        break;
+    case StandardView::Superior:
+        eye = { 0, 0, 1 };
+        upVec = { 0, -1, 0 };
+        break; // anterior at the top
+    case StandardView::Inferior:
+        eye = { 0, 0, -1 };
+        upVec = { 0, -1, 0 };
+        break;
     }
     focalPoint = centre;
     position = centre + eye;
@@ -121,7 +139,7 @@ void Camera::zoom(double factor)
 glm::dvec2 Camera::imagePlaneScale(double aspect) const
 {
     const double h = orthographic ? parallelScale : std::tan(glm::radians(viewAngleDeg) * 0.5);
-    return {h * aspect, h};
+    return { h * aspect, h };
 }
 
 Ray Camera::rayThrough(const glm::dvec2 &ndc, double aspect) const
@@ -147,7 +165,8 @@ glm::dmat4 Camera::viewMatrix() const
 glm::dmat4 Camera::projectionMatrix(double aspect, double nearMm, double farMm) const
 {
     if (orthographic)
-        return glm::ortho(-parallelScale * aspect, parallelScale * aspect, -parallelScale, parallelScale, nearMm, farMm);
+        return glm::ortho(
+            -parallelScale * aspect, parallelScale * aspect, -parallelScale, parallelScale, nearMm, farMm);
     return glm::perspective(glm::radians(viewAngleDeg), aspect, nearMm, farMm);
 }
 

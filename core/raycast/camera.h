@@ -11,8 +11,8 @@ enum class StandardView { Anterior, Posterior, Left, Right, Superior, Inferior }
 
 struct Ray
 {
-    glm::dvec3 origin{0.0};
-    glm::dvec3 direction{0.0, 0.0, 1.0}; // unit length
+    glm::dvec3 origin { 0.0 };
+    glm::dvec3 direction { 0.0, 0.0, 1.0 }; // unit length
 };
 
 // An orbit camera in LPS millimetres with VTK's semantics (azimuth about the view-up through the focal point,
@@ -21,16 +21,16 @@ class Camera
 {
 public:
     // A default camera is the anterior view (StandardView::Anterior), superior up, as a view opens.
-    glm::dvec3 position{0.0, -1.0, 0.0};
-    glm::dvec3 focalPoint{0.0};
-    glm::dvec3 viewUp{0.0, 0.0, 1.0};
-    double viewAngleDeg = 30.0;   // vertical, perspective
+    glm::dvec3 position { 0.0, -1.0, 0.0 };
+    glm::dvec3 focalPoint { 0.0 };
+    glm::dvec3 viewUp { 0.0, 0.0, 1.0 };
+    double viewAngleDeg = 30.0; // vertical, perspective
     bool orthographic = false;
-    double parallelScale = 1.0;   // half the view height in mm, orthographic
+    double parallelScale = 1.0; // half the view height in mm, orthographic
 
     glm::dvec3 direction() const; // unit, eye toward focal point
-    glm::dvec3 right() const;     // unit
-    glm::dvec3 up() const;        // unit, orthogonal to direction
+    glm::dvec3 right() const; // unit
+    glm::dvec3 up() const; // unit, orthogonal to direction
     double distance() const;
 
     // Frames a sphere (centre, radius) keeping the current view direction: distance = radius / sin(angle/2).
@@ -39,7 +39,11 @@ public:
 
     void azimuth(double degrees);
     void elevation(double degrees);
-    void orbit(double azimuthDeg, double elevationDeg) { azimuth(azimuthDeg); elevation(elevationDeg); }
+    void orbit(double azimuthDeg, double elevationDeg)
+    {
+        azimuth(azimuthDeg);
+        elevation(elevationDeg);
+    }
     void orthogonalizeViewUp();
     // Moves eye and focal point in the view plane by a fraction of the view height (ndc units / 2).
     void pan(const glm::dvec2 &ndcDelta, double aspect);

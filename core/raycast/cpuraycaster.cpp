@@ -17,7 +17,7 @@ std::uint8_t toByte(float v)
 } // namespace
 
 CpuRayCaster::CpuRayCaster(ConstVolumePtr volume, const TransferFunction &tf, const RenderSettings &settings,
-                           const DisplacementField *field, int tableSize)
+    const DisplacementField *field, int tableSize)
     : m_volume(std::move(volume)), m_settings(settings), m_tableSize(std::max(2, tableSize)), m_tf(tf)
 {
     if (field && !field->isEmpty() && !field->isZero()) {
@@ -45,7 +45,7 @@ void CpuRayCaster::bake()
 {
     if (!m_volume)
         return;
-    const RayFrame f = makeRayFrame(m_volume->geometry(), baseMinSpacing(), Camera{}, 1.0, m_settings, 0.0);
+    const RayFrame f = makeRayFrame(m_volume->geometry(), baseMinSpacing(), Camera {}, 1.0, m_settings, 0.0);
     const double exponent = m_settings.blendMode == BlendMode::Composite ? double(f.opacityExponent) : 1.0;
     m_table = bakeTfTable(m_tf, m_lo, m_hi, m_tableSize, exponent);
 }
@@ -63,7 +63,8 @@ RayFrame CpuRayCaster::frameFor(const Camera &camera, double aspect) const
     if (m_field) {
         glm::dvec3 outLo, outHi;
         outwardExtentMm(*m_field, outLo, outHi);
-        rayGrowthMm(outLo, outHi, double(m_field->maxMagnitude()), std::clamp(m_settings.inverseIterations, 1, 16), baseMinSpacing(), lo, hi);
+        rayGrowthMm(outLo, outHi, double(m_field->maxMagnitude()), std::clamp(m_settings.inverseIterations, 1, 16),
+            baseMinSpacing(), lo, hi);
     }
     return makeRayFrame(m_volume->geometry(), baseMinSpacing(), camera, aspect, m_settings, lo, hi);
 }
@@ -107,7 +108,8 @@ CpuRayCaster::Sample CpuRayCaster::sampleAt(const glm::vec3 &y) const
     s.rest = restPosition(y, &s.lastArg);
     s.value = valueAt(s.rest);
     if (m_field) {
-        const bool in = glm::all(glm::greaterThanEqual(s.rest, glm::vec3(0.0f))) && glm::all(glm::lessThanEqual(s.rest, glm::vec3(1.0f)));
+        const bool in = glm::all(glm::greaterThanEqual(s.rest, glm::vec3(0.0f)))
+            && glm::all(glm::lessThanEqual(s.rest, glm::vec3(1.0f)));
         s.inside = in ? 1.0f : 0.0f;
     }
     return s;
@@ -167,7 +169,9 @@ glm::vec3 CpuRayCaster::castRay(const RayFrame &f, const TexRay &ray, float jitt
     case BlendMode::Maximum:
     case BlendMode::Minimum:
     case BlendMode::Average: {
-        float m = m_settings.blendMode == BlendMode::Maximum ? -1e30f : (m_settings.blendMode == BlendMode::Minimum ? 1e30f : 0.0f);
+        float m = m_settings.blendMode == BlendMode::Maximum
+            ? -1e30f
+            : (m_settings.blendMode == BlendMode::Minimum ? 1e30f : 0.0f);
         float count = 0.0f;
         for (int k = 0; k <= kEnd; ++k) {
             const Sample s = sampleAt(position(t0 + float(k) * f.step));

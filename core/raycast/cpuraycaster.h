@@ -26,7 +26,7 @@ public:
 
     // field may be null; a zero field is treated as none, exactly like the GL renderer does.
     CpuRayCaster(ConstVolumePtr volume, const TransferFunction &tf, const RenderSettings &settings,
-                 const DisplacementField *field = nullptr, int tableSize = defaultTableSize);
+        const DisplacementField *field = nullptr, int tableSize = defaultTableSize);
 
     RgbaImage render(const Camera &camera, int width, int height) const;
     // One pixel, premultiplied colour over the background, as floats in [0, 1].
@@ -46,10 +46,12 @@ public:
 private:
     struct Sample
     {
-        float value = 0.0f;  // TF texture coordinate (u + 0.5) / size, as the shader computes it
+        float value = 0.0f; // TF texture coordinate (u + 0.5) / size, as the shader computes it
         float inside = 1.0f; // 0 where the rest position falls outside the data
-        glm::vec3 rest{0.0f};
-        glm::vec3 lastArg{0.0f}; // where the last inverse iteration sampled the field (the shading correction's point)
+        glm::vec3 rest { 0.0f };
+        glm::vec3 lastArg {
+            0.0f
+        }; // where the last inverse iteration sampled the field (the shading correction's point)
     };
 
     glm::vec3 restPosition(const glm::vec3 &y, glm::vec3 *lastArg = nullptr) const;
@@ -70,7 +72,7 @@ private:
     TfTable m_table;
     int m_tableSize = defaultTableSize;
     TransferFunction m_tf;
-    glm::vec3 m_box{1.0f};
+    glm::vec3 m_box { 1.0f };
     double m_lo = 0.0;
     double m_hi = 1.0;
     double m_baseMinSpacing = 0.0; // 0: the sampled volume's own

@@ -14,7 +14,8 @@ namespace palpate {
 namespace {
 
 // Brick D's extent in box mm, grown outward on the grid's faces by outsideMm.
-void brickExtent(const glm::ivec3 &b, const glm::ivec3 &count, const glm::dvec3 &brickMm, double outsideMm, glm::dvec3 &lo, glm::dvec3 &hi)
+void brickExtent(const glm::ivec3 &b, const glm::ivec3 &count, const glm::dvec3 &brickMm, double outsideMm,
+    glm::dvec3 &lo, glm::dvec3 &hi)
 {
     lo = glm::dvec3(b) * brickMm;
     hi = lo + brickMm;
@@ -33,8 +34,8 @@ namespace {
 constexpr int maxReachRounds = 64;
 } // namespace
 
-std::vector<ReachBox> brickReach(const DisplacementField &field, const BrickRanges &ranges, const glm::dvec3 &brickMm, int iterations,
-                                 double outsideMm)
+std::vector<ReachBox> brickReach(const DisplacementField &field, const BrickRanges &ranges, const glm::dvec3 &brickMm,
+    int iterations, double outsideMm)
 {
     std::vector<ReachBox> reach(std::size_t(ranges.brickCount()));
     if (field.isEmpty() || iterations < 1)
@@ -47,7 +48,9 @@ std::vector<ReachBox> brickReach(const DisplacementField &field, const BrickRang
     // in O(1). A stroke moves a part of the grid, so most bricks end here instead of scanning their nodes.
     const glm::ivec3 n1 = n + 1;
     std::vector<std::int32_t> moved(std::size_t(n1.x) * std::size_t(n1.y) * std::size_t(n1.z), 0);
-    auto at = [&](int x, int y, int z) -> std::int32_t & { return moved[std::size_t(x + n1.x * (y + std::int64_t(n1.y) * z))]; };
+    auto at = [&](int x, int y, int z) -> std::int32_t & {
+        return moved[std::size_t(x + n1.x * (y + std::int64_t(n1.y) * z))];
+    };
     bool any = false;
     for (int z = 1; z <= n.z; ++z)
         for (int y = 1; y <= n.y; ++y)
@@ -55,15 +58,15 @@ std::vector<ReachBox> brickReach(const DisplacementField &field, const BrickRang
                 const std::size_t i = std::size_t(field.nodeIndex(x - 1, y - 1, z - 1));
                 const bool m = u[i] != glm::vec3(0.0f) || start[i] != glm::vec3(0.0f);
                 any = any || m;
-                at(x, y, z) = std::int32_t(m) + at(x - 1, y, z) + at(x, y - 1, z) + at(x, y, z - 1) - at(x - 1, y - 1, z) - at(x - 1, y, z - 1)
-                              - at(x, y - 1, z - 1) + at(x - 1, y - 1, z - 1);
+                at(x, y, z) = std::int32_t(m) + at(x - 1, y, z) + at(x, y - 1, z) + at(x, y, z - 1)
+                    - at(x - 1, y - 1, z) - at(x - 1, y, z - 1) - at(x, y - 1, z - 1) + at(x - 1, y - 1, z - 1);
             }
     if (!any)
         return reach;
     auto movedIn = [&](const glm::ivec3 &a, const glm::ivec3 &b) {
         const glm::ivec3 c = b + 1;
-        return at(c.x, c.y, c.z) - at(a.x, c.y, c.z) - at(c.x, a.y, c.z) - at(c.x, c.y, a.z) + at(a.x, a.y, c.z) + at(a.x, c.y, a.z)
-               + at(c.x, a.y, a.z) - at(a.x, a.y, a.z);
+        return at(c.x, c.y, c.z) - at(a.x, c.y, c.z) - at(c.x, a.y, c.z) - at(c.x, c.y, a.z) + at(a.x, a.y, c.z)
+            + at(a.x, c.y, a.z) + at(c.x, a.y, a.z) - at(a.x, a.y, a.z);
     };
     // The per-component range of `sign * v` over the nodes of the cells overlapping [lo, hi] (box mm): trilinear
     // interpolation stays within it (positions beyond the grid clamp to its border nodes, which are in range).
@@ -109,23 +112,27 @@ std::vector<ReachBox> brickReach(const DisplacementField &field, const BrickRang
     return reach;
 }
 
-std::vector<std::uint8_t> gatherOccupancy(const BrickRanges &ranges, const std::vector<std::uint8_t> &rest, const std::vector<ReachBox> &reach,
-                                          const glm::dvec3 &brickMm, const glm::dvec3 &slackMm, double outsideMm)
+std::vector<std::uint8_t> gatherOccupancy(const BrickRanges &ranges, const std::vector<std::uint8_t> &rest,
+    const std::vector<ReachBox> &reach, const glm::dvec3 &brickMm, const glm::dvec3 &slackMm, double outsideMm)
 {
     const glm::ivec3 n = ranges.count;
     // Summed-volume table of the visible rest bricks: any visible brick in a box is one lookup.
     const glm::ivec3 s = n + 1;
     std::vector<std::int32_t> sat(std::size_t(s.x) * std::size_t(s.y) * std::size_t(s.z), 0);
-    auto at = [&](int x, int y, int z) -> std::int32_t & { return sat[std::size_t(x + std::int64_t(s.x) * (y + std::int64_t(s.y) * z))]; };
+    auto at = [&](int x, int y, int z) -> std::int32_t & {
+        return sat[std::size_t(x + std::int64_t(s.x) * (y + std::int64_t(s.y) * z))];
+    };
     for (int z = 1; z <= n.z; ++z)
         for (int y = 1; y <= n.y; ++y)
             for (int x = 1; x <= n.x; ++x)
-                at(x, y, z) = (rest[std::size_t(ranges.index(x - 1, y - 1, z - 1))] ? 1 : 0) + at(x - 1, y, z) + at(x, y - 1, z) + at(x, y, z - 1)
-                    - at(x - 1, y - 1, z) - at(x - 1, y, z - 1) - at(x, y - 1, z - 1) + at(x - 1, y - 1, z - 1);
+                at(x, y, z) = (rest[std::size_t(ranges.index(x - 1, y - 1, z - 1))] ? 1 : 0) + at(x - 1, y, z)
+                    + at(x, y - 1, z) + at(x, y, z - 1) - at(x - 1, y - 1, z) - at(x - 1, y, z - 1)
+                    - at(x, y - 1, z - 1) + at(x - 1, y - 1, z - 1);
     auto visibleIn = [&](const glm::ivec3 &a, const glm::ivec3 &b) { // inclusive brick box
         const glm::ivec3 c = b + 1;
-        return at(c.x, c.y, c.z) - at(a.x, c.y, c.z) - at(c.x, a.y, c.z) - at(c.x, c.y, a.z) + at(a.x, a.y, c.z) + at(a.x, c.y, a.z)
-            + at(c.x, a.y, a.z) - at(a.x, a.y, a.z) > 0;
+        return at(c.x, c.y, c.z) - at(a.x, c.y, c.z) - at(c.x, a.y, c.z) - at(c.x, c.y, a.z) + at(a.x, a.y, c.z)
+            + at(a.x, c.y, a.z) + at(c.x, a.y, a.z) - at(a.x, a.y, a.z)
+            > 0;
     };
     std::vector<std::uint8_t> out(rest.size(), 0);
     for (int z = 0; z < n.z; ++z)
@@ -136,7 +143,8 @@ std::vector<std::uint8_t> gatherOccupancy(const BrickRanges &ranges, const std::
                 // it, so the box shrinks by the slack on each side: motion under half a voxel marks nothing new.
                 const glm::dvec3 rLo = glm::dvec3(reach[i].lo) + slackMm;
                 const glm::dvec3 rHi = glm::dvec3(reach[i].hi) - slackMm;
-                if (glm::all(glm::greaterThanEqual(rLo, glm::dvec3(0.0))) && glm::all(glm::lessThanEqual(rHi, glm::dvec3(0.0)))) {
+                if (glm::all(glm::greaterThanEqual(rLo, glm::dvec3(0.0)))
+                    && glm::all(glm::lessThanEqual(rHi, glm::dvec3(0.0)))) {
                     out[i] = rest[i];
                     continue;
                 }

@@ -18,17 +18,16 @@ namespace palpate {
 // up to outsideMm beyond them (the occupancy lookup clamps to the edge bricks).
 struct ReachBox
 {
-    glm::vec3 lo{0.0f}; // mm, per component
-    glm::vec3 hi{0.0f};
+    glm::vec3 lo { 0.0f }; // mm, per component
+    glm::vec3 hi { 0.0f };
     bool isZero() const { return lo == glm::vec3(0.0f) && hi == glm::vec3(0.0f); }
 };
 
-std::vector<ReachBox> brickReach(const DisplacementField &field, const BrickRanges &ranges, const glm::dvec3 &brickMm, int iterations,
-                                 double outsideMm);
+std::vector<ReachBox> brickReach(const DisplacementField &field, const BrickRanges &ranges, const glm::dvec3 &brickMm,
+    int iterations, double outsideMm);
 // slackMm: how far outside its brick a sample may fall and still be covered by the brick's range (its
 // one-voxel border covers half a voxel), so sub-half-voxel motion marks nothing new.
 std::vector<std::uint8_t> gatherOccupancy(const BrickRanges &ranges, const std::vector<std::uint8_t> &restOccupancy,
-                                          const std::vector<ReachBox> &reach, const glm::dvec3 &brickMm, const glm::dvec3 &slackMm,
-                                          double outsideMm);
+    const std::vector<ReachBox> &reach, const glm::dvec3 &brickMm, const glm::dvec3 &slackMm, double outsideMm);
 
 } // namespace palpate

@@ -5,8 +5,8 @@
 
 namespace palpate {
 
-std::vector<glm::vec3> deformedRegionFaces(const DeformedCells &cells, const CellMarks &marks, const glm::vec3 &boundsMin,
-                                           const glm::vec3 &boundsMax, float grow)
+std::vector<glm::vec3> deformedRegionFaces(const DeformedCells &cells, const CellMarks &marks,
+    const glm::vec3 &boundsMin, const glm::vec3 &boundsMax, float grow)
 {
     std::vector<glm::vec3> out;
     const glm::ivec3 mc = cells.marchCount;
@@ -48,7 +48,7 @@ std::vector<glm::vec3> deformedRegionFaces(const DeformedCells &cells, const Cel
                             c[q][u] = (q & 1) ? hi[u] : lo[u];
                             c[q][v] = (q & 2) ? hi[v] : lo[v];
                         }
-                        out.insert(out.end(), {c[0], c[1], c[3], c[0], c[3], c[2]});
+                        out.insert(out.end(), { c[0], c[1], c[3], c[0], c[3], c[2] });
                     }
             }
     return out;

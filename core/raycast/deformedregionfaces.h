@@ -19,7 +19,7 @@ namespace palpate {
 // clamps to its edge nodes beyond the box (CellMarks' +-1e30 bounds say the same). Each block grows by `grow`
 // (texture units) on every side, so that rounding in the rasterizer cannot lose a ray that grazes an edge.
 // Empty when nothing is marked.
-std::vector<glm::vec3> deformedRegionFaces(const DeformedCells &cells, const CellMarks &marks, const glm::vec3 &boundsMin,
-                                           const glm::vec3 &boundsMax, float grow);
+std::vector<glm::vec3> deformedRegionFaces(const DeformedCells &cells, const CellMarks &marks,
+    const glm::vec3 &boundsMin, const glm::vec3 &boundsMax, float grow);
 
 } // namespace palpate

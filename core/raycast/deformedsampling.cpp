@@ -29,7 +29,8 @@ glm::mat3 gradientCorrectionAt(const DisplacementField &f, int a, int b, int c)
         lo[axis] = std::max(0, p[axis] - 1);
         hi[axis] = std::min(n[axis] - 1, p[axis] + 1);
         moves = moves || nodeMoves(f, lo.x, lo.y, lo.z) || nodeMoves(f, hi.x, hi.y, hi.z);
-        const glm::dvec3 du = glm::dvec3(f.at(f.nodeIndex(hi.x, hi.y, hi.z))) - glm::dvec3(f.at(f.nodeIndex(lo.x, lo.y, lo.z)));
+        const glm::dvec3 du
+            = glm::dvec3(f.at(f.nodeIndex(hi.x, hi.y, hi.z))) - glm::dvec3(f.at(f.nodeIndex(lo.x, lo.y, lo.z)));
         j[axis] += du / (double(hi[axis] - lo[axis]) * ns[axis]);
     }
     if (!moves || std::abs(glm::determinant(j)) < singularDeterminant)
@@ -48,7 +49,8 @@ std::vector<glm::mat3> gradientCorrections(const DisplacementField &f)
     return out;
 }
 
-glm::mat3 sampleGradientCorrection(const DisplacementField &f, const std::vector<glm::mat3> &corr, const glm::dvec3 &boxMm)
+glm::mat3 sampleGradientCorrection(
+    const DisplacementField &f, const std::vector<glm::mat3> &corr, const glm::dvec3 &boxMm)
 {
     if (f.isEmpty() || corr.size() != std::size_t(f.nodeCount()))
         return glm::mat3(0.0f);
@@ -81,12 +83,12 @@ Flags anyInBlocks(const Flags &in, glm::ivec3 &dims, int axis, int factor)
     glm::ivec3 outDims = dims;
     outDims[axis] = (dims[axis] + factor - 1) / factor;
     Flags out(std::size_t(outDims.x) * std::size_t(outDims.y) * std::size_t(outDims.z), 0);
-    const std::int64_t memory[3] = {1, dims.x, std::int64_t(dims.x) * dims.y}; // input strides per axis
+    const std::int64_t memory[3] = { 1, dims.x, std::int64_t(dims.x) * dims.y }; // input strides per axis
     std::size_t o = 0;
     for (int z = 0; z < outDims.z; ++z)
         for (int y = 0; y < outDims.y; ++y)
             for (int x = 0; x < outDims.x; ++x, ++o) {
-                int c[3] = {x, y, z};
+                int c[3] = { x, y, z };
                 const int first = c[axis] * factor;
                 const int last = std::min(first + factor, dims[axis]);
                 c[axis] = first;
@@ -108,7 +110,7 @@ CellMarks marksFromNodes(const Flags &node, const glm::ivec3 &nodes, const Defor
     m.mask.assign(std::size_t(count.x) * std::size_t(count.y) * std::size_t(count.z), 0);
     // Cell (x, y, z) has the corner nodes (x..x+1, y..y+1, z..z+1); count = nodes - 1, so all exist.
     const std::int64_t sy = nodes.x, sz = std::int64_t(nodes.x) * nodes.y;
-    const std::int64_t corner[8] = {0, 1, sy, sy + 1, sz, sz + 1, sz + sy, sz + sy + 1};
+    const std::int64_t corner[8] = { 0, 1, sy, sy + 1, sz, sz + 1, sz + sy, sz + sy + 1 };
     glm::ivec3 lo(count), hi(-1);
     std::size_t o = 0;
     for (int z = 0; z < count.z; ++z)
@@ -175,9 +177,12 @@ DeformedCells deformedCells(const DisplacementField &f)
         for (int b = 0; b < n.y; ++b)
             for (int a = 0; a < n.x; ++a) {
                 std::uint8_t &v = shades[flatIndex(n, a, b, c)];
-                v = v || (a > 0 && moving[flatIndex(n, a - 1, b, c)]) || (a + 1 < n.x && moving[flatIndex(n, a + 1, b, c)]) ||
-                    (b > 0 && moving[flatIndex(n, a, b - 1, c)]) || (b + 1 < n.y && moving[flatIndex(n, a, b + 1, c)]) ||
-                    (c > 0 && moving[flatIndex(n, a, b, c - 1)]) || (c + 1 < n.z && moving[flatIndex(n, a, b, c + 1)]);
+                v = v || (a > 0 && moving[flatIndex(n, a - 1, b, c)])
+                    || (a + 1 < n.x && moving[flatIndex(n, a + 1, b, c)])
+                    || (b > 0 && moving[flatIndex(n, a, b - 1, c)])
+                    || (b + 1 < n.y && moving[flatIndex(n, a, b + 1, c)])
+                    || (c > 0 && moving[flatIndex(n, a, b, c - 1)])
+                    || (c + 1 < n.z && moving[flatIndex(n, a, b, c + 1)]);
             }
     d.unshaded = marksFromNodes(moving, n, d);
     d.shaded = marksFromNodes(shades, n, d);
@@ -198,8 +203,8 @@ void outwardExtentMm(const DisplacementField &f, glm::dvec3 &lo, glm::dvec3 &hi)
             }
 }
 
-void rayGrowthMm(const glm::dvec3 &outwardLo, const glm::dvec3 &outwardHi, double maxMagnitudeMm, int iterations, double voxelMm,
-                 glm::dvec3 &growLo, glm::dvec3 &growHi)
+void rayGrowthMm(const glm::dvec3 &outwardLo, const glm::dvec3 &outwardHi, double maxMagnitudeMm, int iterations,
+    double voxelMm, glm::dvec3 &growLo, glm::dvec3 &growHi)
 {
     if (maxMagnitudeMm <= 0.0) {
         growLo = growHi = glm::dvec3(0.0);

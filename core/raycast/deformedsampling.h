@@ -28,14 +28,15 @@ namespace palpate {
 glm::mat3 gradientCorrectionAt(const DisplacementField &field, int a, int b, int c);
 std::vector<glm::mat3> gradientCorrections(const DisplacementField &field);
 // Trilinear between the nodes' C at a rest position (box mm), clamped like DisplacementField::sample.
-glm::mat3 sampleGradientCorrection(const DisplacementField &field, const std::vector<glm::mat3> &corrections, const glm::dvec3 &boxMm);
+glm::mat3 sampleGradientCorrection(
+    const DisplacementField &field, const std::vector<glm::mat3> &corrections, const glm::dvec3 &boxMm);
 
 // Cells (between nodes i and i + 1 per axis, x fastest) where a sample may differ from the undeformed one.
 struct CellMarks
 {
     std::vector<std::uint8_t> mask; // 255 where a sample may differ, else 0
-    glm::vec3 boxMin{0.0f};         // texture-space bounds of the marked cells; +-1e30 where they reach
-    glm::vec3 boxMax{-1.0f};        // the border (the clamped field continues outside the box)
+    glm::vec3 boxMin { 0.0f }; // texture-space bounds of the marked cells; +-1e30 where they reach
+    glm::vec3 boxMax { -1.0f }; // the border (the clamped field continues outside the box)
     std::int64_t marked = 0;
     // What the shader marches (resources/shaders/raycast.frag), within boxMin/Max, on DeformedCells' march grid:
     // each block's Chebyshev distance, in blocks, to the nearest block with a marked cell (chebyshevDistance),
@@ -54,22 +55,28 @@ struct DeformedCells
 {
     static constexpr int marchCells = 32; // the march grid's most blocks per axis
 
-    glm::ivec3 count{0}; // cells per axis: nodes - 1
+    glm::ivec3 count { 0 }; // cells per axis: nodes - 1
     // The march grid: blocks of marchFactor cells (the last ones per axis may be partial), at most marchCells per
     // axis, so the distance fields stay cheap to recompute on every drag step whatever the grid.
-    glm::ivec3 marchFactor{1};
-    glm::ivec3 marchCount{0};
+    glm::ivec3 marchFactor { 1 };
+    glm::ivec3 marchCount { 0 };
     CellMarks unshaded;
     CellMarks shaded;
 
-    static glm::ivec3 marchFactorFor(const glm::ivec3 &cells) { return glm::max((cells + marchCells - 1) / marchCells, glm::ivec3(1)); }
+    static glm::ivec3 marchFactorFor(const glm::ivec3 &cells)
+    {
+        return glm::max((cells + marchCells - 1) / marchCells, glm::ivec3(1));
+    }
     static glm::ivec3 marchCountFor(const glm::ivec3 &cells)
     {
         const glm::ivec3 f = marchFactorFor(cells);
         return (cells + f - 1) / f;
     }
 
-    std::int64_t index(int x, int y, int z) const { return x + std::int64_t(count.x) * (y + std::int64_t(count.y) * z); }
+    std::int64_t index(int x, int y, int z) const
+    {
+        return x + std::int64_t(count.x) * (y + std::int64_t(count.y) * z);
+    }
     const CellMarks &marks(bool shading) const { return shading ? shaded : unshaded; }
 };
 
@@ -82,7 +89,7 @@ void outwardExtentMm(const DisplacementField &field, glm::dvec3 &lo, glm::dvec3 
 // The ray bounds' growth: the outward extent plus the inverse's residual, at most max|u| / 2^iterations for a
 // field whose node differences stay within half a spacing (ChainMail's limits), plus a voxel; zero where
 // nothing moves out.
-void rayGrowthMm(const glm::dvec3 &outwardLo, const glm::dvec3 &outwardHi, double maxMagnitudeMm, int iterations, double voxelMm,
-                 glm::dvec3 &growLo, glm::dvec3 &growHi);
+void rayGrowthMm(const glm::dvec3 &outwardLo, const glm::dvec3 &outwardHi, double maxMagnitudeMm, int iterations,
+    double voxelMm, glm::dvec3 &growLo, glm::dvec3 &growHi);
 
 } // namespace palpate

@@ -16,7 +16,8 @@ TexRay RayFrame::ray(const glm::vec2 &ndc) const
         r.dir = forward;
     } else {
         r.origin = eye;
-        r.dir = (forward + right * ndc.x + up * ndc.y) / std::sqrt(1.0f + ndc.x * ndc.x * rightLen2 + ndc.y * ndc.y * upLen2);
+        r.dir = (forward + right * ndc.x + up * ndc.y)
+            / std::sqrt(1.0f + ndc.x * ndc.x * rightLen2 + ndc.y * ndc.y * upLen2);
     }
     return r;
 }
@@ -47,14 +48,14 @@ bool RayFrame::span(const TexRay &r, float &tNear, float &tFar) const
 }
 
 RayFrame makeRayFrame(const VolumeGeometry &g, double baseMinSpacing, const Camera &camera, double aspect,
-                      const RenderSettings &s, double maxDisplacementMm)
+    const RenderSettings &s, double maxDisplacementMm)
 {
     const glm::dvec3 grow(std::max(0.0, maxDisplacementMm));
     return makeRayFrame(g, baseMinSpacing, camera, aspect, s, grow, grow);
 }
 
 RayFrame makeRayFrame(const VolumeGeometry &g, double baseMinSpacing, const Camera &camera, double aspect,
-                      const RenderSettings &s, const glm::dvec3 &growLoMm, const glm::dvec3 &growHiMm)
+    const RenderSettings &s, const glm::dvec3 &growLoMm, const glm::dvec3 &growHiMm)
 {
     const glm::dvec3 box = g.boxSizeMm();
     const glm::dmat3 dinv = glm::inverse(g.direction);
@@ -84,7 +85,8 @@ RayFrame makeRayFrame(const VolumeGeometry &g, double baseMinSpacing, const Came
     if (s.clip.enabled && glm::length(s.clip.normal) > 0.0) {
         // p(t) = A t + c with A = D diag(box), c = o - D s/2; keep dot(p - p0, n) >= 0.
         const glm::dvec3 n = glm::normalize(s.clip.normal);
-        const glm::dmat3 a = g.direction * glm::dmat3(glm::dvec3(box.x, 0, 0), glm::dvec3(0, box.y, 0), glm::dvec3(0, 0, box.z));
+        const glm::dmat3 a
+            = g.direction * glm::dmat3(glm::dvec3(box.x, 0, 0), glm::dvec3(0, box.y, 0), glm::dvec3(0, 0, box.z));
         const glm::dvec3 c = g.origin - g.direction * (0.5 * g.spacing);
         f.clipEnabled = true;
         f.clipPlane = glm::vec4(glm::vec3(glm::transpose(a) * n), float(glm::dot(c - s.clip.point, n)));
@@ -128,7 +130,7 @@ std::optional<glm::dvec3> rayEntryPoint(const VolumeGeometry &g, const Ray &ray,
 glm::vec2 pixelToNdc(int x, int yFromTop, int width, int height)
 {
     const int yb = height - 1 - yFromTop;
-    return {(float(x) + 0.5f) / float(width) * 2.0f - 1.0f, (float(yb) + 0.5f) / float(height) * 2.0f - 1.0f};
+    return { (float(x) + 0.5f) / float(width) * 2.0f - 1.0f, (float(yb) + 0.5f) / float(height) * 2.0f - 1.0f };
 }
 
 float jitterHash(int x, int y)

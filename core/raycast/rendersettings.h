@@ -23,8 +23,8 @@ struct ShadingMaterial
 struct CropBox
 {
     bool enabled = false;
-    glm::dvec3 min{0.0};
-    glm::dvec3 max{1.0};
+    glm::dvec3 min { 0.0 };
+    glm::dvec3 max { 1.0 };
 
     bool operator==(const CropBox &) const = default;
 };
@@ -33,8 +33,8 @@ struct CropBox
 struct ClipPlane
 {
     bool enabled = false;
-    glm::dvec3 point{0.0};
-    glm::dvec3 normal{0.0, 0.0, 1.0};
+    glm::dvec3 point { 0.0 };
+    glm::dvec3 normal { 0.0, 0.0, 1.0 };
 
     bool operator==(const ClipPlane &) const = default;
 };
@@ -49,10 +49,10 @@ struct RenderSettings
     bool shading = false;
     ShadingMaterial material;
 
-    bool jitter = false;             // ray-start jitter against wood-grain artefacts
-    bool emptySpaceSkipping = true;  // composite only; never changes the image (tested)
+    bool jitter = false; // ray-start jitter against wood-grain artefacts
+    bool emptySpaceSkipping = true; // composite only; never changes the image (tested)
 
-    double sampleDistance = 0.5;      // fraction of the smallest voxel spacing
+    double sampleDistance = 0.5; // fraction of the smallest voxel spacing
     double opacityUnitDistance = 1.0; // fraction of the smallest voxel spacing; TF opacity is per this length
 
     CropBox crop;
@@ -70,7 +70,7 @@ struct RenderSettings
     int inverseIterations = 5;
     int interactiveInverseIterations = 4;
 
-    glm::vec3 background{0.0f};
+    glm::vec3 background { 0.0f };
 
     bool operator==(const RenderSettings &) const = default;
 };

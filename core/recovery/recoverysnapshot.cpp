@@ -14,7 +14,7 @@ namespace {
 
 QJsonArray triple(double x, double y, double z)
 {
-    return QJsonArray{x, y, z};
+    return QJsonArray { x, y, z };
 }
 
 std::optional<glm::dvec3> readTriple(const QJsonValue &v)
@@ -103,7 +103,8 @@ QByteArray RecoverySnapshot::toJson(const QString &stateFileName) const
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
-std::optional<RecoverySnapshot> RecoverySnapshot::fromJson(const QByteArray &json, QString *stateFileName, QString *error)
+std::optional<RecoverySnapshot> RecoverySnapshot::fromJson(
+    const QByteArray &json, QString *stateFileName, QString *error)
 {
     auto fail = [error](const QString &why) -> std::optional<RecoverySnapshot> {
         *error = why;
@@ -117,7 +118,8 @@ std::optional<RecoverySnapshot> RecoverySnapshot::fromJson(const QByteArray &jso
     if (root.value(QStringLiteral("format")).toString() != QLatin1String(kFormat))
         return fail(QStringLiteral("not a Palpate recovery file"));
     if (root.value(QStringLiteral("version")).toInt() != kVersion)
-        return fail(QStringLiteral("recovery file version %1 is not supported").arg(root.value(QStringLiteral("version")).toInt()));
+        return fail(QStringLiteral("recovery file version %1 is not supported")
+                        .arg(root.value(QStringLiteral("version")).toInt()));
     RecoverySnapshot s;
     s.source = root.value(QStringLiteral("source")).toString();
     if (s.source.isEmpty())
@@ -127,7 +129,8 @@ std::optional<RecoverySnapshot> RecoverySnapshot::fromJson(const QByteArray &jso
         return std::nullopt;
     s.loadOptions.seriesId = load.value(QStringLiteral("seriesId")).toString();
     QString why;
-    const auto tf = TransferFunction::fromJson(QJsonDocument(root.value(QStringLiteral("transferFunction")).toObject()).toJson(), &why);
+    const auto tf = TransferFunction::fromJson(
+        QJsonDocument(root.value(QStringLiteral("transferFunction")).toObject()).toJson(), &why);
     if (!tf)
         return fail(QStringLiteral("transfer function: %1").arg(why));
     s.transferFunction = *tf;

@@ -19,7 +19,7 @@ struct RecoverySnapshot
     static constexpr auto kFormat = "palpate-recovery";
     static constexpr int kVersion = 1;
 
-    QString source;          // path or phantom:NAME, as given to loadVolume
+    QString source; // path or phantom:NAME, as given to loadVolume
     LoadOptions loadOptions; // RAW parameters and DICOM series (progress is not kept)
     TransferFunction transferFunction;
     DeformationState deformation;

@@ -41,7 +41,7 @@ QString RecoveryStore::defaultRoot()
     return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath(QStringLiteral("recovery"));
 }
 
-RecoveryStore::RecoveryStore(QString root) : m_root(std::move(root)) {}
+RecoveryStore::RecoveryStore(QString root) : m_root(std::move(root)) { }
 
 RecoveryStore::~RecoveryStore() = default;
 
@@ -49,7 +49,9 @@ bool RecoveryStore::open(QString *error)
 {
     if (m_lock)
         return true;
-    const QString name = QStringLiteral("session-%1-%2").arg(QCoreApplication::applicationPid()).arg(QDateTime::currentMSecsSinceEpoch());
+    const QString name = QStringLiteral("session-%1-%2")
+                             .arg(QCoreApplication::applicationPid())
+                             .arg(QDateTime::currentMSecsSinceEpoch());
     const QString folder = QDir(m_root).filePath(name);
     if (!QDir().mkpath(folder)) {
         *error = QStringLiteral("%1: cannot create the recovery folder").arg(folder);
@@ -122,7 +124,8 @@ QStringList RecoveryStore::orphans() const
 {
     QStringList out;
     QDir root(m_root);
-    QFileInfoList dirs = root.entryInfoList({QStringLiteral("session-*")}, QDir::Dirs | QDir::NoDotAndDotDot, QDir::Time | QDir::Reversed);
+    QFileInfoList dirs = root.entryInfoList(
+        { QStringLiteral("session-*") }, QDir::Dirs | QDir::NoDotAndDotDot, QDir::Time | QDir::Reversed);
     for (const QFileInfo &d : dirs) {
         const QString folder = d.absoluteFilePath();
         if (folder == QFileInfo(m_folder).absoluteFilePath())

@@ -79,7 +79,8 @@ public:
         if (!v.isArray() || a.size() != n)
             return fail(QStringLiteral("%1 must be an array of %2 numbers").arg(where).arg(n));
         for (int i = 0; i < n; ++i) {
-            if (!a[i].isDouble() || !std::isfinite(a[i].toDouble()) || !fitsValueType<typename V::value_type>(a[i].toDouble()))
+            if (!a[i].isDouble() || !std::isfinite(a[i].toDouble())
+                || !fitsValueType<typename V::value_type>(a[i].toDouble()))
                 return fail(QStringLiteral("%1 must be an array of %2 numbers").arg(where).arg(n));
             (*out)[i] = typename V::value_type(a[i].toDouble());
         }
@@ -194,8 +195,7 @@ bool cameraFromJson(Reader &r, const QJsonObject &o, Camera *c)
     const QString w = QStringLiteral("camera");
     if (!(r.vector(o, "position", &c->position, w) && r.vector(o, "focalPoint", &c->focalPoint, w)
             && r.vector(o, "viewUp", &c->viewUp, w) && r.number(o, "viewAngleDeg", &c->viewAngleDeg, w)
-            && r.boolean(o, "orthographic", &c->orthographic, w)
-            && r.number(o, "parallelScale", &c->parallelScale, w)))
+            && r.boolean(o, "orthographic", &c->orthographic, w) && r.number(o, "parallelScale", &c->parallelScale, w)))
         return false;
     // A camera without a view direction or an up that is not across it has no view matrix: every ray and pick
     // would be NaN (and a NaN pick converted to a voxel index is undefined behaviour).

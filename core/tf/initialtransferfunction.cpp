@@ -37,10 +37,10 @@ TransferFunction windowRamp(double lo, double hi)
         hi = lo + 1.0;
     TransferFunction tf;
     tf.setPoints({
-        {lo, glm::vec3(0.0f), 0.0},
-        {lo + 0.25 * (hi - lo), glm::vec3(0.55f, 0.25f, 0.15f), 0.02},
-        {lo + 0.6 * (hi - lo), glm::vec3(0.9f, 0.6f, 0.35f), 0.25},
-        {hi, glm::vec3(1.0f, 0.97f, 0.9f), 0.8},
+        { lo, glm::vec3(0.0f), 0.0 },
+        { lo + 0.25 * (hi - lo), glm::vec3(0.55f, 0.25f, 0.15f), 0.02 },
+        { lo + 0.6 * (hi - lo), glm::vec3(0.9f, 0.6f, 0.35f), 0.25 },
+        { hi, glm::vec3(1.0f, 0.97f, 0.9f), 0.8 },
     });
     return tf;
 }
@@ -75,7 +75,8 @@ InitialTransferFunction chooseInitialTransferFunction(const Volume &volume)
             what = QStringLiteral("The file's display window (%1 ± %2)").arg(*centre).arg(0.5 * *width);
         }
     }
-    if (!first && metadataValue(volume, QStringLiteral("Modality")).compare(QStringLiteral("CT"), Qt::CaseInsensitive) == 0
+    if (!first
+        && metadataValue(volume, QStringLiteral("Modality")).compare(QStringLiteral("CT"), Qt::CaseInsensitive) == 0
         && volume.minValue() < -500.0) {
         first = TfPresets::load(QStringLiteral("ct-soft-tissue"), h);
         what = QStringLiteral("The CT soft-tissue preset");

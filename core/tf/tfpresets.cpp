@@ -24,10 +24,10 @@ QString presetPath(const QString &id)
 std::vector<TfPresetInfo> TfPresets::list()
 {
     std::vector<TfPresetInfo> out;
-    out.push_back({QLatin1String(kAutomaticId), QStringLiteral("Automatic (2nd–98th percentile)"), QString(),
-                   QStringLiteral("A ramp over the 2nd to 98th percentile of this volume's histogram.")});
+    out.push_back({ QLatin1String(kAutomaticId), QStringLiteral("Automatic (2nd–98th percentile)"), QString(),
+        QStringLiteral("A ramp over the 2nd to 98th percentile of this volume's histogram.") });
     // Sorted by file name, so CT presets come before MR ones and the order is stable across builds.
-    const QStringList files = QDir(kPresetDir).entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name);
+    const QStringList files = QDir(kPresetDir).entryList({ QStringLiteral("*.json") }, QDir::Files, QDir::Name);
     for (const QString &file : files) {
         const QString id = file.chopped(5);
         QFile f(presetPath(id));
@@ -36,8 +36,8 @@ std::vector<TfPresetInfo> TfPresets::list()
             continue;
         }
         const QJsonObject o = QJsonDocument::fromJson(f.readAll()).object();
-        TfPresetInfo info{id, o.value(QLatin1String("name")).toString(id), o.value(QLatin1String("modality")).toString(),
-                          o.value(QLatin1String("description")).toString()};
+        TfPresetInfo info { id, o.value(QLatin1String("name")).toString(id),
+            o.value(QLatin1String("modality")).toString(), o.value(QLatin1String("description")).toString() };
         out.push_back(std::move(info));
     }
     return out;

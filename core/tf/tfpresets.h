@@ -15,8 +15,8 @@ namespace palpate {
 struct TfPresetInfo
 {
     QString id;
-    QString name;        // for menus, e.g. "CT bone"
-    QString modality;    // "CT", "MR", or empty for the automatic ramp
+    QString name; // for menus, e.g. "CT bone"
+    QString modality; // "CT", "MR", or empty for the automatic ramp
     QString description; // one sentence for tool tips
 };
 
@@ -30,7 +30,8 @@ public:
     static std::vector<TfPresetInfo> list();
     // The histogram is only read for kAutomaticId. An unknown id or a broken resource returns nothing and
     // says why in *error.
-    static std::optional<TransferFunction> load(const QString &id, const Histogram &histogram, QString *error = nullptr);
+    static std::optional<TransferFunction> load(
+        const QString &id, const Histogram &histogram, QString *error = nullptr);
 };
 
 } // namespace palpate

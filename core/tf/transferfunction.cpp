@@ -14,11 +14,11 @@ namespace {
 // whose revision happens to equal the old one's still re-uploads.
 std::uint64_t nextRevision()
 {
-    static std::atomic<std::uint64_t> counter{1};
+    static std::atomic<std::uint64_t> counter { 1 };
     return ++counter;
 }
 
-template <typename P, typename Get>
+template<typename P, typename Get>
 auto interpolate(const std::vector<P> &pts, double v, Get get) -> decltype(get(pts.front()))
 {
     if (v <= pts.front().value)
@@ -41,15 +41,16 @@ void TransferFunction::touch()
 
 void TransferFunction::setPoints(std::vector<TfPoint> points)
 {
-    std::stable_sort(points.begin(), points.end(), [](const TfPoint &a, const TfPoint &b) { return a.value < b.value; });
+    std::stable_sort(
+        points.begin(), points.end(), [](const TfPoint &a, const TfPoint &b) { return a.value < b.value; });
     m_points = std::move(points);
     touch();
 }
 
 int TransferFunction::addPoint(const TfPoint &p)
 {
-    auto it = std::upper_bound(m_points.begin(), m_points.end(), p.value,
-                               [](double v, const TfPoint &q) { return v < q.value; });
+    auto it = std::upper_bound(
+        m_points.begin(), m_points.end(), p.value, [](double v, const TfPoint &q) { return v < q.value; });
     it = m_points.insert(it, p);
     touch();
     return int(it - m_points.begin());
@@ -60,7 +61,8 @@ void TransferFunction::setPoint(int index, const TfPoint &p)
     if (index < 0 || index >= int(m_points.size()))
         return;
     m_points[std::size_t(index)] = p;
-    std::stable_sort(m_points.begin(), m_points.end(), [](const TfPoint &a, const TfPoint &b) { return a.value < b.value; });
+    std::stable_sort(
+        m_points.begin(), m_points.end(), [](const TfPoint &a, const TfPoint &b) { return a.value < b.value; });
     touch();
 }
 
@@ -74,7 +76,8 @@ void TransferFunction::removePoint(int index)
 
 void TransferFunction::setStiffnessCurve(std::vector<StiffnessPoint> curve)
 {
-    std::stable_sort(curve.begin(), curve.end(), [](const StiffnessPoint &a, const StiffnessPoint &b) { return a.value < b.value; });
+    std::stable_sort(
+        curve.begin(), curve.end(), [](const StiffnessPoint &a, const StiffnessPoint &b) { return a.value < b.value; });
     m_stiffness = std::move(curve);
     touch();
 }
@@ -83,7 +86,8 @@ glm::vec4 TransferFunction::sample(double value) const
 {
     if (m_points.empty())
         return glm::vec4(0.0f);
-    return glm::vec4(interpolate(m_points, value, [](const TfPoint &p) { return glm::dvec4(glm::dvec3(p.color), p.opacity); }));
+    return glm::vec4(
+        interpolate(m_points, value, [](const TfPoint &p) { return glm::dvec4(glm::dvec3(p.color), p.opacity); }));
 }
 
 double TransferFunction::sampleStiffness(double value) const

@@ -18,7 +18,7 @@ namespace palpate {
 struct TfPoint
 {
     double value = 0.0;
-    glm::vec3 color{1.0f};
+    glm::vec3 color { 1.0f };
     double opacity = 0.0; // per unit distance (the renderer corrects it for its sample distance)
 
     bool operator==(const TfPoint &) const = default;
@@ -43,8 +43,8 @@ public:
 
     const std::vector<TfPoint> &points() const { return m_points; }
     void setPoints(std::vector<TfPoint> points); // sorts by value
-    int addPoint(const TfPoint &p);               // returns the index it landed at
-    void setPoint(int index, const TfPoint &p);   // may re-sort; keeps the point's identity by value order
+    int addPoint(const TfPoint &p); // returns the index it landed at
+    void setPoint(int index, const TfPoint &p); // may re-sort; keeps the point's identity by value order
     void removePoint(int index);
 
     const std::vector<StiffnessPoint> &stiffnessCurve() const { return m_stiffness; }

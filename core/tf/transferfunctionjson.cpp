@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // JSON and file forms of TransferFunction, kept apart from the sampling code.
-#include "core/tf/tflogging.h"
 #include "core/io/savefilecommit.h"
+#include "core/tf/tflogging.h"
 #include "core/tf/transferfunction.h"
 
 #include <QFile>
@@ -29,8 +29,8 @@ void setError(QString *error, const QString &message)
 }
 
 // Reads a finite number from obj[key], optionally limited to [lo, hi]; the message names where it failed.
-bool readNumber(const QJsonObject &obj, const char *key, const QString &where, double lo, double hi, double *out,
-                QString *error)
+bool readNumber(
+    const QJsonObject &obj, const char *key, const QString &where, double lo, double hi, double *out, QString *error)
 {
     const QJsonValue v = obj.value(QLatin1String(key));
     if (!v.isDouble()) {
@@ -39,8 +39,8 @@ bool readNumber(const QJsonObject &obj, const char *key, const QString &where, d
     }
     const double d = v.toDouble();
     if (!std::isfinite(d) || d < lo || d > hi) {
-        setError(error, QStringLiteral("%1.%2: %3 is outside [%4, %5]")
-                            .arg(where, QLatin1String(key)).arg(d).arg(lo).arg(hi));
+        setError(error,
+            QStringLiteral("%1.%2: %3 is outside [%4, %5]").arg(where, QLatin1String(key)).arg(d).arg(lo).arg(hi));
         return false;
     }
     *out = d;
@@ -82,7 +82,8 @@ std::optional<TransferFunction> TransferFunction::fromJson(const QByteArray &jso
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
     if (parseError.error != QJsonParseError::NoError) {
-        setError(error, QStringLiteral("not valid JSON: %1 at offset %2").arg(parseError.errorString()).arg(parseError.offset));
+        setError(error,
+            QStringLiteral("not valid JSON: %1 at offset %2").arg(parseError.errorString()).arg(parseError.offset));
         return std::nullopt;
     }
     if (!doc.isObject()) {
@@ -91,7 +92,8 @@ std::optional<TransferFunction> TransferFunction::fromJson(const QByteArray &jso
     }
     const QJsonObject root = doc.object();
     if (root.value(QLatin1String("format")).toString() != QLatin1String(kFormat)) {
-        setError(error, QStringLiteral("not a Palpate transfer function (\"format\" must be \"%1\")").arg(QLatin1String(kFormat)));
+        setError(error,
+            QStringLiteral("not a Palpate transfer function (\"format\" must be \"%1\")").arg(QLatin1String(kFormat)));
         return std::nullopt;
     }
     const QJsonValue version = root.value(QLatin1String("version"));
@@ -100,7 +102,8 @@ std::optional<TransferFunction> TransferFunction::fromJson(const QByteArray &jso
         return std::nullopt;
     }
     if (version.toInt() > kJsonVersion) {
-        setError(error, QStringLiteral("version %1 is newer than this build reads (%2)").arg(version.toInt()).arg(kJsonVersion));
+        setError(error,
+            QStringLiteral("version %1 is newer than this build reads (%2)").arg(version.toInt()).arg(kJsonVersion));
         return std::nullopt;
     }
 
@@ -151,20 +154,21 @@ QByteArray TransferFunction::toJson() const
 {
     QJsonArray points;
     for (const TfPoint &p : m_points) {
-        points.append(QJsonObject{
-            {QStringLiteral("value"), p.value},
-            {QStringLiteral("color"), QJsonArray{double(p.color.r), double(p.color.g), double(p.color.b)}},
-            {QStringLiteral("opacity"), p.opacity},
+        points.append(QJsonObject {
+            { QStringLiteral("value"), p.value },
+            { QStringLiteral("color"), QJsonArray { double(p.color.r), double(p.color.g), double(p.color.b) } },
+            { QStringLiteral("opacity"), p.opacity },
         });
     }
     QJsonArray stiffness;
     for (const StiffnessPoint &s : m_stiffness)
-        stiffness.append(QJsonObject{{QStringLiteral("value"), s.value}, {QStringLiteral("stiffness"), s.stiffness}});
-    const QJsonObject root{
-        {QStringLiteral("format"), QLatin1String(kFormat)},
-        {QStringLiteral("version"), kJsonVersion},
-        {QStringLiteral("points"), points},
-        {QStringLiteral("stiffness"), stiffness},
+        stiffness.append(
+            QJsonObject { { QStringLiteral("value"), s.value }, { QStringLiteral("stiffness"), s.stiffness } });
+    const QJsonObject root {
+        { QStringLiteral("format"), QLatin1String(kFormat) },
+        { QStringLiteral("version"), kJsonVersion },
+        { QStringLiteral("points"), points },
+        { QStringLiteral("stiffness"), stiffness },
     };
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }

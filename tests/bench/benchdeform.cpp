@@ -2,7 +2,8 @@
 // palpate-bench deform: the time of one ChainMail grab step against grid size, volume size and drag length,
 // then the render cost of a user's deformation under ../shared/bench/PROTOCOL.md (deformation off and on
 // back to back, shading off and on), and the time and accuracy of exporting that deformation's inverse field.
-//   palpate-bench deform [--outdir DIR] [--quick] [--raw name_WxHxD_type.raw] [--grabs 1] [--frames 15] [--iterations 3] [--no-split] [--no-render] [--no-grab]
+//   palpate-bench deform [--outdir DIR] [--quick] [--raw name_WxHxD_type.raw] [--grabs 1] [--frames 15] [--iterations
+//   3] [--no-split] [--no-render] [--no-grab]
 // Both volumes span the same 256 mm box (64^3 at 4 mm, 512^3 at 0.5 mm), so any difference between them would
 // be a cost of the volume's size: the node stiffness is sampled from the volume once per grid, never per grab.
 #include "benchprotocol.h"
@@ -120,21 +121,23 @@ void measureExport(const VolumeGeometry &g, const DisplacementField &field, QJso
     const double ms = double(t.nsecsElapsed()) * 1e-6;
     double worst = 0.0;
     for (std::size_t i = 0; i < inv.d.size(); i += 7) {
-        const std::int64_t x = std::int64_t(i) % dims.x, y = (std::int64_t(i) / dims.x) % dims.y, z = std::int64_t(i) / (std::int64_t(dims.x) * dims.y);
+        const std::int64_t x = std::int64_t(i) % dims.x, y = (std::int64_t(i) / dims.x) % dims.y,
+                           z = std::int64_t(i) / (std::int64_t(dims.x) * dims.y);
         const glm::dvec3 p = (glm::dvec3(double(x), double(y), double(z)) + 0.5) * inv.spacing;
         const glm::dvec3 X = p + DeformationGrid::boxVectorFromLps(g, glm::dvec3(inv.d[i]));
         worst = std::max(worst, glm::length(field.forward(X) - p));
     }
-    std::printf("inverse export %dx%dx%d: %.0f ms, worst |phi(y + d(y)) - y| %.2e mm\n", dims.x, dims.y, dims.z, ms, worst);
-    out = QJsonObject{{QStringLiteral("dims"), QStringLiteral("%1x%2x%3").arg(dims.x).arg(dims.y).arg(dims.z)},
-                      {QStringLiteral("ms"), ms},
-                      {QStringLiteral("worst_residual_mm"), worst}};
+    std::printf(
+        "inverse export %dx%dx%d: %.0f ms, worst |phi(y + d(y)) - y| %.2e mm\n", dims.x, dims.y, dims.z, ms, worst);
+    out = QJsonObject { { QStringLiteral("dims"), QStringLiteral("%1x%2x%3").arg(dims.x).arg(dims.y).arg(dims.z) },
+        { QStringLiteral("ms"), ms }, { QStringLiteral("worst_residual_mm"), worst } };
 }
 
 // Render ms/frame with the deformation off and on, frames interleaved off/on at each camera of the protocol's
 // path, so the ratio sees one machine load.
 // The volume: --raw (a protocol file), else the 64^3 soft ball above. The deformation: bench::userGrabs.
-bool measureRender(const QString &raw, int grabs, int frames, int iterations, bool split, bool quick, QJsonArray &rows, QJsonObject &exportRow)
+bool measureRender(const QString &raw, int grabs, int frames, int iterations, bool split, bool quick, QJsonArray &rows,
+    QJsonObject &exportRow)
 {
     QString error;
     const VolumePtr volume = raw.isEmpty() ? phantom(64) : bench::readProtocolRaw(raw, &error);
@@ -154,21 +157,22 @@ bool measureRender(const QString &raw, int grabs, int frames, int iterations, bo
     const DisplacementField field = bench::userGrabs(volume->geometry(), grabs, 20.0, 10.0, &what);
     const QString dims = QStringLiteral("%1x%2x%3").arg(volume->dims().x).arg(volume->dims().y).arg(volume->dims().z);
     const QString vol = raw.isEmpty() ? dims + QStringLiteral(" soft ball") : QFileInfo(raw).fileName();
-    std::printf("\nrender, %s, 512x512, composite, k = %d, %s: deformation = %s, max |u| %.2f mm\n", qPrintable(vol), iterations,
-                split ? "split at the deformed region's faces" : "one pass", qPrintable(what),
-                double(field.maxMagnitude()));
+    std::printf("\nrender, %s, 512x512, composite, k = %d, %s: deformation = %s, max |u| %.2f mm\n", qPrintable(vol),
+        iterations, split ? "split at the deformed region's faces" : "one pass", qPrintable(what),
+        double(field.maxMagnitude()));
     glm::dvec3 outLo, outHi;
     outwardExtentMm(field, outLo, outHi);
-    std::printf("tissue carried out of the box (mm, low/high faces): %.2f %.2f %.2f / %.2f %.2f %.2f\n", outLo.x, outLo.y, outLo.z, outHi.x,
-                outHi.y, outHi.z);
+    std::printf("tissue carried out of the box (mm, low/high faces): %.2f %.2f %.2f / %.2f %.2f %.2f\n", outLo.x,
+        outLo.y, outLo.z, outHi.x, outHi.y, outHi.z);
     measureExport(volume->geometry(), field, exportRow);
     const DeformedCells cells = deformedCells(field);
-    for (bool shade : {false, true}) {
+    for (bool shade : { false, true }) {
         const CellMarks &m = cells.marks(shade);
-        std::printf("deformed cells (shading %s) %.1f%%, their bounds (texture space) %.3f %.3f %.3f - %.3f %.3f %.3f\n", shade ? "on" : "off",
-                    100.0 * m.markedFraction(), double(std::max(m.boxMin.x, 0.0f)), double(std::max(m.boxMin.y, 0.0f)),
-                    double(std::max(m.boxMin.z, 0.0f)), double(std::min(m.boxMax.x, 1.0f)), double(std::min(m.boxMax.y, 1.0f)),
-                    double(std::min(m.boxMax.z, 1.0f)));
+        std::printf(
+            "deformed cells (shading %s) %.1f%%, their bounds (texture space) %.3f %.3f %.3f - %.3f %.3f %.3f\n",
+            shade ? "on" : "off", 100.0 * m.markedFraction(), double(std::max(m.boxMin.x, 0.0f)),
+            double(std::max(m.boxMin.y, 0.0f)), double(std::max(m.boxMin.z, 0.0f)), double(std::min(m.boxMax.x, 1.0f)),
+            double(std::min(m.boxMax.y, 1.0f)), double(std::min(m.boxMax.z, 1.0f)));
     }
     std::printf("%-8s %-8s %10s %10s %10s %10s\n", "shade", "deform", "median_ms", "ratio", "cells_%", "empty_%");
     bench::TimingOptions timing;
@@ -178,32 +182,30 @@ bool measureRender(const QString &raw, int grabs, int frames, int iterations, bo
         timing.warmup = 1;
         timing.repeats = 1;
     }
-    for (bool shade : {false, true}) {
+    for (bool shade : { false, true }) {
         RenderSettings s;
         s.shading = shade;
         s.inverseIterations = iterations;
-        const std::vector<bench::FrameTiming> t = bench::timeFramesInterleaved(off, *volume, {{s, nullptr}, {s, &field}}, timing);
+        const std::vector<bench::FrameTiming> t
+            = bench::timeFramesInterleaved(off, *volume, { { s, nullptr }, { s, &field } }, timing);
         const double cells = 100.0 * off.renderer().deformedCellFraction(shade);
         for (int deform = 0; deform < 2; ++deform) {
             const bench::FrameTiming &ft = t[std::size_t(deform)];
             const double ratio = ft.medianMs / t[0].medianMs;
-            std::printf("%-8s %-8s %10.1f %10.3f %10.1f %10.1f\n", shade ? "on" : "off", deform ? "on" : "off", ft.medianMs, ratio,
-                        deform ? cells : 0.0, 100.0 * ft.emptyBricks);
+            std::printf("%-8s %-8s %10.1f %10.3f %10.1f %10.1f\n", shade ? "on" : "off", deform ? "on" : "off",
+                ft.medianMs, ratio, deform ? cells : 0.0, 100.0 * ft.emptyBricks);
             std::fflush(stdout);
             QJsonArray blocks;
             for (double b : ft.blockMedians)
                 blocks.append(b);
-            rows.append(QJsonObject{{QStringLiteral("deform"), deform ? "on" : "off"},
-                                    {QStringLiteral("shade"), shade ? "on" : "off"},
-                                    {QStringLiteral("volume"), vol},
-                                    {QStringLiteral("deformation"), deform ? what : QString()},
-                                    {QStringLiteral("inverse_iterations"), iterations},
-                                    {QStringLiteral("split"), split},
-                                    {QStringLiteral("median_ms"), ft.medianMs},
-                                    {QStringLiteral("block_medians_ms"), blocks},
-                                    {QStringLiteral("ratio_to_off"), ratio},
-                                    {QStringLiteral("deformed_cells"), deform ? cells / 100.0 : 0.0},
-                                    {QStringLiteral("empty_bricks"), ft.emptyBricks}});
+            rows.append(QJsonObject { { QStringLiteral("deform"), deform ? "on" : "off" },
+                { QStringLiteral("shade"), shade ? "on" : "off" }, { QStringLiteral("volume"), vol },
+                { QStringLiteral("deformation"), deform ? what : QString() },
+                { QStringLiteral("inverse_iterations"), iterations }, { QStringLiteral("split"), split },
+                { QStringLiteral("median_ms"), ft.medianMs }, { QStringLiteral("block_medians_ms"), blocks },
+                { QStringLiteral("ratio_to_off"), ratio },
+                { QStringLiteral("deformed_cells"), deform ? cells / 100.0 : 0.0 },
+                { QStringLiteral("empty_bricks"), ft.emptyBricks } });
         }
     }
     return true;
@@ -240,21 +242,23 @@ int runDeform(const QStringList &args)
         else if (args[i] == QLatin1String("--no-grab"))
             grab = false;
         else {
-            std::fprintf(stderr, "usage: palpate-bench deform [--outdir DIR] [--quick] [--raw name_WxHxD_type.raw] [--grabs 1] [--frames 15] [--iterations 3] [--no-split] [--no-render] [--no-grab]\n");
+            std::fprintf(stderr,
+                "usage: palpate-bench deform [--outdir DIR] [--quick] [--raw name_WxHxD_type.raw] [--grabs 1] "
+                "[--frames 15] [--iterations 3] [--no-split] [--no-render] [--no-grab]\n");
             return 2;
         }
     }
     TransferFunction tf;
-    tf.setStiffnessCurve({{0.0, 0.0}, {255.0, 0.0}});
+    tf.setStiffnessCurve({ { 0.0, 0.0 }, { 255.0, 0.0 } });
     QJsonArray rows;
-    std::printf("%-12s %-12s %8s %10s %10s %10s %8s %12s %10s\n", "grid", "volume", "drag_mm", "median_ms", "p95_ms", "moved", "samples",
-                "stiffness_ms", "start_ms");
-    const int volumeSizes[2] = {64, 512};
+    std::printf("%-12s %-12s %8s %10s %10s %10s %8s %12s %10s\n", "grid", "volume", "drag_mm", "median_ms", "p95_ms",
+        "moved", "samples", "stiffness_ms", "start_ms");
+    const int volumeSizes[2] = { 64, 512 };
     VolumePtr volumes[2];
     for (int v = 0; v < 2; ++v)
         if (!(volumes[v] = phantom(volumeSizes[v])))
             return 1;
-    for (int g : grab ? std::vector<int>{16, 32, 64, 128} : std::vector<int>{}) {
+    for (int g : grab ? std::vector<int> { 16, 32, 64, 128 } : std::vector<int> {}) {
         std::vector<std::unique_ptr<DeformationEngine>> engines;
         double stiffMs[2];
         for (int v = 0; v < 2; ++v) {
@@ -264,22 +268,20 @@ int runDeform(const QStringList &args)
             engines.back()->setMaterialSource(volumes[v], tf); // scanned and classified here, once per grid
             stiffMs[v] = double(t.nsecsElapsed()) * 1e-6;
         }
-        for (double drag : {10.0, 30.0}) {
-            const std::vector<Stats> st = measureGrab({engines[0].get(), engines[1].get()}, drag, quick);
+        for (double drag : { 10.0, 30.0 }) {
+            const std::vector<Stats> st = measureGrab({ engines[0].get(), engines[1].get() }, drag, quick);
             for (int v = 0; v < 2; ++v) {
                 const Stats &s = st[std::size_t(v)];
                 const glm::ivec3 n = engines[std::size_t(v)]->nodes();
                 const QString grid = QStringLiteral("%1x%2x%3").arg(n.x).arg(n.y).arg(n.z);
                 const QString vol = QStringLiteral("%1x%1x%1").arg(volumeSizes[v]);
-                std::printf("%-12s %-12s %8.0f %10.3f %10.3f %10zu %8d %12.1f %10.3f\n", qPrintable(grid), qPrintable(vol), drag, s.median,
-                            s.p95, s.moved, s.samples, stiffMs[v], s.startMedian);
+                std::printf("%-12s %-12s %8.0f %10.3f %10.3f %10zu %8d %12.1f %10.3f\n", qPrintable(grid),
+                    qPrintable(vol), drag, s.median, s.p95, s.moved, s.samples, stiffMs[v], s.startMedian);
                 std::fflush(stdout);
-                rows.append(QJsonObject{{QStringLiteral("grid"), grid},
-                                        {QStringLiteral("volume"), vol},
-                                        {QStringLiteral("drag_mm"), drag},
-                                        {QStringLiteral("median_ms"), s.median},
-                                        {QStringLiteral("p95_ms"), s.p95},
-                                        {QStringLiteral("inverse_start_median_ms"), s.startMedian}});
+                rows.append(QJsonObject { { QStringLiteral("grid"), grid }, { QStringLiteral("volume"), vol },
+                    { QStringLiteral("drag_mm"), drag }, { QStringLiteral("median_ms"), s.median },
+                    { QStringLiteral("p95_ms"), s.p95 },
+                    { QStringLiteral("inverse_start_median_ms"), s.startMedian } });
             }
         }
     }
@@ -294,14 +296,15 @@ int runDeform(const QStringList &args)
             std::fprintf(stderr, "cannot write %s\n", qPrintable(f.fileName()));
             return 1;
         }
-        f.write(QJsonDocument(QJsonObject{{QStringLiteral("grab"), rows}, {QStringLiteral("render"), renderRows}, {QStringLiteral("export"), exportRow}}).toJson());
+        f.write(QJsonDocument(QJsonObject { { QStringLiteral("grab"), rows }, { QStringLiteral("render"), renderRows },
+                                  { QStringLiteral("export"), exportRow } })
+                    .toJson());
         std::printf("wrote %s\n", qPrintable(f.fileName()));
     }
     return 0;
 }
 
 const bool registered = palpate::bench::registerCommand(QStringLiteral("deform"),
-                                                        QStringLiteral("ChainMail grab step: grids 16-128, 64^3/512^3 volumes, 10/30 mm"),
-                                                        runDeform);
+    QStringLiteral("ChainMail grab step: grids 16-128, 64^3/512^3 volumes, 10/30 mm"), runDeform);
 
 } // namespace

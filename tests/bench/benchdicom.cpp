@@ -37,7 +37,8 @@ bool makeSeries(const QString &source, const QString &dir, int count)
     for (int i = 0; i < count; ++i) {
         ds->putAndInsertString(DCM_SOPInstanceUID, dcmGenerateUniqueIdentifier(uid, SITE_INSTANCE_UID_ROOT));
         ds->putAndInsertString(DCM_InstanceNumber, QByteArray::number(i + 1).constData());
-        ds->putAndInsertString(DCM_ImagePositionPatient, QStringLiteral("-83.9063\\-91.2\\%1").arg(6.6406 + 1.5 * i).toLatin1().constData());
+        ds->putAndInsertString(DCM_ImagePositionPatient,
+            QStringLiteral("-83.9063\\-91.2\\%1").arg(6.6406 + 1.5 * i).toLatin1().constData());
         const QString path = QDir(dir).filePath(QStringLiteral("IM%1").arg(i, 5, 10, QLatin1Char('0')));
         if (ff.saveFile(QFile::encodeName(path).constData(), EXS_LittleEndianExplicit).bad()) {
             std::fprintf(stderr, "cannot write %s\n", qPrintable(path));
@@ -70,15 +71,16 @@ int runDicomScan(const QStringList &argsIn)
         w.start();
         if (!makeSeries(source, dir, count))
             return 1;
-        std::printf("wrote %d files from %s into %s in %.2f s\n", count, qPrintable(source), qPrintable(dir), w.elapsed() / 1000.0);
+        std::printf("wrote %d files from %s into %s in %.2f s\n", count, qPrintable(source), qPrintable(dir),
+            w.elapsed() / 1000.0);
     }
     QElapsedTimer t;
     t.start();
     DicomScanReport report;
     const auto series = scanDicom(dir, {}, &report);
     const double scanS = t.nsecsElapsed() / 1e9;
-    std::printf("dicom-scan: %d files, %zu series, %d skipped: %.3f s (%.0f files/s)\n", report.filesSeen, series.size(),
-                report.filesSkipped, scanS, report.filesSeen / scanS);
+    std::printf("dicom-scan: %d files, %zu series, %d skipped: %.3f s (%.0f files/s)\n", report.filesSeen,
+        series.size(), report.filesSkipped, scanS, report.filesSeen / scanS);
     if (series.size() != 1)
         return series.empty() ? 1 : 0;
     t.restart();
@@ -89,13 +91,14 @@ int runDicomScan(const QStringList &argsIn)
         return 1;
     }
     std::printf("dicom-load (scan + decode + sort): %d×%d×%d %s in %.3f s%s\n", r.volume->dims().x, r.volume->dims().y,
-                r.volume->dims().z, qPrintable(voxelTypeName(r.volume->voxelType())), loadS,
-                r.warnings.isEmpty() ? "" : qPrintable(QStringLiteral(" (warnings: ") + r.warnings.join(QStringLiteral("; ")) + QLatin1Char(')')));
+        r.volume->dims().z, qPrintable(voxelTypeName(r.volume->voxelType())), loadS,
+        r.warnings.isEmpty()
+            ? ""
+            : qPrintable(QStringLiteral(" (warnings: ") + r.warnings.join(QStringLiteral("; ")) + QLatin1Char(')')));
     return 0;
 }
 
 const bool registered = palpate::bench::registerCommand(QStringLiteral("dicom-scan"),
-                                                        QStringLiteral("scan and load a DICOM folder (makes 1000 files if DIR is empty)"),
-                                                        runDicomScan);
+    QStringLiteral("scan and load a DICOM folder (makes 1000 files if DIR is empty)"), runDicomScan);
 
 } // namespace

@@ -8,9 +8,9 @@
 // the press; revert + ChainMail on moves), and the renderer's GPU time of the frame.
 #include "benchregistry.h"
 
-#include "ui/window/mainwindow.h"
 #include "ui/tools/toolcontroller.h"
 #include "ui/views/volumeview.h"
+#include "ui/window/mainwindow.h"
 #include "ui/window/workspace.h"
 
 #include <QApplication>

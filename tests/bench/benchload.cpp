@@ -26,7 +26,7 @@ long peakRssKiB()
                 return line.mid(6).trimmed().split(' ').front().toLong();
         }
     }
-    rusage usage{};
+    rusage usage {};
     getrusage(RUSAGE_SELF, &usage);
     return usage.ru_maxrss;
 }
@@ -46,8 +46,9 @@ int runLoad(const QStringList &args)
         } else if (path.isEmpty() && !a.startsWith(QStringLiteral("--"))) {
             path = a;
         } else {
-            std::fprintf(stderr, "usage: palpate-bench load FILE [--raw-dims WxHxD --raw-type T --raw-endian E "
-                                 "--raw-skip N --raw-spacing S]\n");
+            std::fprintf(stderr,
+                "usage: palpate-bench load FILE [--raw-dims WxHxD --raw-type T --raw-endian E "
+                "--raw-skip N --raw-spacing S]\n");
             return 2;
         }
     }
@@ -69,8 +70,8 @@ int runLoad(const QStringList &args)
     const double volumeMiB = double(r.volume->byteSize()) / (1024.0 * 1024.0);
     std::printf("file: %s\ndims: %dx%dx%d %s (%.1f MiB of voxels)\nload: %lld ms\n"
                 "peak RSS: %.1f MiB (before loading: %.1f MiB; peak minus voxels: %.1f MiB)\n",
-                qPrintable(path), d.x, d.y, d.z, qPrintable(palpate::voxelTypeName(r.volume->voxelType())), volumeMiB,
-                qint64(ms), peak / 1024.0, before / 1024.0, peak / 1024.0 - volumeMiB);
+        qPrintable(path), d.x, d.y, d.z, qPrintable(palpate::voxelTypeName(r.volume->voxelType())), volumeMiB,
+        qint64(ms), peak / 1024.0, before / 1024.0, peak / 1024.0 - volumeMiB);
     return 0;
 }
 

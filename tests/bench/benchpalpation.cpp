@@ -37,10 +37,10 @@ struct Subject
     QString name;
     VolumePtr volume;
     TransferFunction tf;
-    glm::dvec3 surface{0.0};   // LPS, first visible tissue on the ray through the centre (findSurface)
-    glm::dvec3 inward{0.0};    // LPS, the ray's direction
-    glm::dvec3 tangent{0.0};   // LPS, the grab's drag direction, across the ray
-    double marginMm = 0.0;     // air between the box face and the surface along the ray
+    glm::dvec3 surface { 0.0 }; // LPS, first visible tissue on the ray through the centre (findSurface)
+    glm::dvec3 inward { 0.0 }; // LPS, the ray's direction
+    glm::dvec3 tangent { 0.0 }; // LPS, the grab's drag direction, across the ray
+    double marginMm = 0.0; // air between the box face and the surface along the ray
 };
 
 std::unique_ptr<DeformationEngine> freshEngine(const Subject &s, int grid)
@@ -71,7 +71,8 @@ bool findSurface(Subject &s, const DeformationEngine &e)
             for (double t = -half; t < half; t += 0.25) {
                 const glm::dvec3 p = centre + t * dir;
                 const glm::dvec3 b = DeformationGrid::boxMmFromLps(g, p);
-                const bool inside = glm::all(glm::greaterThanEqual(b, glm::dvec3(0.0))) && glm::all(glm::lessThanEqual(b, g.boxSizeMm()));
+                const bool inside = glm::all(glm::greaterThanEqual(b, glm::dvec3(0.0)))
+                    && glm::all(glm::lessThanEqual(b, g.boxSizeMm()));
                 if (!inside)
                     continue;
                 if (!entered) {
@@ -123,11 +124,11 @@ QJsonArray shells(const DeformationEngine &e, const glm::dvec3 &centre, const st
     QJsonArray out;
     for (std::size_t k = 0; k < edges.size(); ++k) {
         const double mx = bins[k].empty() ? 0.0 : *std::max_element(bins[k].begin(), bins[k].end());
-        out.append(QJsonObject{{QStringLiteral("from_mm"), edges[k]},
-                               {QStringLiteral("to_mm"), k + 1 < edges.size() ? QJsonValue(edges[k + 1]) : QJsonValue(QStringLiteral("inf"))},
-                               {QStringLiteral("nodes"), int(bins[k].size())},
-                               {QStringLiteral("median_mm"), median(bins[k])},
-                               {QStringLiteral("max_mm"), mx}});
+        out.append(QJsonObject { { QStringLiteral("from_mm"), edges[k] },
+            { QStringLiteral("to_mm"),
+                k + 1 < edges.size() ? QJsonValue(edges[k + 1]) : QJsonValue(QStringLiteral("inf")) },
+            { QStringLiteral("nodes"), int(bins[k].size()) }, { QStringLiteral("median_mm"), median(bins[k]) },
+            { QStringLiteral("max_mm"), mx } });
     }
     return out;
 }
@@ -181,9 +182,8 @@ QJsonArray inverseResiduals(const DeformationEngine &e, const std::vector<int> &
         for (const glm::dvec3 &y : ys)
             r.push_back(glm::length(f.forward(f.inverse(y, k)) - y) / voxel);
         std::sort(r.begin(), r.end());
-        out.append(QJsonObject{{QStringLiteral("iterations"), k},
-                               {QStringLiteral("worst_voxel"), r.back()},
-                               {QStringLiteral("p99_voxel"), r[r.size() * 99 / 100]}});
+        out.append(QJsonObject { { QStringLiteral("iterations"), k }, { QStringLiteral("worst_voxel"), r.back() },
+            { QStringLiteral("p99_voxel"), r[r.size() * 99 / 100] } });
     }
     return out;
 }
@@ -194,17 +194,17 @@ QJsonObject measureGrab(const Subject &s, int grid, double dragMm)
     const VolumeGeometry &g = s.volume->geometry();
     const double r = 20.0;
     const glm::dvec3 at = DeformationGrid::boxMmFromLps(g, s.surface);
-    StrokePlayer::play(*e, {ScriptedStroke::Tool::Grab, s.surface, dragMm * s.tangent, r, -1.0});
+    StrokePlayer::play(*e, { ScriptedStroke::Tool::Grab, s.surface, dragMm * s.tangent, r, -1.0 });
     const double moved = glm::length(e->field().sample(at));
-    QJsonObject o{{QStringLiteral("drag_mm"), dragMm},
-                  {QStringLiteral("radius_mm"), r},
-                  {QStringLiteral("grabbed_point_ratio"), moved / dragMm},
-                  {QStringLiteral("shells"), shells(*e, at, {r, 2 * r, 3 * r, 4 * r})},
-                  {QStringLiteral("inverse"), inverseResiduals(*e, {2, 3, 4, 5, 6})}};
-    std::printf("%-10s grab %4.0f mm: grabbed point %.2f D; shells (median/max mm)", qPrintable(s.name), dragMm, moved / dragMm);
+    QJsonObject o { { QStringLiteral("drag_mm"), dragMm }, { QStringLiteral("radius_mm"), r },
+        { QStringLiteral("grabbed_point_ratio"), moved / dragMm },
+        { QStringLiteral("shells"), shells(*e, at, { r, 2 * r, 3 * r, 4 * r }) },
+        { QStringLiteral("inverse"), inverseResiduals(*e, { 2, 3, 4, 5, 6 }) } };
+    std::printf("%-10s grab %4.0f mm: grabbed point %.2f D; shells (median/max mm)", qPrintable(s.name), dragMm,
+        moved / dragMm);
     for (const QJsonValue &sh : o.value(QStringLiteral("shells")).toArray())
-        std::printf("  %.0f+: %.2f/%.2f", sh[QStringLiteral("from_mm")].toDouble(), sh[QStringLiteral("median_mm")].toDouble(),
-                    sh[QStringLiteral("max_mm")].toDouble());
+        std::printf("  %.0f+: %.2f/%.2f", sh[QStringLiteral("from_mm")].toDouble(),
+            sh[QStringLiteral("median_mm")].toDouble(), sh[QStringLiteral("max_mm")].toDouble());
     std::printf("\n");
     return o;
 }
@@ -218,13 +218,13 @@ QJsonObject measurePush(const Subject &s, int grid)
         auto e = freshEngine(s, grid);
         // In air: the sphere 5 mm in front of the surface, swept sideways by 20 mm.
         const glm::dvec3 c = s.surface - (r + 5.0) * s.inward;
-        StrokePlayer::play(*e, {ScriptedStroke::Tool::Push, c, c + 20.0 * s.tangent, r, -1.0});
+        StrokePlayer::play(*e, { ScriptedStroke::Tool::Push, c, c + 20.0 * s.tangent, r, -1.0 });
         o.insert(QStringLiteral("air_max_tissue_mm"), maxTissueBeyond(*e, glm::dvec3(0.0), -1.0));
     }
     auto e = freshEngine(s, grid);
     // Touching at the surface point, then driven in by 10 mm along the ray, as a drag or the wheel does.
     const glm::dvec3 c0 = s.surface - r * s.inward;
-    StrokePlayer::play(*e, {ScriptedStroke::Tool::Push, c0, c0 + 10.0 * s.inward, r, -1.0});
+    StrokePlayer::play(*e, { ScriptedStroke::Tool::Push, c0, c0 + 10.0 * s.inward, r, -1.0 });
     const glm::dvec3 contact = DeformationGrid::boxMmFromLps(g, s.surface);
     const glm::dvec3 inwardBox = DeformationGrid::boxVectorFromLps(g, s.inward);
     const double dent = glm::dot(e->field().sample(contact), inwardBox);
@@ -232,19 +232,21 @@ QJsonObject measurePush(const Subject &s, int grid)
     o.insert(QStringLiteral("depth_mm"), 10.0);
     o.insert(QStringLiteral("dent_mm"), dent);
     o.insert(QStringLiteral("beyond_60mm_max_mm"), maxTissueBeyond(*e, contact, 60.0));
-    o.insert(QStringLiteral("inverse"), inverseResiduals(*e, {2, 3, 4, 5, 6}));
-    std::printf("%-10s push: in air max tissue %.3f mm; 10 mm in: dent %.2f mm, beyond 60 mm max %.3f mm\n", qPrintable(s.name),
-                o.value(QStringLiteral("air_max_tissue_mm")).toDouble(), dent, o.value(QStringLiteral("beyond_60mm_max_mm")).toDouble());
+    o.insert(QStringLiteral("inverse"), inverseResiduals(*e, { 2, 3, 4, 5, 6 }));
+    std::printf("%-10s push: in air max tissue %.3f mm; 10 mm in: dent %.2f mm, beyond 60 mm max %.3f mm\n",
+        qPrintable(s.name), o.value(QStringLiteral("air_max_tissue_mm")).toDouble(), dent,
+        o.value(QStringLiteral("beyond_60mm_max_mm")).toDouble());
     for (const QJsonValue &v : o.value(QStringLiteral("inverse")).toArray())
-        std::printf("%-10s   inverse k=%2d: worst %.4f voxel, p99 %.4f\n", qPrintable(s.name), v[QStringLiteral("iterations")].toInt(),
-                    v[QStringLiteral("worst_voxel")].toDouble(), v[QStringLiteral("p99_voxel")].toDouble());
+        std::printf("%-10s   inverse k=%2d: worst %.4f voxel, p99 %.4f\n", qPrintable(s.name),
+            v[QStringLiteral("iterations")].toInt(), v[QStringLiteral("worst_voxel")].toDouble(),
+            v[QStringLiteral("p99_voxel")].toDouble());
     return o;
 }
 
 QJsonObject stepTimes(const Subject &s)
 {
     QJsonObject o;
-    for (int grid : {32, 64}) {
+    for (int grid : { 32, 64 }) {
         auto e = freshEngine(s, grid);
         const VolumeGeometry &g = s.volume->geometry();
         const glm::dvec3 at = DeformationGrid::boxMmFromLps(g, s.surface);
@@ -282,7 +284,7 @@ int runPalpation(const QStringList &args)
             return 2;
         }
     }
-    QStringList sources{QStringLiteral("phantom:shepp-logan")};
+    QStringList sources { QStringLiteral("phantom:shepp-logan") };
     const QString ch2 = QStringLiteral("/usr/share/mricron/templates/ch2.nii.gz");
     if (!phantomOnly) {
         if (!QFileInfo::exists(ch2)) {
@@ -298,19 +300,20 @@ int runPalpation(const QStringList &args)
             std::fprintf(stderr, "%s\n", qPrintable(lr.message()));
             return 1;
         }
-        Subject s{src.startsWith(QLatin1String("phantom")) ? QStringLiteral("phantom") : QStringLiteral("ch2"), lr.volume,
-                  initialTransferFunction(*lr.volume)};
+        Subject s { src.startsWith(QLatin1String("phantom")) ? QStringLiteral("phantom") : QStringLiteral("ch2"),
+            lr.volume, initialTransferFunction(*lr.volume) };
         if (!findSurface(s, *freshEngine(s, grid))) {
             std::fprintf(stderr, "%s: no visible tissue on the anterior ray\n", qPrintable(src));
             return 1;
         }
-        std::printf("%-10s surface at LPS (%.1f, %.1f, %.1f), ray (%.0f, %.0f, %.0f), %.1f mm of air before it\n", qPrintable(s.name),
-                    s.surface.x, s.surface.y, s.surface.z, s.inward.x, s.inward.y, s.inward.z, s.marginMm);
-        QJsonObject so{{QStringLiteral("subject"), s.name}, {QStringLiteral("source"), src}, {QStringLiteral("grid"), grid},
-                       {QStringLiteral("surface_lps"), QJsonArray{s.surface.x, s.surface.y, s.surface.z}},
-                       {QStringLiteral("ray_lps"), QJsonArray{s.inward.x, s.inward.y, s.inward.z}},
-                       {QStringLiteral("air_before_surface_mm"), s.marginMm}};
-        so.insert(QStringLiteral("grab"), QJsonArray{measureGrab(s, grid, 10.0), measureGrab(s, grid, 20.0)});
+        std::printf("%-10s surface at LPS (%.1f, %.1f, %.1f), ray (%.0f, %.0f, %.0f), %.1f mm of air before it\n",
+            qPrintable(s.name), s.surface.x, s.surface.y, s.surface.z, s.inward.x, s.inward.y, s.inward.z, s.marginMm);
+        QJsonObject so { { QStringLiteral("subject"), s.name }, { QStringLiteral("source"), src },
+            { QStringLiteral("grid"), grid },
+            { QStringLiteral("surface_lps"), QJsonArray { s.surface.x, s.surface.y, s.surface.z } },
+            { QStringLiteral("ray_lps"), QJsonArray { s.inward.x, s.inward.y, s.inward.z } },
+            { QStringLiteral("air_before_surface_mm"), s.marginMm } };
+        so.insert(QStringLiteral("grab"), QJsonArray { measureGrab(s, grid, 10.0), measureGrab(s, grid, 20.0) });
         so.insert(QStringLiteral("push"), measurePush(s, grid));
         so.insert(QStringLiteral("steps"), stepTimes(s));
         subjects.append(so);
@@ -322,14 +325,13 @@ int runPalpation(const QStringList &args)
             std::fprintf(stderr, "cannot write %s\n", qPrintable(f.fileName()));
             return 1;
         }
-        f.write(QJsonDocument(QJsonObject{{QStringLiteral("subjects"), subjects}}).toJson());
+        f.write(QJsonDocument(QJsonObject { { QStringLiteral("subjects"), subjects } }).toJson());
         std::printf("wrote %s\n", qPrintable(f.fileName()));
     }
     return 0;
 }
 
 const bool registered = palpate::bench::registerCommand(QStringLiteral("palpation"),
-                                                        QStringLiteral("what the probe does to tissue: locality, air, dent, inverse, step times"),
-                                                        runPalpation);
+    QStringLiteral("what the probe does to tissue: locality, air, dent, inverse, step times"), runPalpation);
 
 } // namespace

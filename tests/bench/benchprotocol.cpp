@@ -30,7 +30,8 @@ VolumePtr readProtocolRaw(const QString &path, QString *error)
     if (!v)
         return nullptr;
     QFile f(path);
-    if (!f.open(QIODevice::ReadOnly) || f.size() != v->byteSize() || f.read(static_cast<char *>(v->data()), v->byteSize()) != v->byteSize()) {
+    if (!f.open(QIODevice::ReadOnly) || f.size() != v->byteSize()
+        || f.read(static_cast<char *>(v->data()), v->byteSize()) != v->byteSize()) {
         *error = QStringLiteral("%1: cannot read %2 bytes").arg(path).arg(v->byteSize());
         return nullptr;
     }
@@ -41,12 +42,17 @@ VolumePtr readProtocolRaw(const QString &path, QString *error)
 TransferFunction protocolTf(double lo, double hi)
 {
     // PROTOCOL.md: opacity (0,0) (0.2,0) (0.8,0.6) (1,0.6); colour at 0, 0.2, 0.5, 0.8, 1, linear in between.
-    struct P { double s; glm::vec3 c; };
-    const P colours[] = {{0.0, {0, 0, 0}}, {0.2, {0.55f, 0.25f, 0.15f}}, {0.5, {0.9f, 0.6f, 0.35f}}, {0.8, {1, 0.95f, 0.85f}}, {1.0, {1, 1, 1}}};
+    struct P
+    {
+        double s;
+        glm::vec3 c;
+    };
+    const P colours[] = { { 0.0, { 0, 0, 0 } }, { 0.2, { 0.55f, 0.25f, 0.15f } }, { 0.5, { 0.9f, 0.6f, 0.35f } },
+        { 0.8, { 1, 0.95f, 0.85f } }, { 1.0, { 1, 1, 1 } } };
     auto opacity = [](double s) { return s <= 0.2 ? 0.0 : (s >= 0.8 ? 0.6 : (s - 0.2) / 0.6 * 0.6); };
     std::vector<TfPoint> pts;
     for (const P &p : colours)
-        pts.push_back({lo + p.s * (hi - lo), p.c, opacity(p.s)});
+        pts.push_back({ lo + p.s * (hi - lo), p.c, opacity(p.s) });
     TransferFunction tf;
     tf.setPoints(pts);
     return tf;
@@ -117,8 +123,8 @@ FrameTiming timeFrames(OffscreenRenderer &off, const Volume &volume, const Rende
     return r;
 }
 
-std::vector<FrameTiming> timeFramesInterleaved(OffscreenRenderer &off, const Volume &volume, const std::vector<Arm> &arms,
-                                               const TimingOptions &o)
+std::vector<FrameTiming> timeFramesInterleaved(
+    OffscreenRenderer &off, const Volume &volume, const std::vector<Arm> &arms, const TimingOptions &o)
 {
     std::vector<FrameTiming> r(arms.size());
     std::vector<std::vector<double>> all(arms.size());
@@ -151,7 +157,8 @@ std::vector<FrameTiming> timeFramesInterleaved(OffscreenRenderer &off, const Vol
             cam.orthogonalizeViewUp();
             for (std::size_t a = 0; a < arms.size(); ++a)
                 times[a].push_back(draw(a));
-            if (int(times[0].size()) >= o.minFrames && block.elapsed() > qint64(o.maxSeconds * 1000.0 * double(arms.size())))
+            if (int(times[0].size()) >= o.minFrames
+                && block.elapsed() > qint64(o.maxSeconds * 1000.0 * double(arms.size())))
                 break;
         }
         for (std::size_t a = 0; a < arms.size(); ++a) {
@@ -169,13 +176,14 @@ std::vector<FrameTiming> timeFramesInterleaved(OffscreenRenderer &off, const Vol
     return r;
 }
 
-DisplacementField userGrabs(const VolumeGeometry &geometry, int grabs, double radiusMm, double dragMm, QString *description)
+DisplacementField userGrabs(
+    const VolumeGeometry &geometry, int grabs, double radiusMm, double dragMm, QString *description)
 {
     DeformationEngine engine(geometry, 32);
     const glm::dvec3 box = geometry.boxSizeMm();
     // In the tissue on the camera's side (+x, +y, +z of the centre), each dragged within the view plane.
-    const glm::dvec3 points[] = {{0.70, 0.60, 0.70}, {0.35, 0.60, 0.70}, {0.60, 0.30, 0.72}};
-    const glm::dvec3 dirs[] = {{0.8, 0.6, 0.0}, {-0.6, 0.8, 0.0}, {0.0, -0.6, 0.8}};
+    const glm::dvec3 points[] = { { 0.70, 0.60, 0.70 }, { 0.35, 0.60, 0.70 }, { 0.60, 0.30, 0.72 } };
+    const glm::dvec3 dirs[] = { { 0.8, 0.6, 0.0 }, { -0.6, 0.8, 0.0 }, { 0.0, -0.6, 0.8 } };
     QStringList what;
     for (int i = 0; i < std::clamp(grabs, 0, 3); ++i) {
         const glm::dvec3 p = points[i] * box;
@@ -184,7 +192,11 @@ DisplacementField userGrabs(const VolumeGeometry &geometry, int grabs, double ra
     }
     if (description)
         *description = QStringLiteral("%1 grab(s) of %2 mm, radius %3 mm, grid %4^3, at box mm %5")
-                           .arg(grabs).arg(dragMm).arg(radiusMm).arg(engine.nodes().x).arg(what.join(QLatin1Char(' ')));
+                           .arg(grabs)
+                           .arg(dragMm)
+                           .arg(radiusMm)
+                           .arg(engine.nodes().x)
+                           .arg(what.join(QLatin1Char(' ')));
     return engine.field();
 }
 

@@ -55,11 +55,12 @@ struct Arm
     RenderSettings settings;
     const DisplacementField *field = nullptr;
 };
-std::vector<FrameTiming> timeFramesInterleaved(OffscreenRenderer &off, const Volume &volume, const std::vector<Arm> &arms,
-                                               const TimingOptions &o);
+std::vector<FrameTiming> timeFramesInterleaved(
+    OffscreenRenderer &off, const Volume &volume, const std::vector<Arm> &arms, const TimingOptions &o);
 
 // What a user makes: `grabs` DeformationEngine grabs (grid 32, default ChainMail limits) of dragMm, radius
 // radiusMm, at fixed material points on the side the protocol camera starts from. *description says which.
-DisplacementField userGrabs(const VolumeGeometry &geometry, int grabs, double radiusMm, double dragMm, QString *description);
+DisplacementField userGrabs(
+    const VolumeGeometry &geometry, int grabs, double radiusMm, double dragMm, QString *description);
 
 } // namespace palpate::bench

@@ -11,7 +11,7 @@ std::map<QString, Command> &commands()
 
 bool registerCommand(const QString &name, const QString &help, CommandFunction run)
 {
-    commands()[name] = Command{help, std::move(run)};
+    commands()[name] = Command { help, std::move(run) };
     return true;
 }
 

@@ -31,10 +31,10 @@ namespace {
 struct Options
 {
     QString raw;
-    QStringList shading{QStringLiteral("off"), QStringLiteral("on")};
-    QStringList blend{QStringLiteral("composite"), QStringLiteral("mip")};
-    QStringList skipping{QStringLiteral("on"), QStringLiteral("off")};
-    QStringList deform{QStringLiteral("off")}; // "on": userGrabs() (benchprotocol.h), k = 3
+    QStringList shading { QStringLiteral("off"), QStringLiteral("on") };
+    QStringList blend { QStringLiteral("composite"), QStringLiteral("mip") };
+    QStringList skipping { QStringLiteral("on"), QStringLiteral("off") };
+    QStringList deform { QStringLiteral("off") }; // "on": userGrabs() (benchprotocol.h), k = 3
     int grabs = 1;
     double grabRadius = 20.0;
     double grabDrag = 10.0;
@@ -55,25 +55,46 @@ bool parse(const QStringList &args, Options &o)
     for (int i = 0; i < args.size(); ++i) {
         const QString &a = args[i];
         const QString next = i + 1 < args.size() ? args[i + 1] : QString();
-        auto take = [&]() { ++i; return next; };
-        if (a == QLatin1String("--raw")) o.raw = take();
-        else if (a == QLatin1String("--shading")) o.shading = take().split(QLatin1Char(','));
-        else if (a == QLatin1String("--blend")) o.blend = take().split(QLatin1Char(','));
-        else if (a == QLatin1String("--skipping")) o.skipping = take().split(QLatin1Char(','));
-        else if (a == QLatin1String("--deform")) o.deform = take().split(QLatin1Char(','));
-        else if (a == QLatin1String("--grabs")) o.grabs = take().toInt();
-        else if (a == QLatin1String("--grab-radius")) o.grabRadius = take().toDouble();
-        else if (a == QLatin1String("--grab-drag")) o.grabDrag = take().toDouble();
-        else if (a == QLatin1String("--frames")) o.frames = take().toInt();
-        else if (a == QLatin1String("--min-frames")) o.minFrames = take().toInt();
-        else if (a == QLatin1String("--warmup")) o.warmup = take().toInt();
-        else if (a == QLatin1String("--repeats")) o.repeats = take().toInt();
-        else if (a == QLatin1String("--max-seconds")) o.maxSeconds = take().toDouble();
-        else if (a == QLatin1String("--sample-distance")) o.sampleDistance = take().toDouble();
-        else if (a == QLatin1String("--unit-distance")) o.unitDistance = take().toDouble();
-        else if (a == QLatin1String("--azimuth-step")) o.azimuthStep = take().toDouble();
-        else if (a == QLatin1String("--size")) o.size = take().toInt();
-        else if (a == QLatin1String("--outdir")) o.outdir = take();
+        auto take = [&]() {
+            ++i;
+            return next;
+        };
+        if (a == QLatin1String("--raw"))
+            o.raw = take();
+        else if (a == QLatin1String("--shading"))
+            o.shading = take().split(QLatin1Char(','));
+        else if (a == QLatin1String("--blend"))
+            o.blend = take().split(QLatin1Char(','));
+        else if (a == QLatin1String("--skipping"))
+            o.skipping = take().split(QLatin1Char(','));
+        else if (a == QLatin1String("--deform"))
+            o.deform = take().split(QLatin1Char(','));
+        else if (a == QLatin1String("--grabs"))
+            o.grabs = take().toInt();
+        else if (a == QLatin1String("--grab-radius"))
+            o.grabRadius = take().toDouble();
+        else if (a == QLatin1String("--grab-drag"))
+            o.grabDrag = take().toDouble();
+        else if (a == QLatin1String("--frames"))
+            o.frames = take().toInt();
+        else if (a == QLatin1String("--min-frames"))
+            o.minFrames = take().toInt();
+        else if (a == QLatin1String("--warmup"))
+            o.warmup = take().toInt();
+        else if (a == QLatin1String("--repeats"))
+            o.repeats = take().toInt();
+        else if (a == QLatin1String("--max-seconds"))
+            o.maxSeconds = take().toDouble();
+        else if (a == QLatin1String("--sample-distance"))
+            o.sampleDistance = take().toDouble();
+        else if (a == QLatin1String("--unit-distance"))
+            o.unitDistance = take().toDouble();
+        else if (a == QLatin1String("--azimuth-step"))
+            o.azimuthStep = take().toDouble();
+        else if (a == QLatin1String("--size"))
+            o.size = take().toInt();
+        else if (a == QLatin1String("--outdir"))
+            o.outdir = take();
         else {
             std::fprintf(stderr, "unknown option %s\n", qPrintable(a));
             return false;
@@ -86,9 +107,11 @@ int runRender(const QStringList &args)
 {
     Options o;
     if (!parse(args, o)) {
-        std::fprintf(stderr, "usage: palpate-bench render --raw name_WxHxD_type.raw [--shading off,on] [--blend composite,mip]\n"
-                             "       [--skipping on,off] [--deform off,on] [--grabs 1] [--grab-radius 20] [--grab-drag 10] [--frames 15] [--warmup 3] [--repeats 2] [--sample-distance 0.5]\n"
-                             "       [--unit-distance 1] [--size 512] [--outdir DIR]\n");
+        std::fprintf(stderr,
+            "usage: palpate-bench render --raw name_WxHxD_type.raw [--shading off,on] [--blend composite,mip]\n"
+            "       [--skipping on,off] [--deform off,on] [--grabs 1] [--grab-radius 20] [--grab-drag 10] [--frames "
+            "15] [--warmup 3] [--repeats 2] [--sample-distance 0.5]\n"
+            "       [--unit-distance 1] [--size 512] [--outdir DIR]\n");
         return 2;
     }
     QString error;
@@ -104,7 +127,8 @@ int runRender(const QStringList &args)
     }
     off.renderer().setVolume(volume);
     off.renderer().setTransferFunction(protocolTf(volume->minValue(), volume->maxValue()));
-    const QString glRenderer = QString::fromLatin1(reinterpret_cast<const char *>(QOpenGLContext::currentContext()->functions()->glGetString(GL_RENDERER)));
+    const QString glRenderer = QString::fromLatin1(
+        reinterpret_cast<const char *>(QOpenGLContext::currentContext()->functions()->glGetString(GL_RENDERER)));
     const QString dims = QStringLiteral("%1x%2x%3").arg(volume->dims().x).arg(volume->dims().y).arg(volume->dims().z);
     const QString dtype = voxelTypeName(volume->voxelType());
     if (!o.outdir.isEmpty())
@@ -128,59 +152,71 @@ int runRender(const QStringList &args)
         for (const QString &shade : o.shading)
             for (const QString &skip : o.skipping)
                 for (const QString &deform : o.deform) {
-                const bool mip = blend == QLatin1String("mip");
-                // MIP has neither shading nor TF-aware skipping: run it once.
-                if (mip && (shade != o.shading.front() || skip != o.skipping.front()))
-                    continue;
-                RenderSettings s;
-                s.blendMode = mip ? BlendMode::Maximum : BlendMode::Composite;
-                s.shading = !mip && shade == QLatin1String("on");
-                s.emptySpaceSkipping = skip == QLatin1String("on");
-                s.jitter = false;
-                s.sampleDistance = o.sampleDistance;
-                s.opacityUnitDistance = o.unitDistance;
-                const bool deformed = deform == QLatin1String("on");
-                off.renderer().setDisplacementField(deformed ? &field : nullptr);
-                QString name = QStringLiteral("palpate_%1_%2_%3_shade%4_skip%5").arg(dims, dtype, blend, s.shading ? QStringLiteral("on") : QStringLiteral("off"), skip);
-                if (deformed)
-                    name += QStringLiteral("_deform");
+                    const bool mip = blend == QLatin1String("mip");
+                    // MIP has neither shading nor TF-aware skipping: run it once.
+                    if (mip && (shade != o.shading.front() || skip != o.skipping.front()))
+                        continue;
+                    RenderSettings s;
+                    s.blendMode = mip ? BlendMode::Maximum : BlendMode::Composite;
+                    s.shading = !mip && shade == QLatin1String("on");
+                    s.emptySpaceSkipping = skip == QLatin1String("on");
+                    s.jitter = false;
+                    s.sampleDistance = o.sampleDistance;
+                    s.opacityUnitDistance = o.unitDistance;
+                    const bool deformed = deform == QLatin1String("on");
+                    off.renderer().setDisplacementField(deformed ? &field : nullptr);
+                    QString name
+                        = QStringLiteral("palpate_%1_%2_%3_shade%4_skip%5")
+                              .arg(dims, dtype, blend, s.shading ? QStringLiteral("on") : QStringLiteral("off"), skip);
+                    if (deformed)
+                        name += QStringLiteral("_deform");
 
-                const Camera canonical = protocolCamera(*volume);
-                const FrameTiming ft = timeFrames(off, *volume, s, timing);
-                if (first)
-                    std::printf("first frame incl. volume upload and brick ranges: %.1f ms\n", ft.firstMs);
-                first = false;
-                const double med = ft.medianMs;
-                const std::vector<double> &meds = ft.blockMedians;
-                QJsonArray blockMedians;
-                for (double m : meds)
-                    blockMedians.append(m);
-                std::printf("%-58s median %8.1f ms  (%d frames, blocks %s)  %6.2f fps  first %.0f ms  empty bricks %.0f%%  deformed cells %.0f%%\n",
-                            qPrintable(name), med, ft.frames, qPrintable([&] { QStringList b; for (double m : meds) b << QString::number(m, 'f', 1); return b.join(QLatin1Char('/')); }()),
-                            1000.0 / med, ft.firstMs, 100.0 * off.renderer().emptyBrickFraction(),
-                            deformed ? 100.0 * off.renderer().deformedCellFraction(s.shading) : 0.0);
-                std::fflush(stdout);
-                summary.append(QJsonObject{{"name", name}, {"dims", dims}, {"dtype", dtype}, {"blend", blend},
-                                           {"shade", s.shading ? "on" : "off"}, {"skipping", skip}, {"deform", deform}, {"median_ms", med},
-                                           {"block_medians_ms", blockMedians}, {"min_ms", ft.minMs}, {"max_ms", ft.maxMs}, {"first_ms", ft.firstMs},
-                                           {"frames", ft.frames}, {"deformation", deformed ? grabText : QString()}, {"sample_distance", o.sampleDistance}, {"gl_renderer", glRenderer}});
-                if (!o.outdir.isEmpty()) {
-                    off.draw(canonical, s, &error);
-                    off.image().save(QDir(o.outdir).filePath(name + QStringLiteral(".png")));
+                    const Camera canonical = protocolCamera(*volume);
+                    const FrameTiming ft = timeFrames(off, *volume, s, timing);
+                    if (first)
+                        std::printf("first frame incl. volume upload and brick ranges: %.1f ms\n", ft.firstMs);
+                    first = false;
+                    const double med = ft.medianMs;
+                    const std::vector<double> &meds = ft.blockMedians;
+                    QJsonArray blockMedians;
+                    for (double m : meds)
+                        blockMedians.append(m);
+                    std::printf("%-58s median %8.1f ms  (%d frames, blocks %s)  %6.2f fps  first %.0f ms  empty bricks "
+                                "%.0f%%  deformed cells %.0f%%\n",
+                        qPrintable(name), med, ft.frames, qPrintable([&] {
+                            QStringList b;
+                            for (double m : meds)
+                                b << QString::number(m, 'f', 1);
+                            return b.join(QLatin1Char('/'));
+                        }()),
+                        1000.0 / med, ft.firstMs, 100.0 * off.renderer().emptyBrickFraction(),
+                        deformed ? 100.0 * off.renderer().deformedCellFraction(s.shading) : 0.0);
+                    std::fflush(stdout);
+                    summary.append(QJsonObject { { "name", name }, { "dims", dims }, { "dtype", dtype },
+                        { "blend", blend }, { "shade", s.shading ? "on" : "off" }, { "skipping", skip },
+                        { "deform", deform }, { "median_ms", med }, { "block_medians_ms", blockMedians },
+                        { "min_ms", ft.minMs }, { "max_ms", ft.maxMs }, { "first_ms", ft.firstMs },
+                        { "frames", ft.frames }, { "deformation", deformed ? grabText : QString() },
+                        { "sample_distance", o.sampleDistance }, { "gl_renderer", glRenderer } });
+                    if (!o.outdir.isEmpty()) {
+                        off.draw(canonical, s, &error);
+                        off.image().save(QDir(o.outdir).filePath(name + QStringLiteral(".png")));
+                    }
                 }
-            }
-    std::printf("\nGL: %s | window %dx%d | sample distance %.3g x min spacing | jitter off | offscreen FBO\n", qPrintable(glRenderer), o.size, o.size, o.sampleDistance);
+    std::printf("\nGL: %s | window %dx%d | sample distance %.3g x min spacing | jitter off | offscreen FBO\n",
+        qPrintable(glRenderer), o.size, o.size, o.sampleDistance);
     if (!o.outdir.isEmpty()) {
         const QString path = QDir(o.outdir).filePath(QStringLiteral("palpate_render_%1_%2.json").arg(dims, dtype));
         QFile f(path);
         if (f.open(QIODevice::WriteOnly))
-            f.write(QJsonDocument(QJsonObject{{"summary", summary}}).toJson());
+            f.write(QJsonDocument(QJsonObject { { "summary", summary } }).toJson());
         std::printf("JSON: %s\n", qPrintable(path));
     }
     return 0;
 }
 
-const bool registered = registerCommand(QStringLiteral("render"), QStringLiteral("GL ray caster under ../shared/bench/PROTOCOL.md"), runRender);
+const bool registered = registerCommand(
+    QStringLiteral("render"), QStringLiteral("GL ray caster under ../shared/bench/PROTOCOL.md"), runRender);
 
 } // namespace
 } // namespace palpate::bench

@@ -3,8 +3,8 @@
 // phantom) once it has refined, for documentation and for eyeballing a build on a headless machine.
 #include "benchregistry.h"
 
-#include "ui/window/mainwindow.h"
 #include "ui/views/volumeview.h"
+#include "ui/window/mainwindow.h"
 
 #include <QApplication>
 #include <QElapsedTimer>

@@ -7,8 +7,14 @@
 
 namespace palpate::test {
 
-QString pydicomTestFiles() { return QStringLiteral("/usr/lib/python3/dist-packages/pydicom/data/test_files"); }
-QString mricronTemplates() { return QStringLiteral("/usr/share/mricron/templates"); }
+QString pydicomTestFiles()
+{
+    return QStringLiteral("/usr/lib/python3/dist-packages/pydicom/data/test_files");
+}
+QString mricronTemplates()
+{
+    return QStringLiteral("/usr/share/mricron/templates");
+}
 
 namespace {
 
@@ -37,13 +43,14 @@ ReferenceRun runPython(const QStringList &pythonArgs, const QString &what)
         const QRegularExpressionMatch m = missing.match(err);
         if (p.exitStatus() == QProcess::NormalExit && m.hasMatch()) {
             run.outcome = ReferenceRun::Outcome::Absent;
-            run.why = QStringLiteral("%1 needs the python module '%2', which is not installed").arg(what, m.captured(1));
+            run.why
+                = QStringLiteral("%1 needs the python module '%2', which is not installed").arg(what, m.captured(1));
         } else {
             run.why = QStringLiteral("%1 failed (%2): %3")
                           .arg(what,
-                               p.exitStatus() == QProcess::NormalExit ? QStringLiteral("exit %1").arg(p.exitCode())
-                                                                      : QStringLiteral("crashed"),
-                               err.right(600));
+                              p.exitStatus() == QProcess::NormalExit ? QStringLiteral("exit %1").arg(p.exitCode())
+                                                                     : QStringLiteral("crashed"),
+                              err.right(600));
         }
         return run;
     }
@@ -61,12 +68,12 @@ ReferenceRun runPython(const QStringList &pythonArgs, const QString &what)
 
 ReferenceRun runPythonReference(const QString &script, const QStringList &args)
 {
-    return runPython(QStringList{script} + args, QFileInfo(script).fileName());
+    return runPython(QStringList { script } + args, QFileInfo(script).fileName());
 }
 
 ReferenceRun runPythonCode(const QString &code, const QStringList &args)
 {
-    return runPython(QStringList{QStringLiteral("-c"), code} + args, QStringLiteral("python3 -c"));
+    return runPython(QStringList { QStringLiteral("-c"), code } + args, QStringLiteral("python3 -c"));
 }
 
 } // namespace palpate::test

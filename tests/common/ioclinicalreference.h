@@ -35,9 +35,9 @@ ReferenceRun runPythonCode(const QString &code, const QStringList &args);
 } // namespace palpate::test
 
 // In a test function: skips it when the tool is absent, fails it when the tool ran and failed.
-#define PALPATE_REQUIRE_REFERENCE(run)                                                                                \
-    do {                                                                                                              \
-        if ((run).absent())                                                                                           \
-            QSKIP(qPrintable((run).why));                                                                             \
-        QVERIFY2((run).ok(), qPrintable((run).why));                                                                  \
+#define PALPATE_REQUIRE_REFERENCE(run)                                                                                 \
+    do {                                                                                                               \
+        if ((run).absent())                                                                                            \
+            QSKIP(qPrintable((run).why));                                                                              \
+        QVERIFY2((run).ok(), qPrintable((run).why));                                                                   \
     } while (false)

@@ -37,10 +37,10 @@ QByteArray levoyHeader(int nx, int ny, int nz, std::int32_t mapLength, bool bigE
         s16(0);
         s16(0);
     }
-    s16(0), s16(0), s16(0);                // map_min
+    s16(0), s16(0), s16(0); // map_min
     s16(nx - 1), s16(ny - 1), s16(nz - 1); // map_max
-    s16(nx), s16(ny), s16(nz);             // map_len
-    s16(0);                                // map_warps
+    s16(nx), s16(ny), s16(nz); // map_len
+    s16(0); // map_warps
     appendValue<qint32>(h, mapLength, bigEndian);
     Q_ASSERT(h.size() == 62);
     return h;

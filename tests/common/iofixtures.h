@@ -18,8 +18,7 @@ QByteArray readFileBytes(const QString &path);
 bool writeFileBytes(const QString &path, const QByteArray &bytes);
 
 // Appends values in the given byte order, for building headers and voxel blocks byte by byte.
-template <typename T>
-void appendValue(QByteArray &out, T value, bool bigEndian = false)
+template<typename T> void appendValue(QByteArray &out, T value, bool bigEndian = false)
 {
     char buf[sizeof(T)];
     if (bigEndian)

@@ -11,8 +11,8 @@
 
 namespace palpate::test {
 
-VolumePtr makeShellVolume(const glm::ivec3 &dims, VoxelType type, const glm::dvec3 &spacing, const glm::dmat3 &direction,
-                          double lo, double hi)
+VolumePtr makeShellVolume(const glm::ivec3 &dims, VoxelType type, const glm::dvec3 &spacing,
+    const glm::dmat3 &direction, double lo, double hi)
 {
     VolumeGeometry g;
     g.dims = dims;
@@ -25,7 +25,10 @@ VolumePtr makeShellVolume(const glm::ivec3 &dims, VoxelType type, const glm::dve
             for (int i = 0; i < dims.x; ++i) {
                 const glm::dvec3 p = (glm::dvec3(i, j, k) + 0.5) / glm::dvec3(dims) * 2.0 - 1.0;
                 const double r = glm::length(p);
-                auto smooth = [](double x) { const double t = std::clamp(x, 0.0, 1.0); return t * t * (3.0 - 2.0 * t); };
+                auto smooth = [](double x) {
+                    const double t = std::clamp(x, 0.0, 1.0);
+                    return t * t * (3.0 - 2.0 * t);
+                };
                 const double shell = smooth((r - 0.55) / 0.1) * smooth((0.85 - r) / 0.1);
                 const double window = smooth((p.x + p.z - 0.9) / 0.2); // a hole facing +x+z
                 const double blob = smooth((0.3 - glm::length(p - glm::dvec3(0.1, -0.1, 0.0))) / 0.15);
@@ -42,11 +45,11 @@ TransferFunction makeTestTf(double lo, double hi)
     const double w = hi - lo;
     TransferFunction tf;
     tf.setPoints({
-        {lo, glm::vec3(0.0f), 0.0},
-        {lo + 0.25 * w, glm::vec3(0.6f, 0.2f, 0.1f), 0.0},
-        {lo + 0.5 * w, glm::vec3(0.9f, 0.6f, 0.3f), 0.15},
-        {lo + 0.8 * w, glm::vec3(1.0f, 0.95f, 0.8f), 0.7},
-        {hi, glm::vec3(1.0f), 0.9},
+        { lo, glm::vec3(0.0f), 0.0 },
+        { lo + 0.25 * w, glm::vec3(0.6f, 0.2f, 0.1f), 0.0 },
+        { lo + 0.5 * w, glm::vec3(0.9f, 0.6f, 0.3f), 0.15 },
+        { lo + 0.8 * w, glm::vec3(1.0f, 0.95f, 0.8f), 0.7 },
+        { hi, glm::vec3(1.0f), 0.9 },
     });
     return tf;
 }
@@ -87,7 +90,7 @@ double psnr(const QImage &a, const QImage &b)
         for (int x = 0; x < a.width(); ++x) {
             const QRgb p = a.pixel(x, y);
             const QRgb q = b.pixel(x, y);
-            for (int d : {qRed(p) - qRed(q), qGreen(p) - qGreen(q), qBlue(p) - qBlue(q)})
+            for (int d : { qRed(p) - qRed(q), qGreen(p) - qGreen(q), qBlue(p) - qBlue(q) })
                 se += double(d) * double(d);
         }
     if (se == 0.0)
@@ -105,7 +108,7 @@ int maxChannelDifference(const QImage &a, const QImage &b)
         for (int x = 0; x < a.width(); ++x) {
             const QRgb p = a.pixel(x, y);
             const QRgb q = b.pixel(x, y);
-            for (int d : {qRed(p) - qRed(q), qGreen(p) - qGreen(q), qBlue(p) - qBlue(q)})
+            for (int d : { qRed(p) - qRed(q), qGreen(p) - qGreen(q), qBlue(p) - qBlue(q) })
                 worst = std::max(worst, std::abs(d));
         }
     return worst;
@@ -113,7 +116,8 @@ int maxChannelDifference(const QImage &a, const QImage &b)
 
 QString writeDiffImages(const QString &name, const QImage &a, const QImage &b)
 {
-    const QString dir = QDir(QStandardPaths::writableLocation(QStandardPaths::TempLocation)).filePath(QStringLiteral("palpate-render-diffs"));
+    const QString dir = QDir(QStandardPaths::writableLocation(QStandardPaths::TempLocation))
+                            .filePath(QStringLiteral("palpate-render-diffs"));
     QDir().mkpath(dir);
     QImage diff(a.size(), QImage::Format_RGB32);
     for (int y = 0; y < a.height(); ++y)

@@ -14,7 +14,7 @@ namespace palpate::test {
 // Small synthetic volumes for golden-image tests: a soft shell with a window, an inner blob and a linear ramp,
 // so composite, projections, isosurfaces and shading all have structure to show.
 VolumePtr makeShellVolume(const glm::ivec3 &dims, VoxelType type, const glm::dvec3 &spacing = glm::dvec3(1.0),
-                          const glm::dmat3 &direction = glm::dmat3(1.0), double lo = 0.0, double hi = 255.0);
+    const glm::dmat3 &direction = glm::dmat3(1.0), double lo = 0.0, double hi = 255.0);
 
 // Opacity ramp over the data range: clear below 25%, semi-transparent, opaque near the top.
 TransferFunction makeTestTf(double lo, double hi);

@@ -42,10 +42,8 @@ bool fillUp(const QString &dir)
     if (!filler.open(QIODevice::WriteOnly | QIODevice::Unbuffered))
         return false;
     const QByteArray page(4096, 'x');
-    while (filler.write(page) == page.size()) {
-    }
-    while (filler.write("x", 1) == 1) {
-    }
+    while (filler.write(page) == page.size()) { }
+    while (filler.write("x", 1) == 1) { }
     return true;
 }
 

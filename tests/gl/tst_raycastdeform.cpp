@@ -27,7 +27,8 @@ constexpr int imageSize = 64;
 // part of the shell leaves the original box.
 // cutoff > 0: nodes farther than cutoff * radius from the centre stay at zero, so the field is local and the
 // renderer skips the inverse iterations (and the shading correction) in most cells.
-void addBulge(DisplacementField &f, const glm::dvec3 &centreFraction, const glm::dvec3 &direction, double amount, double cutoff)
+void addBulge(
+    DisplacementField &f, const glm::dvec3 &centreFraction, const glm::dvec3 &direction, double amount, double cutoff)
 {
     const glm::dvec3 box = f.boxSizeMm();
     const glm::dvec3 centre = centreFraction * box;
@@ -73,12 +74,20 @@ private:
     {
         const double p = psnr(gl, cpu);
         if (p < minPsnr)
-            QFAIL(qPrintable(QStringLiteral("%1: PSNR %2 dB < %3 dB; images in %4").arg(name).arg(p).arg(minPsnr).arg(writeDiffImages(name, gl, cpu))));
+            QFAIL(qPrintable(QStringLiteral("%1: PSNR %2 dB < %3 dB; images in %4")
+                                 .arg(name)
+                                 .arg(p)
+                                 .arg(minPsnr)
+                                 .arg(writeDiffImages(name, gl, cpu))));
         // Not only on average: GL and CPU differ by float rounding, never by a region the shader deformed
         // differently (a stretch of ray taken without its iterations moves tissue by voxels: differences of 50+).
         const int worst = maxChannelDifference(gl, cpu);
         if (worst > maxPixelDifference)
-            QFAIL(qPrintable(QStringLiteral("%1: a channel differs by %2 > %3; images in %4").arg(name).arg(worst).arg(maxPixelDifference).arg(writeDiffImages(name, gl, cpu))));
+            QFAIL(qPrintable(QStringLiteral("%1: a channel differs by %2 > %3; images in %4")
+                                 .arg(name)
+                                 .arg(worst)
+                                 .arg(maxPixelDifference)
+                                 .arg(writeDiffImages(name, gl, cpu))));
         qInfo().noquote() << name << "PSNR" << p << "dB, largest channel difference" << worst;
     }
 
@@ -160,7 +169,8 @@ private Q_SLOTS:
     void skippingAgreesUnderDeformation()
     {
         QFETCH(bool, local);
-        DisplacementField field(local ? glm::ivec3(17, 16, 18) : glm::ivec3(9, 8, 10), m_volume->geometry().boxSizeMm());
+        DisplacementField field(
+            local ? glm::ivec3(17, 16, 18) : glm::ivec3(9, 8, 10), m_volume->geometry().boxSizeMm());
         bulge(field, 5.0, local ? 1.0 : 0.0);
         RenderSettings on;
         on.shading = true;
@@ -227,13 +237,15 @@ private Q_SLOTS:
         const int worst = maxChannelDifference(one, two);
         qInfo("%lld triangles; largest difference %d", qlonglong(triangles), worst);
         if (worst != 0)
-            QFAIL(qPrintable(QStringLiteral("split and one-pass frames differ by %1; images in %2").arg(worst).arg(writeDiffImages(QString::fromLatin1(QTest::currentDataTag()), two, one))));
+            QFAIL(qPrintable(QStringLiteral("split and one-pass frames differ by %1; images in %2")
+                                 .arg(worst)
+                                 .arg(writeDiffImages(QString::fromLatin1(QTest::currentDataTag()), two, one))));
     }
 
     void zeroFieldIsIdenticalToNone()
     {
         DisplacementField zero(glm::ivec3(9, 8, 10), m_volume->geometry().boxSizeMm());
-        for (bool shade : {false, true}) {
+        for (bool shade : { false, true }) {
             RenderSettings rs;
             rs.shading = shade;
             const QImage none = renderGl(rs, nullptr);
@@ -254,8 +266,9 @@ private Q_SLOTS:
         simulateTextureAllocationFailures(1);
         const QImage failed = renderGl(rs, &field);
         const QString notice = m_gl.renderer().notice();
-        QVERIFY2(notice.contains(QStringLiteral("Deformation not shown")) && notice.contains(QStringLiteral("out of GPU memory")),
-                 qPrintable(notice));
+        QVERIFY2(notice.contains(QStringLiteral("Deformation not shown"))
+                && notice.contains(QStringLiteral("out of GPU memory")),
+            qPrintable(notice));
         QCOMPARE(failed, undeformed);
         const QImage recovered = renderGl(rs, &field);
         QVERIFY2(m_gl.renderer().notice().isEmpty(), qPrintable(m_gl.renderer().notice()));
@@ -272,7 +285,8 @@ private Q_SLOTS:
         m_gl.renderer().setTransferFunction(makeTestTf(0.0, 250.0));
         simulateTextureAllocationFailures(1);
         const QImage noSkipping = renderGl(rs, nullptr);
-        QVERIFY2(m_gl.renderer().notice().contains(QStringLiteral("skipping off")), qPrintable(m_gl.renderer().notice()));
+        QVERIFY2(
+            m_gl.renderer().notice().contains(QStringLiteral("skipping off")), qPrintable(m_gl.renderer().notice()));
         QCOMPARE(noSkipping, reference);
         renderGl(rs, nullptr);
         QVERIFY(m_gl.renderer().notice().isEmpty());
@@ -291,7 +305,8 @@ private Q_SLOTS:
         for (int c = 4; c <= 5; ++c)
             for (int b = 2; b <= 4; ++b)
                 for (int a = 6; a <= 7; ++a)
-                    field.set(field.nodeIndex(a, b, c), field.at(field.nodeIndex(a, b, c)) + glm::vec3(0.0f, 1.5f, 0.0f));
+                    field.set(
+                        field.nodeIndex(a, b, c), field.at(field.nodeIndex(a, b, c)) + glm::vec3(0.0f, 1.5f, 0.0f));
         field.touch();
         m_gl.renderer().displacementChanged(glm::ivec3(6, 2, 4), glm::ivec3(7, 4, 5));
         const QImage gl = renderGl(rs, &field);
@@ -314,8 +329,8 @@ private Q_SLOTS:
         Ray ray;
         ray.origin = centre + glm::dvec3(200.0, 0.0, 0.0);
         ray.direction = glm::dvec3(-1.0, 0.0, 0.0);
-        const auto rest = CpuRayCaster(m_volume, m_tf, RenderSettings{}).pickFirstVisible(ray);
-        const auto moved = CpuRayCaster(m_volume, m_tf, RenderSettings{}, &field).pickFirstVisible(ray);
+        const auto rest = CpuRayCaster(m_volume, m_tf, RenderSettings {}).pickFirstVisible(ray);
+        const auto moved = CpuRayCaster(m_volume, m_tf, RenderSettings {}, &field).pickFirstVisible(ray);
         QVERIFY(rest && moved);
         QVERIFY2(std::abs((moved->x - rest->x) - 6.0) < 0.75, qPrintable(QString::number(moved->x - rest->x)));
     }

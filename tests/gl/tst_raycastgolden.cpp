@@ -29,7 +29,8 @@ struct Scene
     Camera camera;
 };
 
-Scene makeScene(VoxelType type, const glm::dvec3 &spacing, const glm::dmat3 &direction, double lo, double hi, bool ortho)
+Scene makeScene(
+    VoxelType type, const glm::dvec3 &spacing, const glm::dmat3 &direction, double lo, double hi, bool ortho)
 {
     Scene s;
     s.volume = makeShellVolume(glm::ivec3(28, 30, 26), type, spacing, direction, lo, hi);
@@ -71,7 +72,8 @@ private:
         const double p = psnr(gl, cpu);
         if (p < minPsnr) {
             const QString dir = writeDiffImages(name, gl, cpu);
-            QFAIL(qPrintable(QStringLiteral("%1: PSNR %2 dB < %3 dB; images in %4").arg(name).arg(p).arg(minPsnr).arg(dir)));
+            QFAIL(qPrintable(
+                QStringLiteral("%1: PSNR %2 dB < %3 dB; images in %4").arg(name).arg(p).arg(minPsnr).arg(dir)));
         }
         qInfo().noquote() << name << "PSNR" << p << "dB";
     }
@@ -164,7 +166,7 @@ private Q_SLOTS:
     void skippingMatchesNoSkipping()
     {
         const Scene s = makeScene(VoxelType::UInt8, glm::dvec3(1.0), glm::dmat3(1.0), 0.0, 255.0, false);
-        for (bool shade : {false, true}) {
+        for (bool shade : { false, true }) {
             RenderSettings on;
             on.shading = shade;
             RenderSettings off = on;
@@ -174,7 +176,9 @@ private Q_SLOTS:
             const QImage b = renderGl(s, off);
             const double p = psnr(a, b);
             if (p < skippingPsnr)
-                QFAIL(qPrintable(QStringLiteral("skipping changes the image: %1 dB; images in %2").arg(p).arg(writeDiffImages(QStringLiteral("skip"), a, b))));
+                QFAIL(qPrintable(QStringLiteral("skipping changes the image: %1 dB; images in %2")
+                                     .arg(p)
+                                     .arg(writeDiffImages(QStringLiteral("skip"), a, b))));
             qInfo() << "skipping on/off PSNR" << p << "(shading" << shade << ")";
         }
     }
@@ -193,7 +197,9 @@ private Q_SLOTS:
         m_gl.renderer().setNeighbourBudget(VolumeRenderer::defaultNeighbourBudget);
         const double p = psnr(two, seven);
         if (p < skippingPsnr)
-            QFAIL(qPrintable(QStringLiteral("neighbour shading differs: %1 dB; images in %2").arg(p).arg(writeDiffImages(QStringLiteral("neighbours"), two, seven))));
+            QFAIL(qPrintable(QStringLiteral("neighbour shading differs: %1 dB; images in %2")
+                                 .arg(p)
+                                 .arg(writeDiffImages(QStringLiteral("neighbours"), two, seven))));
         qInfo() << "neighbour vs seven-fetch shading PSNR" << p;
     }
 
@@ -234,7 +240,7 @@ private Q_SLOTS:
         renderGl(s, rs);
         renderGl(s, rs);
         QCOMPARE(m_gl.renderer().tfBakeCount(), bakes);
-        s.tf.setPoint(2, TfPoint{128.0, glm::vec3(0.2f, 0.9f, 0.2f), 0.3});
+        s.tf.setPoint(2, TfPoint { 128.0, glm::vec3(0.2f, 0.9f, 0.2f), 0.3 });
         const QImage changed = renderGl(s, rs);
         QCOMPARE(m_gl.renderer().tfBakeCount(), bakes + 1);
         const QImage cpu = toQImage(CpuRayCaster(s.volume, s.tf, rs).render(s.camera, imageSize, imageSize));
@@ -268,7 +274,7 @@ private Q_SLOTS:
     void pickFindsTheShell()
     {
         const Scene s = makeScene(VoxelType::UInt8, glm::dvec3(1.0), glm::dmat3(1.0), 0.0, 255.0, false);
-        const CpuRayCaster cpu(s.volume, s.tf, RenderSettings{});
+        const CpuRayCaster cpu(s.volume, s.tf, RenderSettings {});
         const Ray ray = s.camera.rayThrough(glm::dvec2(0.0), 1.0);
         const auto hit = cpu.pickFirstVisible(ray);
         QVERIFY(hit.has_value());

@@ -3,10 +3,10 @@
 // save, reset, load round-trips the field bit for bit; the unsaved-changes prompt appears when there is
 // unsaved work (close, open another volume, load) and not after a save; failures are shown and keep the field.
 #include "ui/deform/deformationactions.h"
-#include "ui/window/mainwindow.h"
 #include "ui/tools/toolcontroller.h"
-#include "ui/window/unsavedchangesguard.h"
 #include "ui/views/volumeview.h"
+#include "ui/window/mainwindow.h"
+#include "ui/window/unsavedchangesguard.h"
 #include "ui/window/workspace.h"
 
 #include "common/guitestmain.h"
@@ -14,15 +14,15 @@
 #include <QAbstractButton>
 #include <QAction>
 #include <QDialog>
+#include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QLabel>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTimer>
-#include <QPushButton>
-#include <QLabel>
-#include <QDialogButtonBox>
 #include <QUndoStack>
 
 #include <cstring>

@@ -4,8 +4,8 @@
 #include "core/io/rawwriter.h"
 #include "core/phantom/sphericalshell.h"
 #include "core/tf/tfpresets.h"
-#include "ui/window/mainwindow.h"
 #include "ui/views/volumeview.h"
+#include "ui/window/mainwindow.h"
 #include "ui/window/workspace.h"
 
 #include "common/guitestmain.h"
@@ -104,7 +104,8 @@ private Q_SLOTS:
         window.workspace()->setVolume(ct, QStringLiteral("lung.nrrd"), {});
         QCOMPARE(window.workspace()->transferFunction(), TransferFunction::defaultRamp(ct->histogram()));
         const QString message = window.statusBar()->currentMessage();
-        QVERIFY2(message.contains(QLatin1String("soft-tissue")) && message.contains(QLatin1String("ramp")), qPrintable(message));
+        QVERIFY2(message.contains(QLatin1String("soft-tissue")) && message.contains(QLatin1String("ramp")),
+            qPrintable(message));
         // A volume its preset shows says nothing.
         QVERIFY(window.openVolumeQuietly(QStringLiteral("phantom:shepp-logan:32")).ok());
         QVERIFY2(window.statusBar()->currentMessage().isEmpty(), qPrintable(window.statusBar()->currentMessage()));

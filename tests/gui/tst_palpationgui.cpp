@@ -44,7 +44,7 @@ struct Fixture
     std::optional<glm::dvec3> surfaceBox(const QPoint &at) const
     {
         // The thresholds the probe picks with (ProbeTool::pick): the phantom's TF is faint.
-        for (const float threshold : {0.5f, 0.15f, 0.03f})
+        for (const float threshold : { 0.5f, 0.15f, 0.03f })
             if (const std::optional<glm::dvec3> hit = view->pickFirstVisible(at, threshold))
                 return DeformationGrid::boxMmFromLps(ws->deformation().volumeGeometry(), *hit);
         return std::nullopt;
@@ -60,7 +60,8 @@ struct Fixture
             for (int b = 0; b < n.y; ++b)
                 for (int a = 0; a < n.x; ++a) {
                     const std::int64_t i = f.nodeIndex(a, b, c);
-                    if (e.nodeClass(i) != TissueClass::Void && glm::length(f.nodeRestPosition(a, b, c) - centre) > distance)
+                    if (e.nodeClass(i) != TissueClass::Void
+                        && glm::length(f.nodeRestPosition(a, b, c) - centre) > distance)
                         worst = std::max(worst, double(glm::length(f.at(i))));
                 }
         return worst;
@@ -154,7 +155,7 @@ private Q_SLOTS:
     {
         Fixture f;
         QVERIFY(f.open());
-        const char *names[3] = {"axialSliceView", "coronalSliceView", "sagittalSliceView"};
+        const char *names[3] = { "axialSliceView", "coronalSliceView", "sagittalSliceView" };
         int before[3];
         for (int i = 0; i < 3; ++i) {
             QVERIFY(f.slice(names[i]));

@@ -3,12 +3,12 @@
 // gives back the field bit for bit and the frame pixel for pixel, Redo the stroke's field; a click on empty
 // space does nothing; a push leaves no node inside the sphere; the shortcuts switch modes and the radius.
 #include "core/deform/deformationgrid.h"
+#include "core/raycast/viewplane.h"
 #include "ui/deform/deformationactions.h"
-#include "ui/window/mainwindow.h"
 #include "ui/tools/probeoverlay.h"
 #include "ui/tools/toolcontroller.h"
-#include "core/raycast/viewplane.h"
 #include "ui/views/volumeview.h"
+#include "ui/window/mainwindow.h"
 #include "ui/window/workspace.h"
 
 #include "common/guitestmain.h"

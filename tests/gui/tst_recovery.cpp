@@ -40,7 +40,8 @@ const QString kSource = QStringLiteral("phantom:shell:32");
 TransferFunction scriptedTf()
 {
     TransferFunction tf;
-    tf.setPoints({{0.0, glm::vec3(0.0f), 0.0}, {40.0, glm::vec3(1.0f, 0.5f, 0.25f), 0.125}, {255.0, glm::vec3(1.0f), 0.5}});
+    tf.setPoints({ { 0.0, glm::vec3(0.0f), 0.0 }, { 40.0, glm::vec3(1.0f, 0.5f, 0.25f), 0.125 },
+        { 255.0, glm::vec3(1.0f), 0.5 } });
     return tf;
 }
 
@@ -99,7 +100,7 @@ int makeStrokes(MainWindow &window, int count)
         tools->setRadiusMm(4.0);
         QTest::mousePress(view, Qt::LeftButton, {}, at);
         QWheelEvent wheel(QPointF(at), view->mapToGlobal(QPointF(at)), QPoint(), QPoint(0, 240), Qt::LeftButton,
-                          Qt::NoModifier, Qt::NoScrollPhase, false);
+            Qt::NoModifier, Qt::NoScrollPhase, false);
         QApplication::sendEvent(view, &wheel);
         for (int i = 1; i <= 4; ++i)
             QTest::mouseMove(view, at + QPoint(4 * i, 2 * i));
@@ -119,7 +120,7 @@ int makeStrokes(MainWindow &window, int count)
 
 QStringList sessionFolders(const QString &root)
 {
-    return QDir(root).entryList({QStringLiteral("session-*")}, QDir::Dirs | QDir::NoDotAndDotDot);
+    return QDir(root).entryList({ QStringLiteral("session-*") }, QDir::Dirs | QDir::NoDotAndDotDot);
 }
 
 // Clicks `button` of the recovery prompt as soon as it is shown.
@@ -184,7 +185,8 @@ private:
     bool startChild(QProcess &child, const QString &mode, const QString &stateOut, const QString &done)
     {
         child.setProcessChannelMode(QProcess::ForwardedChannels);
-        child.start(QCoreApplication::applicationFilePath(), {QStringLiteral("--recovery-child"), mode, m_root, stateOut, done});
+        child.start(QCoreApplication::applicationFilePath(),
+            { QStringLiteral("--recovery-child"), mode, m_root, stateOut, done });
         if (!child.waitForStarted(10000))
             return false;
         QElapsedTimer t;
@@ -289,11 +291,12 @@ private Q_SLOTS:
             // A TF edit outside the undo stack is saved by the timer.
             window.workspace()->setTransferFunction(scriptedTf());
             QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(QDir(folder).filePath(QStringLiteral("session.json"))),
-                                     RecoveryController::kSaveDelayMs * 3);
+                RecoveryController::kSaveDelayMs * 3);
             const auto t = RecoveryStore::load(folder, &error);
             QVERIFY2(t, qPrintable(error));
             QVERIFY(t->transferFunction == scriptedTf());
-            QCOMPARE(QDir(folder).entryList({QStringLiteral("deformation-*")}, QDir::Files).size(), 1); // old states go
+            QCOMPARE(
+                QDir(folder).entryList({ QStringLiteral("deformation-*") }, QDir::Files).size(), 1); // old states go
         }
         QVERIFY2(!QFileInfo::exists(folder), "a clean exit must remove the recovery files");
     }
@@ -325,7 +328,7 @@ private Q_SLOTS:
         QVERIFY(window.workspace()->transferFunction() == scriptedTf());
         QVERIFY(bitIdentical(window.workspace()->deformation().field(), expected.field));
         QCOMPARE(window.workspace()->deformation().strokes().size(), expected.strokes.size());
-        QCOMPARE(sessionFolders(m_root), QStringList{QFileInfo(c->folder()).fileName()}); // the orphan is gone
+        QCOMPARE(sessionFolders(m_root), QStringList { QFileInfo(c->folder()).fileName() }); // the orphan is gone
     }
 
     void declinedRecoveryIsRemoved()
@@ -345,7 +348,8 @@ private Q_SLOTS:
         int asked = 0;
         c->setPrompt([&asked](const RecoverySnapshot &s, const QString &) {
             ++asked;
-            return s.deformation.strokes.userStrokeCount() == 1 ? RecoveryController::Answer::Discard : RecoveryController::Answer::Restore;
+            return s.deformation.strokes.userStrokeCount() == 1 ? RecoveryController::Answer::Discard
+                                                                : RecoveryController::Answer::Restore;
         });
         QVERIFY(!c->offerRestore());
         QCOMPARE(asked, 1);
@@ -375,7 +379,8 @@ private Q_SLOTS:
         QCOMPARE(snapshot->source, kSource);
         QVERIFY(snapshot->transferFunction == scriptedTf());
         QCOMPARE(snapshot->deformation.strokes.size(), before->strokes.size());
-        QVERIFY2(bitIdentical(snapshot->deformation.field, before->field), "the recovery file differs from the strokes made");
+        QVERIFY2(bitIdentical(snapshot->deformation.field, before->field),
+            "the recovery file differs from the strokes made");
 
         // The next start, on another volume: the prompt is answered "restore" and the work is back, exactly.
         MainWindow window;
@@ -386,9 +391,9 @@ private Q_SLOTS:
         QVERIFY(c->offerRestore());
         QCOMPARE(window.workspace()->source(), kSource);
         QVERIFY2(window.workspace()->deformation().volumeGeometry().dims == before->volume.dims,
-                 "restore did not load the volume from its source");
+            "restore did not load the volume from its source");
         QVERIFY2(bitIdentical(window.workspace()->deformation().field(), before->field),
-                 "the restored field differs from the one before the kill");
+            "the restored field differs from the one before the kill");
         QCOMPARE(window.workspace()->deformation().strokes().size(), before->strokes.size());
         QVERIFY(window.workspace()->transferFunction() == scriptedTf());
     }
@@ -419,7 +424,8 @@ private Q_SLOTS:
         QVERIFY2(snapshot, qPrintable(error));
         QVERIFY(snapshot->transferFunction == scriptedTf());
         QCOMPARE(snapshot->deformation.strokes.size(), before->strokes.size());
-        QVERIFY2(bitIdentical(snapshot->deformation.field, before->field), "the kept work differs from the strokes made");
+        QVERIFY2(
+            bitIdentical(snapshot->deformation.field, before->field), "the kept work differs from the strokes made");
     }
 
     void appQuitsCleanlyOnSigterm()
@@ -434,7 +440,7 @@ private Q_SLOTS:
         QProcess p;
         p.setProcessEnvironment(env);
         p.setProcessChannelMode(QProcess::ForwardedChannels);
-        p.start(app, {QStringLiteral("phantom:shell:32")});
+        p.start(app, { QStringLiteral("phantom:shell:32") });
         QVERIFY2(p.waitForStarted(10000), qPrintable(p.errorString()));
         const QString root = QDir(data).filePath(QStringLiteral("Palpate/Palpate/recovery"));
         auto lock = [&root] {

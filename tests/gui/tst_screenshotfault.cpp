@@ -51,7 +51,8 @@ class TestScreenshotFault : public QObject
         QString error;
         QVERIFY(!ScreenshotAction::savePng(testImage(), path, &error));
         QVERIFY2(error.contains(path), qPrintable(error));
-        QVERIFY2(error.contains(reason), qPrintable(QStringLiteral("'%1' does not say why (expected /%2/)").arg(error, reason.pattern())));
+        QVERIFY2(error.contains(reason),
+            qPrintable(QStringLiteral("'%1' does not say why (expected /%2/)").arg(error, reason.pattern())));
         QCOMPARE(readFileBytes(path), QByteArray(kOld));
         QCOMPARE(listing(dir), before);
     }
@@ -84,7 +85,8 @@ private Q_SLOTS:
             QSKIP(qPrintable(QStringLiteral("cannot mount a tmpfs here (%1): no full-disk test").arg(fs.error())));
         QVERIFY(plantOld(dir.path()));
         QVERIFY(test::fillUp(dir.path()));
-        expectFailureKeepsOld(dir.path(), QRegularExpression(QStringLiteral("space|full|quota"), QRegularExpression::CaseInsensitiveOption));
+        expectFailureKeepsOld(dir.path(),
+            QRegularExpression(QStringLiteral("space|full|quota"), QRegularExpression::CaseInsensitiveOption));
     }
 
     void readOnlyFolder()
@@ -94,7 +96,8 @@ private Q_SLOTS:
         if (test::runningAsRoot()) {
             fs = std::make_unique<test::TinyTmpfs>(dir.path(), "size=1m,mode=0755");
             if (!fs->mounted())
-                QSKIP(qPrintable(QStringLiteral("root ignores permissions and no read-only tmpfs can be mounted (%1)").arg(fs->error())));
+                QSKIP(qPrintable(QStringLiteral("root ignores permissions and no read-only tmpfs can be mounted (%1)")
+                                     .arg(fs->error())));
         }
         QVERIFY(plantOld(dir.path()));
         if (fs)
@@ -102,7 +105,8 @@ private Q_SLOTS:
         else
             QVERIFY(QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::ExeOwner));
         expectFailureKeepsOld(dir.path(),
-            QRegularExpression(QStringLiteral("read-only|permission|denied|not writable"), QRegularExpression::CaseInsensitiveOption));
+            QRegularExpression(
+                QStringLiteral("read-only|permission|denied|not writable"), QRegularExpression::CaseInsensitiveOption));
         if (!fs)
             QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
     }
@@ -114,7 +118,8 @@ private Q_SLOTS:
         QString error;
         QVERIFY(!ScreenshotAction::savePng(testImage(), QDir(missing).filePath(QStringLiteral("view.png")), &error));
         QVERIFY2(error.contains(missing), qPrintable(error));
-        QVERIFY2(error.contains(QRegularExpression(QStringLiteral("no such|does not exist|not found"), QRegularExpression::CaseInsensitiveOption)),
+        QVERIFY2(error.contains(QRegularExpression(
+                     QStringLiteral("no such|does not exist|not found"), QRegularExpression::CaseInsensitiveOption)),
             qPrintable(error));
         QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("no"))));
     }

@@ -27,7 +27,10 @@ using namespace palpate;
 
 namespace {
 
-QString tf(const QString &name) { return test::pydicomTestFiles() + QLatin1Char('/') + name; }
+QString tf(const QString &name)
+{
+    return test::pydicomTestFiles() + QLatin1Char('/') + name;
+}
 
 // In a test that reads pydicom's files: skips it when they are not installed (the RAW and progress tests need none).
 #define REQUIRE_PYDICOM_FILES()                                                                                        \
@@ -37,8 +40,7 @@ QString tf(const QString &name) { return test::pydicomTestFiles() + QLatin1Char(
     } while (false)
 
 // Runs `act` on the first visible dialog of type D once it is shown (polling, as exec() blocks the test).
-template <typename D>
-void whenShown(std::function<void(D *)> act)
+template<typename D> void whenShown(std::function<void(D *)> act)
 {
     auto *timer = new QTimer(qApp);
     QObject::connect(timer, &QTimer::timeout, [timer, act] {
@@ -88,7 +90,8 @@ private Q_SLOTS:
         auto *view = dlg.findChild<QTableView *>(QStringLiteral("seriesTable"));
         auto *open = dlg.findChild<QPushButton *>(QStringLiteral("seriesOpenButton"));
         QVERIFY(view && open);
-        const auto big = std::find_if(series.begin(), series.end(), [](const DicomSeriesInfo &s) { return s.sliceCount == 5; });
+        const auto big
+            = std::find_if(series.begin(), series.end(), [](const DicomSeriesInfo &s) { return s.sliceCount == 5; });
         QCOMPARE(dlg.selectedSeriesId(), big->id);
         QVERIFY(open->isEnabled());
         view->clearSelection();
@@ -103,7 +106,7 @@ private Q_SLOTS:
         const LoadResult r = readDicom(tf(QStringLiteral("MR_small.dcm")));
         QVERIFY2(r.ok(), qPrintable(r.message()));
         MetadataPanel panel;
-        panel.setVolume(r.volume, r.path, {QStringLiteral("example warning")});
+        panel.setVolume(r.volume, r.path, { QStringLiteral("example warning") });
         QVERIFY(panel.findChild<QTableWidget *>(QStringLiteral("metadataTable")));
         QCOMPARE(panel.valueFor(QStringLiteral("Modality")), QStringLiteral("MR"));
         QCOMPARE(panel.valueFor(QStringLiteral("WindowCenter")), QStringLiteral("600"));
@@ -210,7 +213,8 @@ private Q_SLOTS:
             }
             return LoadResult::failure(p, QStringLiteral("not cancelled"));
         };
-        whenShown<QProgressDialog>([](QProgressDialog *d) { QTest::mouseClick(d->findChild<QPushButton *>(), Qt::LeftButton); });
+        whenShown<QProgressDialog>(
+            [](QProgressDialog *d) { QTest::mouseClick(d->findChild<QPushButton *>(), Qt::LeftButton); });
         const LoadResult r = VolumeOpener::open(nullptr, QStringLiteral("/nonexistent.raw"), {}, slow);
         QVERIFY2(r.cancelled, qPrintable(r.error));
     }

@@ -3,11 +3,11 @@
 // camera, render settings, the deformation bit for bit, the crosshair and the window layout; a session whose
 // volume moved asks for it; a malformed session changes nothing.
 #include "core/session/sessionfile.h"
-#include "ui/window/mainwindow.h"
 #include "ui/files/sessionactions.h"
 #include "ui/views/crosshair.h"
 #include "ui/views/viewlayout.h"
 #include "ui/views/volumeview.h"
+#include "ui/window/mainwindow.h"
 #include "ui/window/workspace.h"
 
 #include "common/guiinspect.h"

@@ -3,12 +3,12 @@
 // incremental update after a grab equals a full resampling, the views sample V(φ⁻¹(y)) with the 3D view's k,
 // and the overlays mark displaced and folded tissue.
 #include "core/deform/deformationgrid.h"
-#include "ui/window/mainwindow.h"
-#include "ui/views/crosshair.h"
 #include "render/sliceresampler.h"
+#include "ui/views/crosshair.h"
 #include "ui/views/sliceview.h"
 #include "ui/views/viewlayout.h"
 #include "ui/views/volumeview.h"
+#include "ui/window/mainwindow.h"
 #include "ui/window/workspace.h"
 
 #include "common/guiinspect.h"
@@ -195,7 +195,8 @@ private Q_SLOTS:
                     continue;
                 ++sagittalChanged;
                 const glm::dvec3 lps = sagittal->widgetToLps(QPointF(x + 0.5, y + 0.5));
-                QVERIFY2(sagittalResampler.restPosition(lps) != lps, "a sagittal pixel changed where the tissue did not move");
+                QVERIFY2(sagittalResampler.restPosition(lps) != lps,
+                    "a sagittal pixel changed where the tissue did not move");
             }
         QVERIFY2(sagittalChanged > 0, "the grab 20 mm from the sagittal slice left it unchanged");
 

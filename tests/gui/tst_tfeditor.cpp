@@ -27,12 +27,12 @@ TransferFunction testTf()
 {
     TransferFunction tf;
     tf.setPoints({
-        {0.0, glm::vec3(0.0f), 0.0},
-        {100.0, glm::vec3(0.8f, 0.2f, 0.1f), 0.1},
-        {200.0, glm::vec3(0.9f, 0.8f, 0.5f), 0.5},
-        {300.0, glm::vec3(1.0f), 0.9},
+        { 0.0, glm::vec3(0.0f), 0.0 },
+        { 100.0, glm::vec3(0.8f, 0.2f, 0.1f), 0.1 },
+        { 200.0, glm::vec3(0.9f, 0.8f, 0.5f), 0.5 },
+        { 300.0, glm::vec3(1.0f), 0.9 },
     });
-    tf.setStiffnessCurve({{0.0, 0.0}, {150.0, 0.3}, {300.0, 1.0}});
+    tf.setStiffnessCurve({ { 0.0, 0.0 }, { 150.0, 0.3 }, { 300.0, 1.0 } });
     return tf;
 }
 
@@ -79,7 +79,8 @@ private Q_SLOTS:
         QVERIFY(m_editor->width() > 200 && m_editor->height() > 100);
         m_model = m_dock->model();
         // Every test runs with the tester watching the model it edits.
-        m_tester = std::make_unique<QAbstractItemModelTester>(m_model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+        m_tester = std::make_unique<QAbstractItemModelTester>(
+            m_model, QAbstractItemModelTester::FailureReportingMode::QtTest);
         QCOMPARE(m_dock->objectName(), QStringLiteral("transferFunctionDock"));
         QCOMPARE(m_stack->count(), 0); // setTransferFunction leaves no undo entry
     }
@@ -94,7 +95,7 @@ private Q_SLOTS:
     void modelPassesTesterThroughEdits()
     {
         TransferFunction tf = testTf();
-        tf.addPoint({50.0, glm::vec3(0.5f), 0.05});
+        tf.addPoint({ 50.0, glm::vec3(0.5f), 0.05 });
         m_dock->setTransferFunction(tf); // one insert
         QCOMPARE(m_model->rowCount(), 5);
         tf.removePoint(0);
@@ -115,7 +116,7 @@ private Q_SLOTS:
         QVERIFY(m_model->transferFunction() == testTf());
         QCOMPARE(m_model->data(m_model->index(1, TfPointModel::OpacityColumn)).toDouble(), 0.1);
         QCOMPARE(m_model->data(m_model->index(1, TfPointModel::ColorColumn), Qt::EditRole).value<QColor>(),
-                 TfPointModel::toQColor(glm::vec3(0.8f, 0.2f, 0.1f)));
+            TfPointModel::toQColor(glm::vec3(0.8f, 0.2f, 0.1f)));
     }
 
     void dragOpacityPointIsOneUndoStep()
@@ -213,7 +214,8 @@ private Q_SLOTS:
         const QPoint start = toPoint(m_editor->pointPosition(1));
         QTest::mousePress(m_editor, Qt::LeftButton, Qt::NoModifier, start);
         QTest::mouseMove(m_editor, toPoint(m_editor->pointPosition(3)) + QPoint(40, 0));
-        QTest::mouseRelease(m_editor, Qt::LeftButton, Qt::NoModifier, toPoint(m_editor->pointPosition(3)) + QPoint(40, 0));
+        QTest::mouseRelease(
+            m_editor, Qt::LeftButton, Qt::NoModifier, toPoint(m_editor->pointPosition(3)) + QPoint(40, 0));
         const auto &pts = m_model->transferFunction().points();
         QCOMPARE(pts[1].value, 200.0); // stopped at its right neighbour
         QCOMPARE(m_editor->selectedPoint(), 1);
@@ -282,7 +284,8 @@ private Q_SLOTS:
         QCOMPARE(m_model->rowCount(), 5);
         const int added = m_editor->selectedPoint();
         QVERIFY(added > 0);
-        QVERIFY(qAbs(m_model->transferFunction().points()[std::size_t(added)].value - m_editor->valueAt(empty.x())) < 1e-9);
+        QVERIFY(
+            qAbs(m_model->transferFunction().points()[std::size_t(added)].value - m_editor->valueAt(empty.x())) < 1e-9);
         m_editor->setFocus();
         QTest::keyClick(m_editor, Qt::Key_Delete);
         QCOMPARE(m_model->rowCount(), 4);

@@ -3,10 +3,10 @@
 // with the mouse changes the model and the rendered frame, undo brings the frame back, and switching presets
 // re-renders.
 #include "core/tf/tfpresets.h"
-#include "ui/window/mainwindow.h"
 #include "ui/tf/tfcurveeditor.h"
 #include "ui/tf/transferfunctiondock.h"
 #include "ui/views/volumeview.h"
+#include "ui/window/mainwindow.h"
 #include "ui/window/workspace.h"
 
 #include "common/guitestmain.h"
@@ -57,7 +57,7 @@ private Q_SLOTS:
         QTest::mouseRelease(editor, Qt::LeftButton, Qt::NoModifier, end);
         QTRY_VERIFY(!(window.workspace()->transferFunction() == before));
         QVERIFY(window.workspace()->transferFunction().points()[std::size_t(index)].opacity
-                < before.points()[std::size_t(index)].opacity);
+            < before.points()[std::size_t(index)].opacity);
         const QImage frameAfter = frameOf(window);
         QVERIFY2(frameAfter != frameBefore, "the rendered frame did not follow the TF edit");
 

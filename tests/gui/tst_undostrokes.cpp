@@ -3,8 +3,8 @@
 // few resets and grid changes among them) through the tools' stroke API and the workspace's stack; undoing
 // all of them gives exactly the zero field, redoing all exactly the field (and stroke log) after the strokes.
 #include "core/deform/deformationgrid.h"
-#include "core/phantom/sphericalshell.h"
 #include "core/deform/deformdeltacomposer.h"
+#include "core/phantom/sphericalshell.h"
 #include "ui/deform/deformgridresolutioncommand.h"
 #include "ui/deform/deformresetcommand.h"
 #include "ui/deform/deformstrokecommand.h"
@@ -106,7 +106,8 @@ private Q_SLOTS:
                 grab.setRadiusMm(radius);
                 // On tissue, as a user grabs it (air is not held: a grab there changes nothing).
                 glm::dvec3 start = randomPoint();
-                for (int tries = 0; tries < 100 && !ws.deformation().isTissueAt(DeformationGrid::boxMmFromLps(g, start)); ++tries)
+                for (int tries = 0;
+                     tries < 100 && !ws.deformation().isTissueAt(DeformationGrid::boxMmFromLps(g, start)); ++tries)
                     start = randomPoint();
                 QVERIFY(grab.beginGrab(start, normal));
                 glm::dvec3 drag(0.0);
@@ -122,8 +123,11 @@ private Q_SLOTS:
                 const DisplacementField &field = ws.deformation().field();
                 const glm::ivec3 n = field.nodes();
                 glm::ivec3 node(int(unit(rng) * n.x) % n.x, int(unit(rng) * n.y) % n.y, int(unit(rng) * n.z) % n.z);
-                for (int tries = 0; tries < 100 && ws.deformation().nodeClass(field.nodeIndex(node.x, node.y, node.z)) == TissueClass::Void; ++tries)
-                    node = glm::ivec3(int(unit(rng) * n.x) % n.x, int(unit(rng) * n.y) % n.y, int(unit(rng) * n.z) % n.z);
+                for (int tries = 0; tries < 100
+                     && ws.deformation().nodeClass(field.nodeIndex(node.x, node.y, node.z)) == TissueClass::Void;
+                     ++tries)
+                    node = glm::ivec3(
+                        int(unit(rng) * n.x) % n.x, int(unit(rng) * n.y) % n.y, int(unit(rng) * n.z) % n.z);
                 const glm::dvec3 box = field.nodeRestPosition(node.x, node.y, node.z)
                     + glm::dvec3(field.at(field.nodeIndex(node.x, node.y, node.z)));
                 push.setRadiusMm(0.5 * radius);

@@ -54,10 +54,13 @@ private Q_SLOTS:
         m_view->cameraChanged();
         const QImage gl = m_view->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
         const QSize s = gl.size();
-        const QImage cpu = toQImage(CpuRayCaster(m_volume, m_view->transferFunction(), m_view->renderSettings()).render(m_view->camera(), s.width(), s.height()));
+        const QImage cpu = toQImage(CpuRayCaster(m_volume, m_view->transferFunction(), m_view->renderSettings())
+                                        .render(m_view->camera(), s.width(), s.height()));
         // 35 dB as in tst_raycastgolden: same samples, llvmpipe's 8-bit filter weights.
         const double p = psnr(gl, cpu);
-        QVERIFY2(p >= 35.0, qPrintable(QStringLiteral("PSNR %1; images in %2").arg(p).arg(writeDiffImages(QStringLiteral("view"), gl, cpu))));
+        QVERIFY2(p >= 35.0,
+            qPrintable(
+                QStringLiteral("PSNR %1; images in %2").arg(p).arg(writeDiffImages(QStringLiteral("view"), gl, cpu))));
     }
 
     void dragOrbitsAndTogglesLod()
@@ -72,7 +75,8 @@ private Q_SLOTS:
         QSignalSpy completed(m_view.get(), &VolumeView::frameCompleted);
         QTest::mousePress(m_view.get(), Qt::LeftButton, {}, QPoint(20, 30));
         QVERIFY(m_view->interacting());
-        QMouseEvent move(QEvent::MouseMove, QPointF(40, 30), m_view->mapToGlobal(QPointF(40, 30)), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QMouseEvent move(QEvent::MouseMove, QPointF(40, 30), m_view->mapToGlobal(QPointF(40, 30)), Qt::NoButton,
+            Qt::LeftButton, Qt::NoModifier);
         QApplication::sendEvent(m_view.get(), &move);
         // Each interactive frame feeds its cost to the level of detail, which asks for the next frame while the
         // scale changes: the scale falls without further input.
@@ -96,11 +100,12 @@ private Q_SLOTS:
         const VolumeGeometry &g = m_volume->geometry();
         const glm::dvec3 centre = g.indexToPhysical(glm::dvec3(g.dims - 1) * 0.5);
         auto isAnterior = [&](const Camera &c) {
-            return glm::dot(c.direction(), glm::dvec3(0, 1, 0)) > 0.999999 && glm::dot(c.up(), glm::dvec3(0, 0, 1)) > 0.999999;
+            return glm::dot(c.direction(), glm::dvec3(0, 1, 0)) > 0.999999
+                && glm::dot(c.up(), glm::dvec3(0, 0, 1)) > 0.999999;
         };
         QVERIFY(isAnterior(view.camera()));
         QVERIFY(glm::length(view.camera().focalPoint - centre) < 1e-9);
-        QVERIFY(isAnterior(Camera{})); // a default camera too, before any volume frames it
+        QVERIFY(isAnterior(Camera {})); // a default camera too, before any volume frames it
         view.camera().orbit(40.0, -25.0);
         view.camera().pan(glm::dvec2(0.3, 0.1), 1.0);
         QVERIFY(!isAnterior(view.camera()));

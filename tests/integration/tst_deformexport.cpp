@@ -52,7 +52,7 @@ print(json.dumps(out))
 
 test::ReferenceRun readBack(const QString &nrrd, const QString &mha, const QString &nii, const QString &rawNrrd)
 {
-    return test::runPythonCode(QString::fromLatin1(readerScript), {nrrd, mha, nii, rawNrrd});
+    return test::runPythonCode(QString::fromLatin1(readerScript), { nrrd, mha, nii, rawNrrd });
 }
 
 double maxValueDiff(const QJsonArray &values, const InverseDisplacement &f)
@@ -130,7 +130,7 @@ private Q_SLOTS:
                       nii = dir.filePath(QStringLiteral("d.nii.gz"));
         QString err;
         const QString rawNrrd = dir.filePath(QStringLiteral("raw.nrrd"));
-        for (const QString &p : {nrrd, mha, nii})
+        for (const QString &p : { nrrd, mha, nii })
             QVERIFY2(DeformationExport::write(p, inv, &err), qPrintable(err));
         QVERIFY2(DeformationExport::write(rawNrrd, inv, &err, false), qPrintable(err));
         // VTK or nibabel not installed: a skip. Installed and failing to read the files: a failure.
@@ -141,23 +141,25 @@ private Q_SLOTS:
         // NIfTI (nibabel): the full affine in RAS and the LPS vectors, intent vector.
         const QJsonObject n = r.value(QStringLiteral("nii")).toObject();
         QCOMPARE(n.value(QStringLiteral("intent")).toString(), QStringLiteral("vector"));
-        QCOMPARE(n.value(QStringLiteral("shape")).toArray(), QJsonArray({20, 16, 12, 1, 3}));
+        QCOMPARE(n.value(QStringLiteral("shape")).toArray(), QJsonArray({ 20, 16, 12, 1, 3 }));
         const QJsonArray aff = n.value(QStringLiteral("affine")).toArray();
         for (int row = 0; row < 3; ++row) {
             const double flip = row < 2 ? -1.0 : 1.0; // RAS from LPS
             for (int col = 0; col < 3; ++col)
-                QVERIFY(std::abs(aff[4 * row + col].toDouble() - flip * g.direction[col][row] * inv.spacing[col]) < 1e-5);
+                QVERIFY(
+                    std::abs(aff[4 * row + col].toDouble() - flip * g.direction[col][row] * inv.spacing[col]) < 1e-5);
             QVERIFY(std::abs(aff[4 * row + 3].toDouble() - flip * g.origin[row]) < 1e-5);
         }
         QVERIFY(maxValueDiff(n.value(QStringLiteral("values")).toArray(), inv) < 1e-6);
 
         // NRRD and MHA (VTK): sizes, spacing, origin and values. VTK 9.1's readers drop the direction, so that is
         // checked in the headers they read.
-        for (const char *kind : {"nrrd", "mha"}) {
+        for (const char *kind : { "nrrd", "mha" }) {
             const QJsonObject o = r.value(QLatin1String(kind)).toObject();
-            QCOMPARE(o.value(QStringLiteral("dims")).toArray(), QJsonArray({20, 16, 12}));
+            QCOMPARE(o.value(QStringLiteral("dims")).toArray(), QJsonArray({ 20, 16, 12 }));
             QCOMPARE(o.value(QStringLiteral("components")).toInt(), 3);
-            const QJsonArray sp = o.value(QStringLiteral("spacing")).toArray(), org = o.value(QStringLiteral("origin")).toArray();
+            const QJsonArray sp = o.value(QStringLiteral("spacing")).toArray(),
+                             org = o.value(QStringLiteral("origin")).toArray();
             for (int a = 0; a < 3; ++a) {
                 QVERIFY(std::abs(sp[a].toDouble() - inv.spacing[a]) < 1e-9);
                 QVERIFY(std::abs(org[a].toDouble() - inv.origin[a]) < 1e-9);
@@ -170,7 +172,8 @@ private Q_SLOTS:
                 QCOMPARE(o.value(QStringLiteral("gzip_vs_vtk")).toDouble(), 0.0);
                 const QString gzHead = o.value(QStringLiteral("gzip_header")).toString();
                 QVERIFY(gzHead.contains(QLatin1String("encoding: gzip")));
-                QCOMPARE(gzHead.section(QLatin1String("encoding"), 0, 0), head.section(QLatin1String("encoding"), 0, 0));
+                QCOMPARE(
+                    gzHead.section(QLatin1String("encoding"), 0, 0), head.section(QLatin1String("encoding"), 0, 0));
                 QVERIFY(head.contains(QLatin1String("space: left-posterior-superior")));
                 QVERIFY(head.contains(QLatin1String("kinds: vector domain domain domain")));
                 QVERIFY(head.contains(oblique ? QLatin1String("space directions: none (0,1.5,0) (2,0,0) (0,0,2.5)")

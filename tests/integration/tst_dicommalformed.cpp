@@ -14,7 +14,10 @@
 using namespace palpate;
 
 namespace {
-QString tf(const QString &name) { return test::pydicomTestFiles() + QLatin1Char('/') + name; }
+QString tf(const QString &name)
+{
+    return test::pydicomTestFiles() + QLatin1Char('/') + name;
+}
 }
 
 class TestDicomMalformed : public QObject
@@ -34,8 +37,8 @@ private Q_SLOTS:
         const QDir dir(test::pydicomTestFiles());
         for (const QString &f : dir.entryList(QDir::Files, QDir::Name))
             QTest::newRow(qPrintable(f)) << dir.filePath(f);
-        for (const char *f : {"DICOMDIR", "DICOMDIR-bigEnd", "DICOMDIR-implicit", "DICOMDIR-nooffset", "DICOMDIR-reordered",
-                              "DICOMDIR-nopatient", "DICOMDIR-empty.dcm", "TINY_ALPHA/DICOMDIR"})
+        for (const char *f : { "DICOMDIR", "DICOMDIR-bigEnd", "DICOMDIR-implicit", "DICOMDIR-nooffset",
+                 "DICOMDIR-reordered", "DICOMDIR-nopatient", "DICOMDIR-empty.dcm", "TINY_ALPHA/DICOMDIR" })
             QTest::newRow(f) << tf(QStringLiteral("dicomdirtests/") + QLatin1String(f));
     }
     void everyPydicomFile()
@@ -50,7 +53,12 @@ private Q_SLOTS:
             QCOMPARE(r.path, file);
             QVERIFY(!r.volume);
         }
-        qInfo().noquote() << QFileInfo(file).fileName() << (r.ok() ? QStringLiteral("loaded %1x%2x%3").arg(r.volume->dims().x).arg(r.volume->dims().y).arg(r.volume->dims().z) : r.error);
+        qInfo().noquote() << QFileInfo(file).fileName()
+                          << (r.ok() ? QStringLiteral("loaded %1x%2x%3")
+                                           .arg(r.volume->dims().x)
+                                           .arg(r.volume->dims().y)
+                                           .arg(r.volume->dims().z)
+                                     : r.error);
     }
 
     void specificMessages_data()
@@ -58,14 +66,16 @@ private Q_SLOTS:
         QTest::addColumn<QString>("file");
         QTest::addColumn<QString>("expected");
         QTest::newRow("JPEG2000") << QStringLiteral("JPEG2000.dcm") << QStringLiteral("JPEG 2000");
-        QTest::newRow("jp2k lossless") << QStringLiteral("MR_small_jp2klossless.dcm") << QStringLiteral("not supported");
+        QTest::newRow("jp2k lossless") << QStringLiteral("MR_small_jp2klossless.dcm")
+                                       << QStringLiteral("not supported");
         QTest::newRow("rtplan") << QStringLiteral("rtplan.dcm") << QStringLiteral("no pixel data");
         QTest::newRow("rtstruct") << QStringLiteral("rtstruct.dcm") << QStringLiteral("no pixel data");
         QTest::newRow("SR") << QStringLiteral("test-SR.dcm") << QStringLiteral("no pixel data");
         QTest::newRow("rgb") << QStringLiteral("SC_rgb_rle.dcm") << QStringLiteral("colour");
         QTest::newRow("truncated") << QStringLiteral("MR_truncated.dcm") << QString();
         QTest::newRow("rtplan truncated") << QStringLiteral("rtplan_truncated.dcm") << QString();
-        QTest::newRow("DICOMDIR no images") << QStringLiteral("dicomdirtests/TINY_ALPHA/DICOMDIR") << QStringLiteral("no DICOM images");
+        QTest::newRow("DICOMDIR no images")
+            << QStringLiteral("dicomdirtests/TINY_ALPHA/DICOMDIR") << QStringLiteral("no DICOM images");
     }
     void specificMessages()
     {
@@ -81,23 +91,26 @@ private Q_SLOTS:
         // The header says 65535×65535×1000 pixels; the file holds 64×64. No allocation of that size may follow.
         QTemporaryDir dir;
         const test::ReferenceRun made = test::runPythonReference(
-            QStringLiteral(PALPATE_SOURCE_DIR "/tests/integration/scripts/make_mr_series.py"), {dir.path(), QStringLiteral("liar")});
+            QStringLiteral(PALPATE_SOURCE_DIR "/tests/integration/scripts/make_mr_series.py"),
+            { dir.path(), QStringLiteral("liar") });
         PALPATE_REQUIRE_REFERENCE(made);
         const LoadResult r = readDicom(dir.filePath(QStringLiteral("IM0000")));
         QVERIFY(!r.ok());
         // Either refusal is right, whichever check comes first: the memory limit (the claimed size exceeds what
         // this machine can give a volume) or the file being far shorter than the pixels it claims.
         QVERIFY2(r.error.contains(QLatin1String("truncated")) || r.error.contains(QLatin1String("more than")),
-                 qPrintable(r.error));
+            qPrintable(r.error));
     }
 
     void truncatedCopies_data()
     {
         QTest::addColumn<QString>("source");
         QTest::addColumn<double>("fraction");
-        for (const char *f : {"CT_small.dcm", "MR_small_RLE.dcm", "MR_small_jpeg_ls_lossless.dcm", "rtdose.dcm", "JPGExtended.dcm", "MR_small_bigendian.dcm"})
-            for (double frac : {0.1, 0.5, 0.9, 0.99})
-                QTest::newRow(qPrintable(QStringLiteral("%1 %2").arg(QLatin1String(f)).arg(frac))) << QString::fromLatin1(f) << frac;
+        for (const char *f : { "CT_small.dcm", "MR_small_RLE.dcm", "MR_small_jpeg_ls_lossless.dcm", "rtdose.dcm",
+                 "JPGExtended.dcm", "MR_small_bigendian.dcm" })
+            for (double frac : { 0.1, 0.5, 0.9, 0.99 })
+                QTest::newRow(qPrintable(QStringLiteral("%1 %2").arg(QLatin1String(f)).arg(frac)))
+                    << QString::fromLatin1(f) << frac;
     }
     void truncatedCopies()
     {

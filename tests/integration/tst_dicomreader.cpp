@@ -15,14 +15,24 @@ using namespace palpate;
 
 namespace {
 
-QString tf(const QString &name) { return test::pydicomTestFiles() + QLatin1Char('/') + name; }
+QString tf(const QString &name)
+{
+    return test::pydicomTestFiles() + QLatin1Char('/') + name;
+}
 const QString kSeriesScript = QStringLiteral(PALPATE_SOURCE_DIR "/tests/integration/scripts/make_mr_series.py");
 const QString kScript = QStringLiteral(PALPATE_SOURCE_DIR "/tests/integration/scripts/pydicom_reference.py");
 
 // pydicom's reading of the files; a test that uses it calls PALPATE_REQUIRE_REFERENCE on the run first.
-test::ReferenceRun reference(const QStringList &files) { return test::runPythonReference(kScript, files); }
+test::ReferenceRun reference(const QStringList &files)
+{
+    return test::runPythonReference(kScript, files);
+}
 
-glm::dvec3 vec3(const QJsonValue &v) { const QJsonArray a = v.toArray(); return {a[0].toDouble(), a[1].toDouble(), a[2].toDouble()}; }
+glm::dvec3 vec3(const QJsonValue &v)
+{
+    const QJsonArray a = v.toArray();
+    return { a[0].toDouble(), a[1].toDouble(), a[2].toDouble() };
+}
 
 // Compares one slice (or all frames) of the volume with pydicom's pixels in data units.
 void compareSlice(const Volume &v, int k, const QJsonArray &values, int offset, double tol)
@@ -34,7 +44,8 @@ void compareSlice(const Volume &v, int k, const QJsonArray &values, int offset, 
             const double want = values[offset + j * nx + i].toDouble();
             const double got = v.value(i, j, k);
             if (std::abs(got - want) > tol)
-                QFAIL(qPrintable(QStringLiteral("voxel (%1,%2,%3): %4, pydicom says %5").arg(i).arg(j).arg(k).arg(got).arg(want)));
+                QFAIL(qPrintable(
+                    QStringLiteral("voxel (%1,%2,%3): %4, pydicom says %5").arg(i).arg(j).arg(k).arg(got).arg(want)));
         }
 }
 
@@ -55,7 +66,7 @@ private Q_SLOTS:
     {
         const LoadResult r = readDicom(tf(QStringLiteral("CT_small.dcm")));
         QVERIFY2(r.ok(), qPrintable(r.message()));
-        const test::ReferenceRun pydicom = reference({tf(QStringLiteral("CT_small.dcm"))});
+        const test::ReferenceRun pydicom = reference({ tf(QStringLiteral("CT_small.dcm")) });
         PALPATE_REQUIRE_REFERENCE(pydicom);
         const QJsonObject ref = pydicom.json.array()[0].toObject();
         QVERIFY(ref.contains(QLatin1String("values")));
@@ -77,15 +88,15 @@ private Q_SLOTS:
     void mrTransferSyntaxes_data()
     {
         QTest::addColumn<QString>("file");
-        for (const char *f : {"MR_small.dcm", "MR_small_implicit.dcm", "MR_small_bigendian.dcm", "MR_small_expb.dcm",
-                              "MR_small_RLE.dcm", "MR_small_jpeg_ls_lossless.dcm", "MR_small_padded.dcm"})
+        for (const char *f : { "MR_small.dcm", "MR_small_implicit.dcm", "MR_small_bigendian.dcm", "MR_small_expb.dcm",
+                 "MR_small_RLE.dcm", "MR_small_jpeg_ls_lossless.dcm", "MR_small_padded.dcm" })
             QTest::newRow(f) << QString::fromLatin1(f);
     }
     void mrTransferSyntaxes()
     {
         // Every lossless syntax must give exactly the pixels pydicom decodes from the uncompressed original.
         QFETCH(QString, file);
-        const test::ReferenceRun pydicom = reference({tf(QStringLiteral("MR_small.dcm"))});
+        const test::ReferenceRun pydicom = reference({ tf(QStringLiteral("MR_small.dcm")) });
         PALPATE_REQUIRE_REFERENCE(pydicom);
         const QJsonObject ref = pydicom.json.array()[0].toObject();
         const LoadResult r = readDicom(tf(file));
@@ -99,12 +110,13 @@ private Q_SLOTS:
 
     void deflate()
     {
-        const test::ReferenceRun pydicom = reference({tf(QStringLiteral("image_dfl.dcm"))});
+        const test::ReferenceRun pydicom = reference({ tf(QStringLiteral("image_dfl.dcm")) });
         PALPATE_REQUIRE_REFERENCE(pydicom);
         const QJsonObject ref = pydicom.json.array()[0].toObject();
         const LoadResult r = readDicom(tf(QStringLiteral("image_dfl.dcm")));
         QVERIFY2(r.ok(), qPrintable(r.message()));
-        QCOMPARE(r.volume->dims(), glm::ivec3(ref[QLatin1String("cols")].toInt(), ref[QLatin1String("rows")].toInt(), 1));
+        QCOMPARE(
+            r.volume->dims(), glm::ivec3(ref[QLatin1String("cols")].toInt(), ref[QLatin1String("rows")].toInt(), 1));
         compareSlice(*r.volume, 0, ref[QLatin1String("values")].toArray(), 0, 0.0);
     }
 
@@ -118,7 +130,7 @@ private Q_SLOTS:
     {
         // pydicom on Debian cannot decode JPEG, so only the header is the reference here.
         QFETCH(QString, file);
-        const test::ReferenceRun pydicom = reference({tf(file)});
+        const test::ReferenceRun pydicom = reference({ tf(file) });
         PALPATE_REQUIRE_REFERENCE(pydicom);
         const QJsonObject ref = pydicom.json.array()[0].toObject();
         const LoadResult r = readDicom(tf(file));
@@ -130,7 +142,7 @@ private Q_SLOTS:
 
     void rtDose()
     {
-        const test::ReferenceRun pydicom = reference({tf(QStringLiteral("rtdose.dcm"))});
+        const test::ReferenceRun pydicom = reference({ tf(QStringLiteral("rtdose.dcm")) });
         PALPATE_REQUIRE_REFERENCE(pydicom);
         const QJsonObject ref = pydicom.json.array()[0].toObject();
         const LoadResult r = readDicom(tf(QStringLiteral("rtdose.dcm")));
@@ -138,7 +150,7 @@ private Q_SLOTS:
         const Volume &v = *r.volume;
         QCOMPARE(v.dims(), glm::ivec3(10, 10, 15));
         QCOMPARE(v.voxelType(), VoxelType::Float32); // DoseGridScaling 1e-6 is not integral
-        QCOMPARE(v.geometry().spacing.z, 5.0);       // from GridFrameOffsetVector
+        QCOMPARE(v.geometry().spacing.z, 5.0); // from GridFrameOffsetVector
         QVERIFY(glm::length(v.geometry().origin - vec3(ref[QLatin1String("ImagePositionPatient")])) < 1e-6);
         const QJsonArray values = ref[QLatin1String("values")].toArray();
         for (int k = 0; k < 15; ++k)
@@ -150,7 +162,8 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString file = dir.filePath(QStringLiteral("enhanced.dcm"));
-        const test::ReferenceRun made = test::runPythonReference(QStringLiteral(PALPATE_SOURCE_DIR "/tests/integration/scripts/make_enhanced_mr.py"), {file});
+        const test::ReferenceRun made = test::runPythonReference(
+            QStringLiteral(PALPATE_SOURCE_DIR "/tests/integration/scripts/make_enhanced_mr.py"), { file });
         PALPATE_REQUIRE_REFERENCE(made);
         const QJsonDocument &doc = made.json;
         const LoadResult r = readDicom(file);
@@ -162,7 +175,7 @@ private Q_SLOTS:
         QVERIFY(glm::length(v.geometry().origin - glm::dvec3(10, 20, 30)) < 1e-9);
         QVERIFY(glm::length(v.geometry().direction[2] - glm::dvec3(-1, 0, 0)) < 1e-9);
         const QJsonArray values = doc.object()[QLatin1String("values")].toArray();
-        const int frameOrder[3] = {0, 2, 1}; // along the normal
+        const int frameOrder[3] = { 0, 2, 1 }; // along the normal
         for (int k = 0; k < 3; ++k)
             compareSlice(v, k, values[frameOrder[k]].toArray(), 0, 1e-6);
     }
@@ -175,10 +188,13 @@ private Q_SLOTS:
         QVERIFY2(!viaIndex.empty(), qPrintable(report.error));
         const auto viaFolder = scanDicom(tf(QStringLiteral("dicomdirtests/98892001")));
         // The Scout UID holds two orientations, so it splits into two series of one image.
-        auto ct5 = std::find_if(viaIndex.begin(), viaIndex.end(), [](const DicomSeriesInfo &s) { return s.sliceCount == 5; });
+        auto ct5 = std::find_if(
+            viaIndex.begin(), viaIndex.end(), [](const DicomSeriesInfo &s) { return s.sliceCount == 5; });
         QVERIFY(ct5 != viaIndex.end());
         QCOMPARE(ct5->modality, QStringLiteral("CT"));
-        QCOMPARE(std::count_if(viaFolder.begin(), viaFolder.end(), [](const DicomSeriesInfo &s) { return s.id.contains(QLatin1Char('#')); }), 2);
+        QCOMPARE(std::count_if(viaFolder.begin(), viaFolder.end(),
+                     [](const DicomSeriesInfo &s) { return s.id.contains(QLatin1Char('#')); }),
+            2);
 
         // Several series and no choice: an error that names them.
         const LoadResult none = readDicom(dicomdir);
@@ -210,27 +226,32 @@ private Q_SLOTS:
     {
         // CT2 in pydicom's DICOMDIR set has gaps of 202.5, 1.25 and 1.25 mm.
         const auto series = scanDicom(tf(QStringLiteral("dicomdirtests/77654033")));
-        auto ct2 = std::find_if(series.begin(), series.end(), [&](const DicomSeriesInfo &s) { return s.sliceCount == 4; });
+        auto ct2
+            = std::find_if(series.begin(), series.end(), [&](const DicomSeriesInfo &s) { return s.sliceCount == 4; });
         QVERIFY(ct2 != series.end());
         LoadOptions o;
         o.seriesId = ct2->id;
         LoadResult r = readDicom(tf(QStringLiteral("dicomdirtests/77654033")), o);
         QVERIFY2(r.ok(), qPrintable(r.message()));
-        QVERIFY2(r.warnings.join(QLatin1Char(' ')).contains(QLatin1String("missing slice")), qPrintable(r.warnings.join(QLatin1Char('|'))));
+        QVERIFY2(r.warnings.join(QLatin1Char(' ')).contains(QLatin1String("missing slice")),
+            qPrintable(r.warnings.join(QLatin1Char('|'))));
 
         QTemporaryDir dir;
-        const test::ReferenceRun made = test::runPythonReference(kSeriesScript, {dir.path(), QStringLiteral("samepos")});
+        const test::ReferenceRun made
+            = test::runPythonReference(kSeriesScript, { dir.path(), QStringLiteral("samepos") });
         PALPATE_REQUIRE_REFERENCE(made);
         r = readDicom(dir.path());
         QVERIFY2(r.ok(), qPrintable(r.message()));
         QCOMPARE(r.volume->dims().z, 3);
-        QVERIFY2(r.warnings.join(QLatin1Char(' ')).contains(QLatin1String("share one position")), qPrintable(r.warnings.join(QLatin1Char('|'))));
+        QVERIFY2(r.warnings.join(QLatin1Char(' ')).contains(QLatin1String("share one position")),
+            qPrintable(r.warnings.join(QLatin1Char('|'))));
     }
 
     void obliqueSeriesWithPerSliceSlope()
     {
         QTemporaryDir dir;
-        const test::ReferenceRun made = test::runPythonReference(kSeriesScript, {dir.path(), QStringLiteral("uniform")});
+        const test::ReferenceRun made
+            = test::runPythonReference(kSeriesScript, { dir.path(), QStringLiteral("uniform") });
         PALPATE_REQUIRE_REFERENCE(made);
         const LoadResult r = readDicom(dir.path());
         QVERIFY2(r.ok(), qPrintable(r.message()));
@@ -239,7 +260,7 @@ private Q_SLOTS:
         QCOMPARE(v.dims(), glm::ivec3(64, 64, 5));
         QCOMPARE(v.voxelType(), VoxelType::Float32); // one slice has slope 2
         QVERIFY(std::abs(v.geometry().spacing.z - 3.0) < 1e-4);
-        const test::ReferenceRun pydicom = reference({tf(QStringLiteral("MR_small.dcm"))});
+        const test::ReferenceRun pydicom = reference({ tf(QStringLiteral("MR_small.dcm")) });
         PALPATE_REQUIRE_REFERENCE(pydicom);
         const QJsonArray mr = pydicom.json.array()[0].toObject()[QLatin1String("values")].toArray();
         for (const QJsonValue &f : made.json.array()) {
@@ -248,7 +269,8 @@ private Q_SLOTS:
             QVERIFY2(glm::length(idx - glm::dvec3(0, 0, std::round(idx.z))) < 1e-3, "slice origin off the grid");
             QJsonArray want;
             for (const QJsonValue &x : mr)
-                want.append(x.toDouble() * o[QLatin1String("slope")].toDouble() + o[QLatin1String("intercept")].toDouble());
+                want.append(
+                    x.toDouble() * o[QLatin1String("slope")].toDouble() + o[QLatin1String("intercept")].toDouble());
             compareSlice(v, int(std::lround(idx.z)), want, 0, 1e-3);
         }
         QVERIFY(std::abs(glm::determinant(v.geometry().direction) - 1.0) < 1e-6);

@@ -25,7 +25,8 @@ void compareAffine(const VolumeGeometry &g, const QJsonArray &affine, double tol
         for (int c = 0; c < 4; ++c) {
             const double want = affine[r].toArray()[c].toDouble();
             if (std::abs(ras[c][r] - want) > tol)
-                QFAIL(qPrintable(QStringLiteral("affine[%1][%2] = %3, nibabel says %4").arg(r).arg(c).arg(ras[c][r]).arg(want)));
+                QFAIL(qPrintable(
+                    QStringLiteral("affine[%1][%2] = %3, nibabel says %4").arg(r).arg(c).arg(ras[c][r]).arg(want)));
         }
 }
 
@@ -41,7 +42,7 @@ class TestNifti : public QObject
 private Q_SLOTS:
     void initTestCase()
     {
-        m_made = test::runPythonReference(kMake, {m_dir.path()}); // colin27 needs none of it: each test checks
+        m_made = test::runPythonReference(kMake, { m_dir.path() }); // colin27 needs none of it: each test checks
     }
 
     void colin27()
@@ -51,9 +52,9 @@ private Q_SLOTS:
             QSKIP("mricron-data's ch2.nii.gz is not installed");
         const LoadResult r = readNifti(path);
         QVERIFY2(r.ok(), qPrintable(r.message()));
-        const QStringList voxels{QStringLiteral("90,108,90"), QStringLiteral("0,0,0"), QStringLiteral("60,150,100"),
-                                 QStringLiteral("120,80,40"), QStringLiteral("180,216,180"), QStringLiteral("91,60,130")};
-        const test::ReferenceRun nibabel = test::runPythonReference(kRef, QStringList{path} + voxels);
+        const QStringList voxels { QStringLiteral("90,108,90"), QStringLiteral("0,0,0"), QStringLiteral("60,150,100"),
+            QStringLiteral("120,80,40"), QStringLiteral("180,216,180"), QStringLiteral("91,60,130") };
+        const test::ReferenceRun nibabel = test::runPythonReference(kRef, QStringList { path } + voxels);
         PALPATE_REQUIRE_REFERENCE(nibabel);
         const QJsonObject ref = nibabel.json.object();
         const QJsonArray shape = ref[QLatin1String("shape")].toArray();
@@ -61,7 +62,8 @@ private Q_SLOTS:
         compareAffine(r.volume->geometry(), ref[QLatin1String("affine")].toArray(), 1e-4);
         for (int i = 0; i < voxels.size(); ++i) {
             const QStringList ijk = voxels[i].split(QLatin1Char(','));
-            QCOMPARE(r.volume->value(ijk[0].toInt(), ijk[1].toInt(), ijk[2].toInt()), ref[QLatin1String("values")].toArray()[i].toDouble());
+            QCOMPARE(r.volume->value(ijk[0].toInt(), ijk[1].toInt(), ijk[2].toInt()),
+                ref[QLatin1String("values")].toArray()[i].toDouble());
         }
         QVERIFY(r.volume->maxValue() > 0);
     }
@@ -88,21 +90,22 @@ private Q_SLOTS:
         QVERIFY2(r.ok(), qPrintable(r.message()));
         QCOMPARE(int(r.volume->voxelType()), type);
         QCOMPARE(!r.warnings.isEmpty(), warns);
-        const test::ReferenceRun nibabel = test::runPythonReference(kRef, {path});
+        const test::ReferenceRun nibabel = test::runPythonReference(kRef, { path });
         PALPATE_REQUIRE_REFERENCE(nibabel);
         const QJsonObject ref = nibabel.json.object();
         compareAffine(r.volume->geometry(), ref[QLatin1String("affine")].toArray(), 1e-5);
         const QJsonArray values = ref[QLatin1String("values")].toArray();
         QCOMPARE(values.size(), qsizetype(r.volume->voxelCount()));
         for (int i = 0; i < values.size(); ++i)
-            QVERIFY(std::abs(r.volume->value(i) - values[i].toDouble()) < 1e-5 * std::max(1.0, std::abs(values[i].toDouble())));
+            QVERIFY(std::abs(r.volume->value(i) - values[i].toDouble())
+                < 1e-5 * std::max(1.0, std::abs(values[i].toDouble())));
     }
 
     void malformed_data()
     {
         QTest::addColumn<QString>("what");
-        for (const char *w : {"header only", "half data", "one byte short", "gzip cut", "dim0 zero", "negative dim", "huge dims",
-                              "complex type", "bad sizeof_hdr", "empty", "img missing"})
+        for (const char *w : { "header only", "half data", "one byte short", "gzip cut", "dim0 zero", "negative dim",
+                 "huge dims", "complex type", "bad sizeof_hdr", "empty", "img missing" })
             QTest::newRow(w) << QString::fromLatin1(w);
     }
     void malformed()
@@ -140,7 +143,8 @@ private Q_SLOTS:
         else if (what == u"empty")
             n1.clear();
         else if (what == u"img missing") {
-            QVERIFY(test::writeFileBytes(dir.filePath(QStringLiteral("lonely.hdr")), test::readFileBytes(m_dir.filePath(QStringLiteral("pair.hdr")))));
+            QVERIFY(test::writeFileBytes(dir.filePath(QStringLiteral("lonely.hdr")),
+                test::readFileBytes(m_dir.filePath(QStringLiteral("pair.hdr")))));
             path = dir.filePath(QStringLiteral("lonely.hdr"));
         }
         Q_UNUSED(nii);

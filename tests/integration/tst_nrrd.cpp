@@ -32,7 +32,7 @@ private Q_SLOTS:
     void initTestCase()
     {
         // Every test here reads the files this makes: numpy absent skips them all, the script failing fails.
-        m_made = test::runPythonReference(kMake, {m_dir.path()});
+        m_made = test::runPythonReference(kMake, { m_dir.path() });
         PALPATE_REQUIRE_REFERENCE(m_made);
         m_expected = m_made.json.object();
     }
@@ -63,7 +63,7 @@ private Q_SLOTS:
                 if (file == u"image2d.nrrd" && c == 2)
                     continue; // the normal of a 2D image is the reader's choice
                 QVERIFY2(std::abs(lps[c][row] - aff[row].toArray()[c].toDouble()) < 1e-6,
-                         qPrintable(QStringLiteral("affine[%1][%2] = %3").arg(row).arg(c).arg(lps[c][row])));
+                    qPrintable(QStringLiteral("affine[%1][%2] = %3").arg(row).arg(c).arg(lps[c][row])));
             }
         const QJsonArray values = e[QLatin1String("values")].toArray();
         QCOMPARE(values.size(), qsizetype(r.volume->voxelCount()));
@@ -76,9 +76,9 @@ private Q_SLOTS:
     void malformed_data()
     {
         QTest::addColumn<QString>("what");
-        for (const char *w : {"raw cut", "raw header only", "gzip cut", "detached data missing", "detached data short",
-                              "sizes mismatch dimension", "huge sizes", "unknown type", "no blank line", "vector axis",
-                              "5D", "garbage after magic", "bad space directions"})
+        for (const char *w : { "raw cut", "raw header only", "gzip cut", "detached data missing", "detached data short",
+                 "sizes mismatch dimension", "huge sizes", "unknown type", "no blank line", "vector axis", "5D",
+                 "garbage after magic", "bad space directions" })
             QTest::newRow(w) << QString::fromLatin1(w);
     }
     void malformed()
@@ -98,16 +98,19 @@ private Q_SLOTS:
         else if (what == u"gzip cut")
             bytes = gz.left(gz.size() - 20);
         else if (what == u"detached data missing") {
-            bytes = header("type: short\ndimension: 3\nsizes: 4 4 4\nendian: little\nencoding: raw\ndata file: nothere.raw");
+            bytes = header(
+                "type: short\ndimension: 3\nsizes: 4 4 4\nendian: little\nencoding: raw\ndata file: nothere.raw");
             path = dir.filePath(QStringLiteral("bad.nhdr"));
         } else if (what == u"detached data short") {
-            bytes = header("type: short\ndimension: 3\nsizes: 4 4 4\nendian: little\nencoding: raw\ndata file: short.raw");
+            bytes = header(
+                "type: short\ndimension: 3\nsizes: 4 4 4\nendian: little\nencoding: raw\ndata file: short.raw");
             QVERIFY(test::writeFileBytes(dir.filePath(QStringLiteral("short.raw")), QByteArray(100, 'x')));
             path = dir.filePath(QStringLiteral("bad.nhdr"));
         } else if (what == u"sizes mismatch dimension")
             bytes = header("type: uchar\ndimension: 3\nsizes: 4 4\nencoding: raw") + QByteArray(16, 'a');
         else if (what == u"huge sizes")
-            bytes = header("type: float\ndimension: 3\nsizes: 100000 100000 100000\nendian: little\nencoding: raw") + QByteArray(64, 'a');
+            bytes = header("type: float\ndimension: 3\nsizes: 100000 100000 100000\nendian: little\nencoding: raw")
+                + QByteArray(64, 'a');
         else if (what == u"unknown type")
             bytes = header("type: quaternion\ndimension: 3\nsizes: 2 2 2\nencoding: raw") + QByteArray(8, 'a');
         else if (what == u"no blank line")
@@ -119,7 +122,9 @@ private Q_SLOTS:
         else if (what == u"garbage after magic")
             bytes = QByteArray("NRRD0004\n\x01\x02\x03 nonsense ::: \n\n") + QByteArray(10, 'a');
         else if (what == u"bad space directions")
-            bytes = header("type: uchar\ndimension: 3\nspace: LPS\nsizes: 2 2 2\nspace directions: (1,0,0) (0,0,0) (0,0,1)\nencoding: raw") + QByteArray(8, 'a');
+            bytes = header("type: uchar\ndimension: 3\nspace: LPS\nsizes: 2 2 2\nspace directions: (1,0,0) (0,0,0) "
+                           "(0,0,1)\nencoding: raw")
+                + QByteArray(8, 'a');
         QVERIFY(test::writeFileBytes(path, bytes));
         const LoadResult r = readNrrd(path);
         QVERIFY2(!r.ok(), "a damaged file must not load");

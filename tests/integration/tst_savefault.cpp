@@ -5,6 +5,7 @@
 //
 // Root ignores permission bits, so as root the faults are real mounts (tmpfs, remounted read-only); without root
 // the full disk is skipped (it needs a mount) and the read-only directory is a chmod 0555 folder.
+#include "common/savefaultfixtures.h"
 #include "core/deform/deformationengine.h"
 #include "core/deform/deformationexport.h"
 #include "core/deform/deformationstatefile.h"
@@ -12,7 +13,6 @@
 #include "core/io/volumewriter.h"
 #include "core/session/sessionfile.h"
 #include "core/tf/transferfunction.h"
-#include "common/savefaultfixtures.h"
 
 #include <QDir>
 #include <QFile>
@@ -65,7 +65,8 @@ std::vector<SaveCase> saveCases()
         e.grab(glm::dvec3(12.0, 11.0, 12.0), 8.0, glm::dvec3(2.0, -1.0, 0.5));
         return e.state();
     }();
-    static const InverseDisplacement inverse = InverseDisplacement::compute(state.field, state.volume, glm::ivec3(12, 10, 8));
+    static const InverseDisplacement inverse
+        = InverseDisplacement::compute(state.field, state.volume, glm::ivec3(12, 10, 8));
     static const TransferFunction tf = TransferFunction::defaultRamp(volume->histogram());
     static const Session session = [] {
         Session s;
@@ -84,24 +85,28 @@ std::vector<SaveCase> saveCases()
         };
     };
     return {
-        {"deformation state", QStringLiteral("state.nrrd"), [](const QString &p, QString *e) { return DeformationStateFile::save(p, state, e); }},
-        {"export .nrrd", QStringLiteral("field.nrrd"), exporter},
-        {"export .mha", QStringLiteral("field.mha"), exporter},
-        {"export .nii.gz", QStringLiteral("field.nii.gz"), exporter},
-        {"session", QStringLiteral("work.palpate"), [](const QString &p, QString *e) { return SessionFile::save(p, session, &state, e); }},
-        {"session without deformation", QStringLiteral("work.palpate"), [](const QString &p, QString *e) { return SessionFile::save(p, session, nullptr, e); }},
-        {"transfer function", QStringLiteral("tf.json"), [](const QString &p, QString *e) { return tf.saveToFile(p, e); }},
-        {"volume .nrrd", QStringLiteral("volume.nrrd"), volumeSaver},
-        {"volume .nii.gz", QStringLiteral("volume.nii.gz"), volumeSaver},
-        {"raw + .nhdr", QStringLiteral("volume.raw"), rawSaver(RawHeaderKind::Nhdr)},
-        {"raw + .dat", QStringLiteral("volume.raw"), rawSaver(RawHeaderKind::VoreenDat)},
+        { "deformation state", QStringLiteral("state.nrrd"),
+            [](const QString &p, QString *e) { return DeformationStateFile::save(p, state, e); } },
+        { "export .nrrd", QStringLiteral("field.nrrd"), exporter },
+        { "export .mha", QStringLiteral("field.mha"), exporter },
+        { "export .nii.gz", QStringLiteral("field.nii.gz"), exporter },
+        { "session", QStringLiteral("work.palpate"),
+            [](const QString &p, QString *e) { return SessionFile::save(p, session, &state, e); } },
+        { "session without deformation", QStringLiteral("work.palpate"),
+            [](const QString &p, QString *e) { return SessionFile::save(p, session, nullptr, e); } },
+        { "transfer function", QStringLiteral("tf.json"),
+            [](const QString &p, QString *e) { return tf.saveToFile(p, e); } },
+        { "volume .nrrd", QStringLiteral("volume.nrrd"), volumeSaver },
+        { "volume .nii.gz", QStringLiteral("volume.nii.gz"), volumeSaver },
+        { "raw + .nhdr", QStringLiteral("volume.raw"), rawSaver(RawHeaderKind::Nhdr) },
+        { "raw + .dat", QStringLiteral("volume.raw"), rawSaver(RawHeaderKind::VoreenDat) },
     };
 }
 
 // The existing files a save may replace: the target, for RAW the header beside it, for a session its state file.
 QStringList targetsOf(const QString &dir, const QString &fileName)
 {
-    QStringList out{QDir(dir).filePath(fileName)};
+    QStringList out { QDir(dir).filePath(fileName) };
     if (fileName.endsWith(u".palpate"))
         out << SessionFile::deformationPathFor(out.front());
     if (fileName.endsWith(u".raw")) {
@@ -134,8 +139,8 @@ class TestSaveFault : public QObject
 
     // The save must fail, name the file, say why in words matching `reason`, and leave the old files and the
     // folder's listing as they were.
-    static void expectFailureKeepsOld(const SaveCase &c, const QString &dir, const QMap<QString, QByteArray> &old,
-                                      const QRegularExpression &reason)
+    static void expectFailureKeepsOld(
+        const SaveCase &c, const QString &dir, const QMap<QString, QByteArray> &old, const QRegularExpression &reason)
     {
         const QStringList before = QDir(dir).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot);
         QString error;
@@ -143,12 +148,15 @@ class TestSaveFault : public QObject
         QVERIFY2(!c.save(path, &error), c.name);
         QVERIFY2(!error.isEmpty(), c.name);
         QVERIFY2(error.contains(QFileInfo(path).absolutePath()) || error.contains(path), qPrintable(error));
-        QVERIFY2(error.contains(reason), qPrintable(QStringLiteral("%1: '%2' does not say why (expected /%3/)")
-                                                         .arg(QLatin1String(c.name), error, reason.pattern())));
+        QVERIFY2(error.contains(reason),
+            qPrintable(QStringLiteral("%1: '%2' does not say why (expected /%3/)")
+                           .arg(QLatin1String(c.name), error, reason.pattern())));
         for (auto it = old.begin(); it != old.end(); ++it)
-            QVERIFY2(test::readFileBytes(it.key()) == it.value(), qPrintable(QStringLiteral("%1: %2 was changed").arg(QLatin1String(c.name), it.key())));
+            QVERIFY2(test::readFileBytes(it.key()) == it.value(),
+                qPrintable(QStringLiteral("%1: %2 was changed").arg(QLatin1String(c.name), it.key())));
         const QStringList after = QDir(dir).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot);
-        QVERIFY2(after == before, qPrintable(QStringLiteral("%1: left %2").arg(QLatin1String(c.name), after.join(u' '))));
+        QVERIFY2(
+            after == before, qPrintable(QStringLiteral("%1: left %2").arg(QLatin1String(c.name), after.join(u' '))));
     }
 
     static void addRows()
@@ -188,7 +196,7 @@ private Q_SLOTS:
         QVERIFY(!old.isEmpty());
         QVERIFY(fillUp(dir.path()));
         expectFailureKeepsOld(c, dir.path(), old,
-                              QRegularExpression(QStringLiteral("space|full|quota"), QRegularExpression::CaseInsensitiveOption));
+            QRegularExpression(QStringLiteral("space|full|quota"), QRegularExpression::CaseInsensitiveOption));
     }
 
     void readOnlyFolder_data() { addRows(); }
@@ -201,7 +209,8 @@ private Q_SLOTS:
         if (isRoot()) {
             fs = std::make_unique<TinyTmpfs>(dir.path(), "size=1m,mode=0755");
             if (!fs->mounted())
-                QSKIP(qPrintable(QStringLiteral("root ignores permissions and no read-only tmpfs can be mounted (%1)").arg(fs->error())));
+                QSKIP(qPrintable(QStringLiteral("root ignores permissions and no read-only tmpfs can be mounted (%1)")
+                                     .arg(fs->error())));
         }
         const QMap<QString, QByteArray> old = plantOldFiles(dir.path(), c.fileName);
         QVERIFY(!old.isEmpty());
@@ -210,7 +219,8 @@ private Q_SLOTS:
         else
             QVERIFY(QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::ExeOwner));
         expectFailureKeepsOld(c, dir.path(), old,
-                              QRegularExpression(QStringLiteral("read-only|permission|denied|not writable"), QRegularExpression::CaseInsensitiveOption));
+            QRegularExpression(
+                QStringLiteral("read-only|permission|denied|not writable"), QRegularExpression::CaseInsensitiveOption));
         if (!fs)
             QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
     }
@@ -226,8 +236,9 @@ private Q_SLOTS:
         const QString path = QDir(missing).filePath(c.fileName);
         QVERIFY(!c.save(path, &error));
         QVERIFY2(error.contains(missing), qPrintable(error));
-        QVERIFY2(error.contains(QRegularExpression(QStringLiteral("no such|does not exist|not found"), QRegularExpression::CaseInsensitiveOption)),
-                 qPrintable(error));
+        QVERIFY2(error.contains(QRegularExpression(
+                     QStringLiteral("no such|does not exist|not found"), QRegularExpression::CaseInsensitiveOption)),
+            qPrintable(error));
         QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("no"))));
     }
 };

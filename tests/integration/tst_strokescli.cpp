@@ -32,11 +32,13 @@ private:
         f.close();
         QProcess p;
         p.setProcessEnvironment(env());
-        p.start(app(), QStringList{QStringLiteral("phantom:shepp-logan:64"), QStringLiteral("--strokes"), path,
-                                   QStringLiteral("--save-deformation"), out()} + extra);
+        p.start(app(),
+            QStringList { QStringLiteral("phantom:shepp-logan:64"), QStringLiteral("--strokes"), path,
+                QStringLiteral("--save-deformation"), out() }
+                + extra);
         if (!p.waitForFinished(120000))
             return {};
-        return {p.exitCode(), QString::fromLocal8Bit(p.readAllStandardError())};
+        return { p.exitCode(), QString::fromLocal8Bit(p.readAllStandardError()) };
     }
     QString out() const { return m_dir.filePath(QStringLiteral("state.nrrd")); }
     QProcessEnvironment env() const
@@ -63,8 +65,9 @@ private Q_SLOTS:
         ]})";
         const QString png = m_dir.filePath(QStringLiteral("after.png"));
         const QString field = m_dir.filePath(QStringLiteral("field.nii.gz"));
-        const Run r = run(script, {QStringLiteral("--render"), png, QStringLiteral("--size"), QStringLiteral("96x96"),
-                                   QStringLiteral("--export-field"), field});
+        const Run r = run(script,
+            { QStringLiteral("--render"), png, QStringLiteral("--size"), QStringLiteral("96x96"),
+                QStringLiteral("--export-field"), field });
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QString error;
         const auto state = palpate::DeformationStateFile::load(out(), &error);
@@ -87,12 +90,15 @@ private Q_SLOTS:
         QTest::addColumn<QByteArray>("script");
         QTest::addColumn<QString>("message");
         QTest::newRow("malformed") << QByteArray("{\"strokes\": [ {\"tool\": ") << QStringLiteral("not valid JSON");
-        QTest::newRow("unknown tool") << QByteArray(R"({"strokes": [{"tool": "poke", "at": [0, 0, 0], "drag": [1, 0, 0], "radius": 5}]})")
+        QTest::newRow("unknown tool") << QByteArray(
+            R"({"strokes": [{"tool": "poke", "at": [0, 0, 0], "drag": [1, 0, 0], "radius": 5}]})")
                                       << QStringLiteral("stroke 1 (poke)");
-        QTest::newRow("outside") << QByteArray(R"({"strokes": [{"tool": "grab", "at": [0, 0, 0], "drag": [1, 0, 0], "radius": 5},
+        QTest::newRow("outside") << QByteArray(
+            R"({"strokes": [{"tool": "grab", "at": [0, 0, 0], "drag": [1, 0, 0], "radius": 5},
                                                                {"tool": "grab", "at": [500, 0, 0], "drag": [1, 0, 0], "radius": 5}]})")
                                  << QStringLiteral("stroke 2 (grab): \"at\"");
-        QTest::newRow("radius") << QByteArray(R"({"strokes": [{"tool": "push", "from": [0, 0, 0], "to": [1, 0, 0], "radius": -2}]})")
+        QTest::newRow("radius") << QByteArray(
+            R"({"strokes": [{"tool": "push", "from": [0, 0, 0], "to": [1, 0, 0], "radius": -2}]})")
                                 << QStringLiteral("stroke 1 (push): \"radius\"");
     }
     void errorsExit2AndWriteNothing()
@@ -109,10 +115,12 @@ private Q_SLOTS:
     void missingFileAndOptions()
     {
         QProcess p;
-        p.start(app(), {QStringLiteral("--strokes"), m_dir.filePath(QStringLiteral("none.json")), QStringLiteral("--save-deformation"), out()});
+        p.start(app(),
+            { QStringLiteral("--strokes"), m_dir.filePath(QStringLiteral("none.json")),
+                QStringLiteral("--save-deformation"), out() });
         QVERIFY(p.waitForFinished(60000));
         QCOMPARE(p.exitCode(), 2);
-        p.start(app(), {QStringLiteral("--strokes"), m_dir.filePath(QStringLiteral("none.json"))});
+        p.start(app(), { QStringLiteral("--strokes"), m_dir.filePath(QStringLiteral("none.json")) });
         QVERIFY(p.waitForFinished(60000));
         QCOMPARE(p.exitCode(), 2);
         QVERIFY(QString::fromLocal8Bit(p.readAllStandardError()).contains(QLatin1String("--save-deformation")));

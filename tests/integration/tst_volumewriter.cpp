@@ -31,7 +31,8 @@ VolumePtr makeVolume(VoxelType type)
     for (int k = 0; k < 3; ++k)
         for (int j = 0; j < 4; ++j)
             for (int i = 0; i < 5; ++i)
-                v->setValue(i, j, k, type == VoxelType::Float32 ? 0.25 * (i - 7 * j + 13 * k) : (i * 100 - j * 37 + k * 1000 - 1024));
+                v->setValue(i, j, k,
+                    type == VoxelType::Float32 ? 0.25 * (i - 7 * j + 13 * k) : (i * 100 - j * 37 + k * 1000 - 1024));
     v->metadata.insert(QStringLiteral("Modality"), QStringLiteral("CT"));
     v->markModified();
     return v;
@@ -42,7 +43,8 @@ void compareVolumes(const Volume &a, const Volume &b)
     QCOMPARE(b.dims(), a.dims());
     QVERIFY(b.geometry().sameGrid(a.geometry(), 1e-4));
     for (std::int64_t i = 0; i < a.voxelCount(); ++i)
-        QVERIFY2(std::abs(a.value(i) - b.value(i)) < 1e-6, qPrintable(QStringLiteral("voxel %1: %2 vs %3").arg(i).arg(a.value(i)).arg(b.value(i))));
+        QVERIFY2(std::abs(a.value(i) - b.value(i)) < 1e-6,
+            qPrintable(QStringLiteral("voxel %1: %2 vs %3").arg(i).arg(a.value(i)).arg(b.value(i))));
 }
 
 } // namespace
@@ -56,9 +58,10 @@ private Q_SLOTS:
     {
         QTest::addColumn<QString>("name");
         QTest::addColumn<int>("type");
-        for (const char *n : {"v.nrrd", "v.nii", "v.nii.gz"})
-            for (VoxelType t : {VoxelType::Int16, VoxelType::Float32, VoxelType::UInt8})
-                QTest::newRow(qPrintable(QStringLiteral("%1 %2").arg(QLatin1String(n), voxelTypeName(t)))) << QString::fromLatin1(n) << int(t);
+        for (const char *n : { "v.nrrd", "v.nii", "v.nii.gz" })
+            for (VoxelType t : { VoxelType::Int16, VoxelType::Float32, VoxelType::UInt8 })
+                QTest::newRow(qPrintable(QStringLiteral("%1 %2").arg(QLatin1String(n), voxelTypeName(t))))
+                    << QString::fromLatin1(n) << int(t);
     }
     void roundTrip()
     {
@@ -84,7 +87,7 @@ private Q_SLOTS:
             QVERIFY(head.contains("space: left-posterior-superior"));
             QVERIFY(head.contains("encoding: gzip"));
         }
-        QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{name}); // no temporary left behind
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList { name }); // no temporary left behind
     }
 
     void nibabelReadsOurNifti()
@@ -93,8 +96,8 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("check.nii.gz"));
         QVERIFY(saveVolume(*v, path));
-        const test::ReferenceRun nibabel =
-            test::runPythonReference(QStringLiteral(PALPATE_SOURCE_DIR "/tests/integration/scripts/nibabel_reference.py"), {path});
+        const test::ReferenceRun nibabel = test::runPythonReference(
+            QStringLiteral(PALPATE_SOURCE_DIR "/tests/integration/scripts/nibabel_reference.py"), { path });
         PALPATE_REQUIRE_REFERENCE(nibabel);
         const QJsonObject ref = nibabel.json.object();
         // nibabel's affine is RAS: LPS x and y negated.
@@ -103,7 +106,8 @@ private Q_SLOTS:
         for (int r = 0; r < 3; ++r)
             for (int c = 0; c < 4; ++c) {
                 const double want = (r < 2 ? -1.0 : 1.0) * lps[c][r];
-                QVERIFY2(std::abs(aff[r].toArray()[c].toDouble() - want) < 1e-4, qPrintable(QStringLiteral("affine[%1][%2]").arg(r).arg(c)));
+                QVERIFY2(std::abs(aff[r].toArray()[c].toDouble() - want) < 1e-4,
+                    qPrintable(QStringLiteral("affine[%1][%2]").arg(r).arg(c)));
             }
         const QJsonArray values = ref[QLatin1String("values")].toArray();
         for (std::int64_t i = 0; i < v->voxelCount(); ++i)
@@ -155,7 +159,11 @@ private Q_SLOTS:
         // An existing file survives a failed save of an invalid volume unchanged.
         const QString keep = dir.filePath(QStringLiteral("keep.nrrd"));
         QVERIFY(saveVolume(*v, keep));
-        const QByteArray before = [&] { QFile f(keep); f.open(QIODevice::ReadOnly); return f.readAll(); }();
+        const QByteArray before = [&] {
+            QFile f(keep);
+            f.open(QIODevice::ReadOnly);
+            return f.readAll();
+        }();
         VolumeGeometry bad = v->geometry();
         Volume &mutableV = *v;
         bad.spacing.x = 0.0;
@@ -165,7 +173,7 @@ private Q_SLOTS:
         QVERIFY(after.open(QIODevice::ReadOnly));
         QCOMPARE(after.readAll(), before);
         const QStringList left = QDir(dir.path()).entryList(QDir::Files);
-        QCOMPARE(left, QStringList({QStringLiteral("blocker"), QStringLiteral("keep.nrrd")}));
+        QCOMPARE(left, QStringList({ QStringLiteral("blocker"), QStringLiteral("keep.nrrd") }));
     }
 };
 

@@ -58,7 +58,8 @@ private Q_SLOTS:
         const glm::dvec3 idx(3.0, 4.5, 7.25);
         const glm::dvec3 viaBox = DeformationGrid::lpsFromBoxMm(g, DeformationGrid::boxMmFromIndex(g, idx));
         QVERIFY(glm::length(viaBox - g.indexToPhysical(idx)) < 1e-12);
-        QVERIFY(glm::length(DeformationGrid::boxMmFromLps(g, viaBox) - DeformationGrid::boxMmFromIndex(g, idx)) < 1e-12);
+        QVERIFY(
+            glm::length(DeformationGrid::boxMmFromLps(g, viaBox) - DeformationGrid::boxMmFromIndex(g, idx)) < 1e-12);
     }
 
     void constraintsHoldAfterEveryOperation_data()
@@ -99,9 +100,12 @@ private Q_SLOTS:
         std::uniform_real_distribution<double> pos(5.0, 55.0), drag(-8.0, 8.0), rad(3.0, 12.0);
         for (int op = 0; op < 12; ++op) {
             const glm::dvec3 pt(pos(rng), pos(rng), pos(rng));
-            const DeformationDelta d = (op % 3 == 2) ? e.push(pt, rad(rng)) : e.grab(pt, rad(rng), glm::dvec3(drag(rng), drag(rng), drag(rng)));
+            const DeformationDelta d = (op % 3 == 2)
+                ? e.push(pt, rad(rng))
+                : e.grab(pt, rad(rng), glm::dvec3(drag(rng), drag(rng), drag(rng)));
             const double worst = e.maxConstraintViolationMm();
-            QVERIFY2(worst <= linkTolMm, qPrintable(QStringLiteral("op %1: link exceeded by %2 mm").arg(op).arg(worst)));
+            QVERIFY2(
+                worst <= linkTolMm, qPrintable(QStringLiteral("op %1: link exceeded by %2 mm").arg(op).arg(worst)));
             for (const NodeDelta &nd : d.nodes) {
                 QVERIFY(!pinBorder || !e.isPinned(nd.node));
                 const glm::ivec3 n = e.nodes();
@@ -125,8 +129,9 @@ private Q_SLOTS:
         QVERIFY(!d.isEmpty());
         // A node moves only if some grabbed node's target beats the slack along the path to it:
         // |X - pt| < r + |drag_k| / (smallest limit fraction) for some component k.
-        const double minFrac = std::min({p.limits(TissueClass::Soft).compression, p.limits(TissueClass::Soft).stretch, p.limits(TissueClass::Soft).shear});
-        const double reach = r + std::max({std::abs(dragV.x), std::abs(dragV.y), std::abs(dragV.z)}) / minFrac + 1e-6;
+        const double minFrac = std::min({ p.limits(TissueClass::Soft).compression, p.limits(TissueClass::Soft).stretch,
+            p.limits(TissueClass::Soft).shear });
+        const double reach = r + std::max({ std::abs(dragV.x), std::abs(dragV.y), std::abs(dragV.z) }) / minFrac + 1e-6;
         const glm::ivec3 n = e.nodes();
         int far = 0;
         for (int c = 0; c < n.z; ++c)
@@ -174,7 +179,8 @@ private Q_SLOTS:
                         continue;
                     if (rigid++ == 0)
                         ref = e.field().at(i);
-                    QVERIFY2(glm::length(e.field().at(i) - ref) < 1e-5f, "a rigid node moved differently from the rest of the bone");
+                    QVERIFY2(glm::length(e.field().at(i) - ref) < 1e-5f,
+                        "a rigid node moved differently from the rest of the bone");
                 }
         QVERIFY(rigid > 100);
         qInfo("bone (%d nodes) translated by (%.3f, %.3f, %.3f) mm", rigid, ref.x, ref.y, ref.z);
@@ -188,7 +194,7 @@ private Q_SLOTS:
         const glm::dvec3 dragV(6.0, 0.0, -3.0);
         const double dragLen = glm::length(dragV);
         std::vector<DisplacementField> fields;
-        for (int nodes : {16, 32, 64}) {
+        for (int nodes : { 16, 32, 64 }) {
             DeformationEngine e(g, nodes);
             // A 16 mm probe: at the palpation limits the deformation is only as wide as the probe plus D / 0.3, so
             // a probe must span about four nodes of the coarsest grid (4.3 mm at 16^3) to be resolved there; at
@@ -211,8 +217,8 @@ private Q_SLOTS:
                         ++count;
                     }
             const int n = f == 0 ? 16 : 32;
-            qInfo("grab of %.2f mm: %d^3 vs 64^3 differ by at most %.3f mm (%.1f%% of the drag), rms %.3f mm", dragLen, n, worst,
-                  100.0 * worst / dragLen, std::sqrt(sum2 / count));
+            qInfo("grab of %.2f mm: %d^3 vs 64^3 differ by at most %.3f mm (%.1f%% of the drag), rms %.3f mm", dragLen,
+                n, worst, 100.0 * worst / dragLen, std::sqrt(sum2 / count));
             QVERIFY(worst <= 0.10 * dragLen);
         }
     }
@@ -268,10 +274,11 @@ private Q_SLOTS:
         const RenderSettings defaults;
         const double interactive = worstResidual(defaults.interactiveInverseIterations);
         const double refined = worstResidual(defaults.inverseIterations);
-        qInfo("max |u| %.2f mm: |phi(phi^-1(y)) - y| %.5f voxel interactive (%d), %.6f refined (%d), %.4f from the start alone; "
+        qInfo("max |u| %.2f mm: |phi(phi^-1(y)) - y| %.5f voxel interactive (%d), %.6f refined (%d), %.4f from the "
+              "start alone; "
               "%d reach 0.01 voxel",
-              double(e.field().maxMagnitude()), interactive, defaults.interactiveInverseIterations, refined, defaults.inverseIterations,
-              worstResidual(1), needed);
+            double(e.field().maxMagnitude()), interactive, defaults.interactiveInverseIterations, refined,
+            defaults.inverseIterations, worstResidual(1), needed);
         // Newton from the inverse start converges quadratically once inside a cell's basin: the interactive frame
         // within a tenth of a voxel, the refined frame within a fiftieth (issue 14's goals).
         QVERIFY(interactive <= 0.1);
@@ -291,8 +298,9 @@ private Q_SLOTS:
         const DeformationDelta b = e.grab(glm::dvec3(14.0, 16.0, 110.0), 3.0, glm::dvec3(0.0, 1.5, 0.0));
         (void)e.field().inverseStart();
         qInfo("a small stroke solved s again at %lld of %lld nodes", qlonglong(e.field().inverseStartLastSolvedNodes()),
-              qlonglong(e.field().nodeCount()));
-        QVERIFY2(e.field().inverseStartLastSolvedNodes() < e.field().nodeCount() / 4, "a local stroke solves only near its nodes");
+            qlonglong(e.field().nodeCount()));
+        QVERIFY2(e.field().inverseStartLastSolvedNodes() < e.field().nodeCount() / 4,
+            "a local stroke solves only near its nodes");
         e.revert(b);
         (void)e.field().inverseStart();
         e.apply(b);
@@ -333,7 +341,8 @@ private Q_SLOTS:
             for (int cc = 0; cc < n.z; ++cc)
                 for (int b = 0; b < n.y; ++b)
                     for (int a = 0; a < n.x; ++a) {
-                        const glm::dvec3 p = e.field().nodeRestPosition(a, b, cc) + glm::dvec3(e.field().at(e.field().nodeIndex(a, b, cc)));
+                        const glm::dvec3 p = e.field().nodeRestPosition(a, b, cc)
+                            + glm::dvec3(e.field().at(e.field().nodeIndex(a, b, cc)));
                         const double depth = r - glm::length(p - c);
                         if (depth > 0.0 && count)
                             ++*count;
@@ -378,7 +387,7 @@ private Q_SLOTS:
         DeformationEngine plain(g, 32, p);
         p.relaxIterations = 10;
         DeformationEngine relaxed(g, 32, p);
-        for (DeformationEngine *e : {&plain, &relaxed})
+        for (DeformationEngine *e : { &plain, &relaxed })
             e->grab(glm::dvec3(32.0), 8.0, glm::dvec3(5.0, 0.0, 0.0));
         QVERIFY(relaxed.maxConstraintViolationMm() <= linkTolMm);
         // Roughness: the summed squared second difference along x of u_x.
@@ -388,7 +397,8 @@ private Q_SLOTS:
             for (int c = 0; c < n.z; ++c)
                 for (int b = 0; b < n.y; ++b)
                     for (int a = 1; a + 1 < n.x; ++a) {
-                        const double d2 = f.at(f.nodeIndex(a - 1, b, c)).x - 2.0 * f.at(f.nodeIndex(a, b, c)).x + f.at(f.nodeIndex(a + 1, b, c)).x;
+                        const double d2 = f.at(f.nodeIndex(a - 1, b, c)).x - 2.0 * f.at(f.nodeIndex(a, b, c)).x
+                            + f.at(f.nodeIndex(a + 1, b, c)).x;
                         s += d2 * d2;
                     }
             return s;
@@ -419,7 +429,8 @@ private Q_SLOTS:
             e.apply(d);
         QVERIFY(e.field() == after);
         QVERIFY(e.strokes() == log);
-        QVERIFY(std::memcmp(e.field().values().data(), after.values().data(), after.values().size() * sizeof(glm::vec3)) == 0);
+        QVERIFY(std::memcmp(e.field().values().data(), after.values().data(), after.values().size() * sizeof(glm::vec3))
+            == 0);
     }
 
     void resolutionChangeResamples()

@@ -27,7 +27,8 @@ private:
                         for (int b = 0; b < n.y; ++b)
                             for (int a = 0; a < n.x; ++a)
                                 if (marked[std::size_t(a + n.x * (b + n.y * c))])
-                                    best = std::min(best, std::max({std::abs(a - x), std::abs(b - y), std::abs(c - z)}));
+                                    best = std::min(
+                                        best, std::max({ std::abs(a - x), std::abs(b - y), std::abs(c - z) }));
                     d[std::size_t(x + n.x * (y + n.y * z))] = std::uint8_t(best);
                 }
         return d;

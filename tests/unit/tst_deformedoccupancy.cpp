@@ -60,7 +60,8 @@ private Q_SLOTS:
         const VolumeGeometry &g = volume->geometry();
         const glm::dvec3 box = g.boxSizeMm();
         TransferFunction tf;
-        tf.setPoints({{0.0, glm::vec3(0.0f), 0.0}, {100.0, glm::vec3(0.0f), 0.0}, {150.0, glm::vec3(1.0f), 0.6}, {255.0, glm::vec3(1.0f), 0.9}});
+        tf.setPoints({ { 0.0, glm::vec3(0.0f), 0.0 }, { 100.0, glm::vec3(0.0f), 0.0 }, { 150.0, glm::vec3(1.0f), 0.6 },
+            { 255.0, glm::vec3(1.0f), 0.9 } });
         const TfTable table = bakeTfTable(tf, 0.0, 255.0, 256, 0.5);
         // Small bricks, so that getting the reach wrong by a few millimetres shows.
         const BrickRanges ranges = BrickRanges::compute(*volume, glm::ivec3(2));
@@ -99,15 +100,23 @@ private Q_SLOTS:
             const double value = volume->sampleLinear(x / g.spacing - 0.5);
             const float alpha = table.lookup(table.coordinate(value)).a;
             if (alpha > 0.0f)
-                QFAIL(qPrintable(QStringLiteral("brick (%1,%2,%3) called empty, but y = (%4, %5, %6) shows value %7 (alpha %8)")
-                                     .arg(bi.x).arg(bi.y).arg(bi.z).arg(y.x).arg(y.y).arg(y.z).arg(value).arg(alpha)));
+                QFAIL(qPrintable(
+                    QStringLiteral("brick (%1,%2,%3) called empty, but y = (%4, %5, %6) shows value %7 (alpha %8)")
+                        .arg(bi.x)
+                        .arg(bi.y)
+                        .arg(bi.z)
+                        .arg(y.x)
+                        .arg(y.y)
+                        .arg(y.z)
+                        .arg(value)
+                        .arg(alpha)));
             ++checked;
         }
         int restEmpty = 0;
         for (std::uint8_t r : rest)
             restEmpty += r == 0;
-        qInfo("%d samples in empty bricks checked; empty bricks %d deformed vs %d at rest of %d", checked, emptyBricks, restEmpty,
-              int(rest.size()));
+        qInfo("%d samples in empty bricks checked; empty bricks %d deformed vs %d at rest of %d", checked, emptyBricks,
+            restEmpty, int(rest.size()));
         QVERIFY(checked > 10000);
         QVERIFY2(emptyBricks > int(rest.size()) / 2, "the deformed classification stays tight");
     }
@@ -117,7 +126,8 @@ private Q_SLOTS:
         const VolumePtr volume = blobs();
         const VolumeGeometry &g = volume->geometry();
         TransferFunction tf;
-        tf.setPoints({{0.0, glm::vec3(0.0f), 0.0}, {100.0, glm::vec3(0.0f), 0.0}, {150.0, glm::vec3(1.0f), 0.6}});
+        tf.setPoints(
+            { { 0.0, glm::vec3(0.0f), 0.0 }, { 100.0, glm::vec3(0.0f), 0.0 }, { 150.0, glm::vec3(1.0f), 0.6 } });
         const TfTable table = bakeTfTable(tf, 0.0, 255.0, 256, 0.5);
         const BrickRanges ranges = BrickRanges::compute(*volume, glm::ivec3(4));
         const std::vector<std::uint8_t> rest = ranges.classify(table, glm::ivec3(0));

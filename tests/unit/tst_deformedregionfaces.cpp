@@ -58,7 +58,8 @@ DisplacementField ballField(const glm::ivec3 &nodes, bool border)
             for (int a = 0; a < nodes.x; ++a) {
                 const glm::dvec3 p = f.nodeRestPosition(a, b, c) / f.boxSizeMm();
                 const bool inBall = glm::length(p - glm::dvec3(0.4, 0.5, 0.45)) < 0.2;
-                const bool onBorder = border && a == nodes.x - 1 && std::abs(p.y - 0.3) < 0.1 && std::abs(p.z - 0.7) < 0.1;
+                const bool onBorder
+                    = border && a == nodes.x - 1 && std::abs(p.y - 0.3) < 0.1 && std::abs(p.z - 0.7) < 0.1;
                 if (inBall || onBorder)
                     f.set(f.nodeIndex(a, b, c), glm::vec3(1.0f, -0.5f, 0.25f));
             }
@@ -113,7 +114,8 @@ private Q_SLOTS:
                     if (marks.distance[std::size_t(x + mc.x * (y + mc.y * z))] != 0)
                         continue;
                     glm::dvec3 lo = glm::dvec3(j * cells.marchFactor) / glm::dvec3(cells.count);
-                    glm::dvec3 hi = glm::dvec3(glm::min((j + 1) * cells.marchFactor, cells.count)) / glm::dvec3(cells.count);
+                    glm::dvec3 hi
+                        = glm::dvec3(glm::min((j + 1) * cells.marchFactor, cells.count)) / glm::dvec3(cells.count);
                     for (int a = 0; a < 3; ++a) {
                         if (j[a] == 0)
                             lo[a] = boundsMin[a];
@@ -130,7 +132,7 @@ private Q_SLOTS:
             // Eyes all around the box, some inside the deformed ball; rays towards points in the box.
             glm::dvec3 o(eye(rng), eye(rng), eye(rng));
             if (i % 5 == 0)
-                o = glm::dvec3(0.4, 0.5, 0.45) + 0.1 * glm::dvec3(in(rng) - 0.5, in(rng) - 0.5, in(rng) - 0.5);
+                o = glm::dvec3(0.4, 0.5, 0.45) + 0.1 * glm::dvec3(in(rng)-0.5, in(rng)-0.5, in(rng)-0.5);
             const glm::dvec3 d = glm::normalize(glm::dvec3(target(rng), target(rng), target(rng)) - o);
             bool meetsBlock = false, nearBlock = false;
             for (const auto &[lo, hi] : blocks) {
@@ -142,7 +144,8 @@ private Q_SLOTS:
                 hitsFace = crosses(o, d, tri[t], tri[t + 1], tri[t + 2]);
             if (meetsBlock) {
                 ++meets;
-                QVERIFY2(hitsFace, qPrintable(QStringLiteral("ray %1 meets a marked block but crosses no face").arg(i)));
+                QVERIFY2(
+                    hitsFace, qPrintable(QStringLiteral("ray %1 meets a marked block but crosses no face").arg(i)));
             } else if (!nearBlock) {
                 ++misses;
                 QVERIFY2(!hitsFace, qPrintable(QStringLiteral("ray %1 misses every block but crosses a face").arg(i)));

@@ -53,7 +53,8 @@ private Q_SLOTS:
         const glm::dvec3 k(0.3, -0.7, 0.5);
         auto deformedValue = [&](const glm::dvec3 &y) { return glm::dot(k, f.inverse(y, 30)); };
         double worst = 0.0;
-        for (const glm::dvec3 &y : {glm::dvec3(30.0, 33.0, 29.0), glm::dvec3(40.0, 28.0, 35.0), glm::dvec3(25.0, 37.0, 31.0)}) {
+        for (const glm::dvec3 &y :
+            { glm::dvec3(30.0, 33.0, 29.0), glm::dvec3(40.0, 28.0, 35.0), glm::dvec3(25.0, 37.0, 31.0) }) {
             glm::dvec3 fd;
             for (int i = 0; i < 3; ++i) {
                 glm::dvec3 d(0.0);
@@ -63,7 +64,8 @@ private Q_SLOTS:
             const glm::dvec3 x = f.inverse(y, 30);
             const glm::dvec3 g = k + glm::dvec3(sampleGradientCorrection(f, corr, x) * glm::vec3(k));
             worst = std::max(worst, glm::length(g - fd) / glm::length(fd));
-            QVERIFY2(glm::length(k - fd) / glm::length(fd) > 0.05, "the field does not bend the gradient: the test shows nothing");
+            QVERIFY2(glm::length(k - fd) / glm::length(fd) > 0.05,
+                "the field does not bend the gradient: the test shows nothing");
         }
         // Node-wise central differences, interpolated: a few per cent from the exact derivative on 4 mm cells.
         QVERIFY2(worst < 0.08, qPrintable(QString::number(worst)));
@@ -81,7 +83,7 @@ private Q_SLOTS:
         const DeformedCells d = deformedCells(f);
         QCOMPARE(d.count, glm::ivec3(19, 17, 15));
         const std::vector<glm::mat3> corr = gradientCorrections(f);
-        for (bool shading : {false, true}) {
+        for (bool shading : { false, true }) {
             const CellMarks &m = d.marks(shading);
             QVERIFY(m.marked > 0 && m.markedFraction() < 0.2);
             std::mt19937 rng(7);
@@ -89,8 +91,10 @@ private Q_SLOTS:
             int unmarked = 0;
             for (int i = 0; i < 20000; ++i) {
                 const glm::dvec3 t(uni(rng), uni(rng), uni(rng));
-                const glm::ivec3 cell = glm::clamp(glm::ivec3(glm::floor(t * glm::dvec3(d.count))), glm::ivec3(0), d.count - 1);
-                const bool inBox = glm::all(glm::greaterThanEqual(glm::vec3(t), m.boxMin)) && glm::all(glm::lessThanEqual(glm::vec3(t), m.boxMax));
+                const glm::ivec3 cell
+                    = glm::clamp(glm::ivec3(glm::floor(t * glm::dvec3(d.count))), glm::ivec3(0), d.count - 1);
+                const bool inBox = glm::all(glm::greaterThanEqual(glm::vec3(t), m.boxMin))
+                    && glm::all(glm::lessThanEqual(glm::vec3(t), m.boxMax));
                 const bool marked = m.mask[std::size_t(d.index(cell.x, cell.y, cell.z))] != 0;
                 const glm::dvec3 mm = t * f.boxSizeMm();
                 if (marked) {
@@ -133,7 +137,7 @@ private Q_SLOTS:
         f.set(f.nodeIndex(a0 + nodes / 3, b0, nodes / 2 + 2), glm::vec3(0.0f, 2.0f, 0.0f));
         f.touch();
         const DeformedCells d = deformedCells(f);
-        for (bool shading : {false, true}) {
+        for (bool shading : { false, true }) {
             const CellMarks &m = d.marks(shading);
             const glm::ivec3 n = d.marchCount;
             QCOMPARE(n, DeformedCells::marchCountFor(d.count));
@@ -155,11 +159,12 @@ private Q_SLOTS:
                     for (int x = 0; x < n.x; ++x) {
                         int nearest = 255;
                         for (const glm::ivec3 &b : markedBlocks)
-                            nearest = std::min(nearest, std::max({std::abs(b.x - x), std::abs(b.y - y), std::abs(b.z - z)}));
+                            nearest = std::min(
+                                nearest, std::max({ std::abs(b.x - x), std::abs(b.y - y), std::abs(b.z - z) }));
                         const int stored = m.distance[std::size_t(x + n.x * (y + n.y * z))];
                         QVERIFY2(stored <= nearest, "a march step would pass a deformed block");
-                        const bool within = glm::all(glm::greaterThanEqual(glm::ivec3(x, y, z), lo)) &&
-                                            glm::all(glm::lessThanEqual(glm::ivec3(x, y, z), hi));
+                        const bool within = glm::all(glm::greaterThanEqual(glm::ivec3(x, y, z), lo))
+                            && glm::all(glm::lessThanEqual(glm::ivec3(x, y, z), hi));
                         if (within)
                             QCOMPARE(stored, nearest);
                     }
@@ -169,7 +174,7 @@ private Q_SLOTS:
     void zeroFieldMarksNothing()
     {
         const DeformedCells d = deformedCells(DisplacementField(glm::ivec3(8), glm::dvec3(10.0)));
-        for (const CellMarks *m : {&d.unshaded, &d.shaded}) {
+        for (const CellMarks *m : { &d.unshaded, &d.shaded }) {
             QCOMPARE(m->marked, std::int64_t(0));
             QVERIFY(m->boxMin.x > m->boxMax.x);
             QVERIFY(std::all_of(m->distance.begin(), m->distance.end(), [](std::uint8_t v) { return v == 255; }));

@@ -28,8 +28,8 @@ VolumeGeometry obliqueGeometry()
 DeformationEngine deformedEngine()
 {
     ChainMailParams p;
-    p.limits(TissueClass::Soft) = LinkLimits{0.12, 0.09, 0.07};
-    p.limits(TissueClass::Void) = LinkLimits{0.2, 1.5, 0.05};
+    p.limits(TissueClass::Soft) = LinkLimits { 0.12, 0.09, 0.07 };
+    p.limits(TissueClass::Void) = LinkLimits { 0.2, 1.5, 0.05 };
     p.relaxIterations = 2;
     p.settleIterations = 5;
     DeformationEngine e(obliqueGeometry(), 20, p);
@@ -135,13 +135,13 @@ private Q_SLOTS:
         const qsizetype crcAt = badCrc.indexOf("field_crc32:=") + 13;
         badCrc[crcAt] = badCrc[crcAt] == '1' ? '2' : '1';
         const Case cases[] = {
-            {"truncated in the data", good.left(dataAt + (good.size() - dataAt) / 2)},
-            {"truncated in the header", good.left(dataAt / 2)},
-            {"a flipped data byte", flipped},
-            {"a damaged key", badKey},
-            {"a wrong checksum", badCrc},
-            {"empty", QByteArray()},
-            {"not NRRD", QByteArray("P6\n4 4\n255\n") + QByteArray(48, 'x')},
+            { "truncated in the data", good.left(dataAt + (good.size() - dataAt) / 2) },
+            { "truncated in the header", good.left(dataAt / 2) },
+            { "a flipped data byte", flipped },
+            { "a damaged key", badKey },
+            { "a wrong checksum", badCrc },
+            { "empty", QByteArray() },
+            { "not NRRD", QByteArray("P6\n4 4\n255\n") + QByteArray(48, 'x') },
         };
         for (const Case &c : cases) {
             const QString bad = dir.filePath(QStringLiteral("bad.nrrd"));
@@ -167,7 +167,8 @@ private Q_SLOTS:
         const QString path = dir.filePath(QStringLiteral("state.nrrd"));
         QString err;
         QVERIFY(DeformationStateFile::save(path, deformedEngine().state(), &err));
-        QVERIFY(!DeformationStateFile::save(dir.filePath(QStringLiteral("no/such/dir/state.nrrd")), deformedEngine().state(), &err));
+        QVERIFY(!DeformationStateFile::save(
+            dir.filePath(QStringLiteral("no/such/dir/state.nrrd")), deformedEngine().state(), &err));
         QVERIFY(err.contains(QLatin1String("no/such/dir")));
         QVERIFY(DeformationStateFile::load(path, &err));
     }

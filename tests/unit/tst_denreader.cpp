@@ -54,7 +54,7 @@ private Q_SLOTS:
     {
         QFETCH(bool, bigEndian);
         const QString path = writeTestFile(m_dir.path(), QStringLiteral("head%1.den").arg(int(bigEndian)),
-                                           levoyHeader(5, 4, 3, 60, bigEndian) + byteVoxels(60));
+            levoyHeader(5, 4, 3, 60, bigEndian) + byteVoxels(60));
         QString why;
         const auto h = probeDenHeader(path, &why);
         QVERIFY2(h, qPrintable(why));
@@ -66,14 +66,14 @@ private Q_SLOTS:
         // Voxel (i, j, k) is byte i + 5 (j + 4 k) after the 62-byte header, x fastest.
         QCOMPARE(r.volume->value(2, 1, 2), double(quint8((2 + 5 * (1 + 4 * 2)) * 7 + 3)));
         QCOMPARE(r.volume->value(0, 0, 0), 3.0);
-        QVERIFY(r.volume->metadata.value(QStringLiteral("format")).contains(
-            bigEndian ? QStringLiteral("big-endian") : QStringLiteral("little-endian")));
+        QVERIFY(r.volume->metadata.value(QStringLiteral("format"))
+                    .contains(bigEndian ? QStringLiteral("big-endian") : QStringLiteral("little-endian")));
     }
 
     void levoyMapLengthMustMatch()
     {
-        const QString path = writeTestFile(m_dir.path(), QStringLiteral("badlength.den"),
-                                           levoyHeader(5, 4, 3, 61, false) + byteVoxels(60));
+        const QString path = writeTestFile(
+            m_dir.path(), QStringLiteral("badlength.den"), levoyHeader(5, 4, 3, 61, false) + byteVoxels(60));
         const LoadResult r = readDen(path);
         QVERIFY(!r.ok());
         QVERIFY2(r.error.contains(u"map_length 61"), qPrintable(r.error));
@@ -82,13 +82,15 @@ private Q_SLOTS:
 
     void levoyTruncatedAndZeroDims()
     {
-        const QString truncated = writeTestFile(m_dir.path(), QStringLiteral("trunc.den"),
-                                                levoyHeader(5, 4, 3, 60, false).left(40));
-        QVERIFY2(readDen(truncated).error.contains(u"shorter than the 62-byte header"), qPrintable(readDen(truncated).error));
-        const QString zero = writeTestFile(m_dir.path(), QStringLiteral("zero.den"), levoyHeader(0, 4, 3, 0, false) + "xx");
+        const QString truncated
+            = writeTestFile(m_dir.path(), QStringLiteral("trunc.den"), levoyHeader(5, 4, 3, 60, false).left(40));
+        QVERIFY2(readDen(truncated).error.contains(u"shorter than the 62-byte header"),
+            qPrintable(readDen(truncated).error));
+        const QString zero
+            = writeTestFile(m_dir.path(), QStringLiteral("zero.den"), levoyHeader(0, 4, 3, 0, false) + "xx");
         QVERIFY2(readDen(zero).error.contains(u"positive"), qPrintable(readDen(zero).error));
-        const QString negative = writeTestFile(m_dir.path(), QStringLiteral("neg.den"),
-                                               levoyHeader(-5, 4, 3, -60, true) + byteVoxels(10));
+        const QString negative
+            = writeTestFile(m_dir.path(), QStringLiteral("neg.den"), levoyHeader(-5, 4, 3, -60, true) + byteVoxels(10));
         QVERIFY(!readDen(negative).ok());
     }
 
@@ -96,14 +98,14 @@ private Q_SLOTS:
     {
         // bighead.den's header (256×256×225, map_length 14 745 600) with only 1000 voxels behind it.
         const QString path = writeTestFile(m_dir.path(), QStringLiteral("bighead.den"),
-                                           levoyHeader(256, 256, 225, 14745600, false) + byteVoxels(1000));
+            levoyHeader(256, 256, 225, 14745600, false) + byteVoxels(1000));
         const LoadResult r = readDen(path);
         QVERIFY(!r.ok());
         QVERIFY2(r.error.contains(u"14745662") && r.error.contains(u"1062"), qPrintable(r.error));
         const LoadResult viaLoader = loadVolume(path);
         QVERIFY(!viaLoader.ok());
         QVERIFY2(viaLoader.message().contains(path) && viaLoader.error.contains(u"14745662"),
-                 qPrintable(viaLoader.message()));
+            qPrintable(viaLoader.message()));
     }
 
     void sixByteVariantsToldApartBySize_data()
@@ -124,10 +126,18 @@ private Q_SLOTS:
         QByteArray data = sixByteHeader(3, 4, 2);
         for (int n = 0; n < 24; ++n) {
             switch (elementBytes) {
-            case 1: appendValue<quint8>(data, quint8(n)); break;
-            case 2: appendValue<quint16>(data, quint16(n * 1000)); break;
-            case 4: appendValue<float>(data, float(n) * 0.5f); break;
-            default: appendValue<double>(data, double(n) * 0.25); break;
+            case 1:
+                appendValue<quint8>(data, quint8(n));
+                break;
+            case 2:
+                appendValue<quint16>(data, quint16(n * 1000));
+                break;
+            case 4:
+                appendValue<float>(data, float(n) * 0.5f);
+                break;
+            default:
+                appendValue<double>(data, double(n) * 0.25);
+                break;
             }
         }
         const QString path = writeTestFile(m_dir.path(), QStringLiteral("kct%1.den").arg(elementBytes), data);
@@ -135,7 +145,7 @@ private Q_SLOTS:
         QVERIFY2(r.ok(), qPrintable(r.message()));
         QCOMPARE(r.volume->dims(), glm::ivec3(4, 3, 2));
         QCOMPARE(int(r.volume->voxelType()), type);
-        const double expected[] = {0, 23.0, 23000.0, 0, 11.5, 0, 0, 0, 5.75};
+        const double expected[] = { 0, 23.0, 23000.0, 0, 11.5, 0, 0, 0, 5.75 };
         QCOMPARE(r.volume->value(3, 2, 1), expected[elementBytes]);
         QVERIFY(r.volume->metadata.value(QStringLiteral("format")).contains(u"KCT"));
     }
@@ -167,7 +177,8 @@ private Q_SLOTS:
 
     void wrongMagic()
     {
-        const QString path = writeTestFile(m_dir.path(), QStringLiteral("junk.den"), QByteArray("\x07\x07junkjunkjunk", 14));
+        const QString path
+            = writeTestFile(m_dir.path(), QStringLiteral("junk.den"), QByteArray("\x07\x07junkjunkjunk", 14));
         const LoadResult r = readDen(path);
         QVERIFY(!r.ok());
         QVERIFY2(r.error.contains(u"not a DEN file") && r.error.contains(u"0x0707"), qPrintable(r.error));

@@ -86,19 +86,30 @@ private Q_SLOTS:
     void raw()
     {
         // fuzz_raw: prefix (import dialog parameters) + file bytes; each seed must load with those parameters.
-        struct Case { glm::ivec3 dims; int type; bool big; int skip; int bytes; };
-        const Case cases[] = {{{4, 3, 2}, 2, false, 0, 2}, {{5, 5, 1}, 0, false, 3, 1}, {{3, 2, 2}, 6, true, 0, 4}, {{2, 2, 2}, 5, true, 8, 4}};
+        struct Case
+        {
+            glm::ivec3 dims;
+            int type;
+            bool big;
+            int skip;
+            int bytes;
+        };
+        const Case cases[] = { { { 4, 3, 2 }, 2, false, 0, 2 }, { { 5, 5, 1 }, 0, false, 3, 1 },
+            { { 3, 2, 2 }, 6, true, 0, 4 }, { { 2, 2, 2 }, 5, true, 8, 4 } };
         int n = 0;
         for (const Case &c : cases) {
             const auto prefix = fuzz::rawPrefixFor(c.dims, c.type, c.big, c.skip);
             QVERIFY(prefix);
             const QByteArray file = QByteArray(c.skip, 'H') + ramp(c.dims.x * c.dims.y * c.dims.z, c.bytes);
-            const QByteArray seed = QByteArray(reinterpret_cast<const char *>(prefix->data()), int(prefix->size())) + file;
+            const QByteArray seed
+                = QByteArray(reinterpret_cast<const char *>(prefix->data()), int(prefix->size())) + file;
             const QString dir = harnessDir("fuzz_raw");
             QVERIFY(!test::writeTestFile(dir, QStringLiteral("seed%1").arg(n++), seed).isEmpty());
-            const QString probe = test::writeTestFile(seedRoot() + QStringLiteral("/data"), QStringLiteral("rawcheck.raw"), file);
+            const QString probe
+                = test::writeTestFile(seedRoot() + QStringLiteral("/data"), QStringLiteral("rawcheck.raw"), file);
             LoadOptions o;
-            o.raw = *fuzz::rawParametersFromPrefix(reinterpret_cast<const std::uint8_t *>(seed.constData()), std::size_t(seed.size()));
+            o.raw = *fuzz::rawParametersFromPrefix(
+                reinterpret_cast<const std::uint8_t *>(seed.constData()), std::size_t(seed.size()));
             QVERIFY(loads(probe, o));
         }
     }
@@ -115,17 +126,20 @@ private Q_SLOTS:
     {
         // The .dat names a data file by absolute path, so the fuzzer (running elsewhere) mutates a header that
         // still finds its voxels.
-        const QString data = test::writeTestFile(seedRoot() + QStringLiteral("/data"), QStringLiteral("dat_6x5x4.raw"), ramp(120, 2));
+        const QString data
+            = test::writeTestFile(seedRoot() + QStringLiteral("/data"), QStringLiteral("dat_6x5x4.raw"), ramp(120, 2));
         QVERIFY(!data.isEmpty());
         const QString dir = harnessDir("fuzz_voreen_dat");
-        const QByteArray text = QStringLiteral("ObjectFileName: %1\nTaggedFileName: ---\nResolution: 6 5 4\n"
-                                               "SliceThickness: 0.5 0.5 1.25\nFormat: USHORT\nNbrTags: 0\nObjectType: TEXTURE_VOLUME_OBJECT\n"
-                                               "ObjectModel: I\nGridType: EQUIDISTANT\n")
-                                    .arg(data).toUtf8();
+        const QByteArray text = QStringLiteral(
+            "ObjectFileName: %1\nTaggedFileName: ---\nResolution: 6 5 4\n"
+            "SliceThickness: 0.5 0.5 1.25\nFormat: USHORT\nNbrTags: 0\nObjectType: TEXTURE_VOLUME_OBJECT\n"
+            "ObjectModel: I\nGridType: EQUIDISTANT\n")
+                                    .arg(data)
+                                    .toUtf8();
         QVERIFY(loads(test::writeTestFile(dir, QStringLiteral("seed.dat"), text)));
         // The 6-byte binary header of Voreen's own .dat (x, y, z as uint16, then 16-bit voxels).
         QByteArray bin;
-        for (int v : {6, 5, 4})
+        for (int v : { 6, 5, 4 })
             appendValue<quint16>(bin, quint16(v));
         QVERIFY(loads(test::writeTestFile(dir, QStringLiteral("seed6.dat"), bin + ramp(120, 2))));
     }
@@ -133,11 +147,11 @@ private Q_SLOTS:
     void den()
     {
         const QString dir = harnessDir("fuzz_den");
-        for (bool big : {false, true})
+        for (bool big : { false, true })
             QVERIFY(loads(test::writeTestFile(dir, QStringLiteral("levoy_%1.den").arg(big ? "be" : "le"),
-                                              levoyHeader(5, 4, 3, 60, big) + ramp(60, 1))));
+                levoyHeader(5, 4, 3, 60, big) + ramp(60, 1))));
         QByteArray kct;
-        for (int v : {4, 5, 3}) // KCT order: y, x, z
+        for (int v : { 4, 5, 3 }) // KCT order: y, x, z
             appendValue<quint16>(kct, quint16(v));
         QVERIFY(loads(test::writeTestFile(dir, QStringLiteral("kct6.den"), kct + ramp(60, 2))));
     }
@@ -150,8 +164,9 @@ private Q_SLOTS:
         QVERIFY2(saveVolume(*v, attached, &error), qPrintable(error));
         QVERIFY(loads(attached));
         // A raw-encoded attached NRRD (teem's other main path) by hand.
-        QByteArray rawNrrd = "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 4 3 2\nencoding: raw\n"
-                             "space: left-posterior-superior\nspace directions: (1,0,0) (0,1,0) (0,0,2)\nspace origin: (0,0,0)\n\n";
+        QByteArray rawNrrd
+            = "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 4 3 2\nencoding: raw\n"
+              "space: left-posterior-superior\nspace directions: (1,0,0) (0,1,0) (0,0,2)\nspace origin: (0,0,0)\n\n";
         rawNrrd += ramp(24, 1);
         QVERIFY(loads(test::writeTestFile(harnessDir("fuzz_nrrd"), QStringLiteral("raw.nrrd"), rawNrrd)));
         // Detached: .nhdr + .raw, through writeRawVolume; the seed header names its data by absolute path.
@@ -171,7 +186,7 @@ private Q_SLOTS:
     void nifti()
     {
         QString error;
-        for (VoxelType t : {VoxelType::UInt8, VoxelType::Int16, VoxelType::Float32}) {
+        for (VoxelType t : { VoxelType::UInt8, VoxelType::Int16, VoxelType::Float32 }) {
             const VolumePtr v = smallVolume(t);
             const QString name = voxelTypeName(t);
             const QString nii = harnessDir("fuzz_nifti") + QStringLiteral("/%1.nii").arg(name);
@@ -189,9 +204,9 @@ private Q_SLOTS:
         const QString src = QStringLiteral("/usr/lib/python3/dist-packages/pydicom/data/test_files");
         if (!QFileInfo(src).isDir())
             QSKIP("python3-pydicom is not installed (scripts/setup.sh installs it)");
-        const char *files[] = {"CT_small.dcm", "MR_small.dcm", "MR_small_implicit.dcm", "MR_small_bigendian.dcm",
-                               "MR_small_RLE.dcm", "MR_small_jpeg_ls_lossless.dcm", "JPEG-lossy.dcm", "image_dfl.dcm",
-                               "rtdose.dcm", "rtdose_1frame.dcm", "liver_1frame.dcm"};
+        const char *files[] = { "CT_small.dcm", "MR_small.dcm", "MR_small_implicit.dcm", "MR_small_bigendian.dcm",
+            "MR_small_RLE.dcm", "MR_small_jpeg_ls_lossless.dcm", "JPEG-lossy.dcm", "image_dfl.dcm", "rtdose.dcm",
+            "rtdose_1frame.dcm", "liver_1frame.dcm" };
         const QString dir = harnessDir("fuzz_dicom");
         int copied = 0;
         for (const char *f : files) {
@@ -217,7 +232,8 @@ private Q_SLOTS:
         e.grab(glm::dvec3(10.0, 9.0, 12.0), 6.0, glm::dvec3(1.5, -0.5, 0.25));
         const QString dir = harnessDir("fuzz_deformstate");
         QString error;
-        for (const auto &[name, state] : {std::pair{"zero.nrrd", DeformationEngine(g, 4).state()}, std::pair{"grab.nrrd", e.state()}}) {
+        for (const auto &[name, state] :
+            { std::pair { "zero.nrrd", DeformationEngine(g, 4).state() }, std::pair { "grab.nrrd", e.state() } }) {
             const QString path = dir + QLatin1Char('/') + QLatin1String(name);
             QVERIFY2(DeformationStateFile::save(path, state, &error), qPrintable(error));
             QVERIFY2(DeformationStateFile::load(path, &error), qPrintable(error));

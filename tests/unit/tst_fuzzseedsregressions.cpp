@@ -79,14 +79,16 @@ private Q_SLOTS:
         QVERIFY(Volume::create(g, VoxelType::UInt8));
         QString error;
         QVERIFY(!Volume::create(g, VoxelType::Int16, &error));
-        QVERIFY2(error.contains(u"2.0 MiB") && error.contains(u"1.0 MiB") && error.contains(u"PALPATE_MAX_VOLUME_MB"), qPrintable(error));
+        QVERIFY2(error.contains(u"2.0 MiB") && error.contains(u"1.0 MiB") && error.contains(u"PALPATE_MAX_VOLUME_MB"),
+            qPrintable(error));
     }
 
     void nrrdHeaderBeyondMemoryIsRefused()
     {
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("huge.nrrd"));
-        QVERIFY(writeAll(path, "NRRD0004\ntype: float\ndimension: 3\nsizes: 60000 60000 60000\nencoding: raw\nendian: little\n\n1234"));
+        QVERIFY(writeAll(path,
+            "NRRD0004\ntype: float\ndimension: 3\nsizes: 60000 60000 60000\nencoding: raw\nendian: little\n\n1234"));
         const LoadResult r = loadVolume(path);
         QVERIFY(!r.ok());
         QVERIFY2(r.error.contains(u"MiB") && r.error.contains(u"NRRD array"), qPrintable(r.error));
@@ -97,7 +99,8 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("bomb.nrrd"));
         // 512³ bytes (128 MiB, within memory) from a few bytes of gzip: deflate cannot expand that far.
-        QVERIFY(writeAll(path, "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 512 512 512\nencoding: gzip\n\n\x1f\x8b\x08\x00"));
+        QVERIFY(writeAll(
+            path, "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 512 512 512\nencoding: gzip\n\n\x1f\x8b\x08\x00"));
         const LoadResult r = loadVolume(path);
         QVERIFY(!r.ok());
         QVERIFY2(r.error.contains(u"cannot expand"), qPrintable(r.error));
@@ -107,7 +110,8 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("device.nhdr"));
-        QVERIFY(writeAll(path, "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 4 4 4\nencoding: gzip\ndata file: /dev/zero\n\n"));
+        QVERIFY(writeAll(
+            path, "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 4 4 4\nencoding: gzip\ndata file: /dev/zero\n\n"));
         const LoadResult r = loadVolume(path);
         QVERIFY(!r.ok());
         QVERIFY2(r.error.contains(u"not a regular file"), qPrintable(r.error));
@@ -128,7 +132,8 @@ private Q_SLOTS:
     void niftiGzipTooSmallToExpandIsRefused()
     {
         QTemporaryDir dir;
-        const QByteArray bytes = niftiClaiming(dir, 800, 800, 300); // 183 MiB of uint8 from a file of a few hundred bytes
+        const QByteArray bytes
+            = niftiClaiming(dir, 800, 800, 300); // 183 MiB of uint8 from a file of a few hundred bytes
         QVERIFY(!bytes.isEmpty());
         const QString path = dir.filePath(QStringLiteral("bomb.nii.gz"));
         QVERIFY(writeGzip(path, bytes));
@@ -141,8 +146,9 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("state.nrrd"));
-        QVERIFY(writeAll(path, "NRRD0004\ntype: float\ndimension: 4\nsizes: 3 100000 100000 100000\nencoding: raw\nendian: little\n"
-                               "palpate_deformation_state:=1\n\n"));
+        QVERIFY(writeAll(path,
+            "NRRD0004\ntype: float\ndimension: 4\nsizes: 3 100000 100000 100000\nencoding: raw\nendian: little\n"
+            "palpate_deformation_state:=1\n\n"));
         QString error;
         QVERIFY(!DeformationStateFile::load(path, &error));
         QVERIFY2(error.contains(u"outside 4..128"), qPrintable(error));
@@ -159,7 +165,7 @@ private Q_SLOTS:
         QString error;
         QVERIFY2(DeformationStateFile::save(path, DeformationEngine(g, 4).state(), &error), qPrintable(error));
         const QByteArray relax = "chainmail_relax_iterations:=" + QByteArray::number(ChainMailParams().relaxIterations);
-        for (const QByteArray &key : {relax, QByteArray("stroke_count:=0")}) {
+        for (const QByteArray &key : { relax, QByteArray("stroke_count:=0") }) {
             QByteArray bytes = readAll(path);
             const qsizetype at = bytes.indexOf(key);
             QVERIFY(at > 0);
@@ -178,7 +184,7 @@ private Q_SLOTS:
         // parsed, allocated that before reading (libFuzzer's malloc limit caught it); the reader now inflates the
         // file first (within deflate's ratio) and DCMTK checks the length against the bytes there are.
         const QDir regressions(QStringLiteral(PALPATE_SOURCE_DIR "/fuzz/regressions/fuzz_dicom"));
-        const QStringList files = regressions.entryList({QStringLiteral("oom-*")}, QDir::Files);
+        const QStringList files = regressions.entryList({ QStringLiteral("oom-*") }, QDir::Files);
         QVERIFY(!files.isEmpty());
         for (const QString &f : files) {
             const LoadResult r = loadVolume(regressions.filePath(f));

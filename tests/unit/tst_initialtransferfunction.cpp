@@ -65,8 +65,10 @@ private Q_SLOTS:
         QTest::addColumn<double>("hi");
         QTest::addColumn<QString>("window");
         QTest::addColumn<QString>("named");
-        QTest::newRow("CT of air and lung, soft-tissue preset") << -1024.0 << -700.0 << QString() << QStringLiteral("soft-tissue");
-        QTest::newRow("a window beside the data") << 0.0 << 1000.0 << QStringLiteral("3000") << QStringLiteral("display window");
+        QTest::newRow("CT of air and lung, soft-tissue preset")
+            << -1024.0 << -700.0 << QString() << QStringLiteral("soft-tissue");
+        QTest::newRow("a window beside the data")
+            << 0.0 << 1000.0 << QStringLiteral("3000") << QStringLiteral("display window");
     }
     void firstChoiceShowingNothingFallsBackToTheRamp()
     {
@@ -103,8 +105,8 @@ private Q_SLOTS:
         VolumePtr v = rampVolume(0, 1000);
         const TransferFunction tf = initialTransferFunction(*v);
         QCOMPARE(tf, TransferFunction::defaultRamp(v->histogram()));
-        QVERIFY(tf.points().front().value > 10 && tf.points().front().value < 40);  // ~2nd percentile
-        QVERIFY(tf.points().back().value > 960 && tf.points().back().value < 990);  // ~98th percentile
+        QVERIFY(tf.points().front().value > 10 && tf.points().front().value < 40); // ~2nd percentile
+        QVERIFY(tf.points().back().value > 960 && tf.points().back().value < 990); // ~98th percentile
     }
 
     void unknownPresetFallsBack()

@@ -32,7 +32,8 @@ private Q_SLOTS:
         for (int i = 0; i < 30; ++i) {
             ms = 200.0 * lod.resolutionScale() * lod.resolutionScale() / lod.sampleScale();
             lod.frameFinished(ms);
-            QVERIFY2(lod.resolutionScale() >= previous * 0.75 - 1e-9, "resolution dropped by more than 25% in one frame");
+            QVERIFY2(
+                lod.resolutionScale() >= previous * 0.75 - 1e-9, "resolution dropped by more than 25% in one frame");
             previous = lod.resolutionScale();
         }
         QVERIFY2(std::abs(ms - 50.0) < 5.0, qPrintable(QString::number(ms)));

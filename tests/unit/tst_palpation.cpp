@@ -51,8 +51,8 @@ VolumePtr syntheticHead()
 TransferFunction headTf()
 {
     TransferFunction tf;
-    tf.setPoints({{-1000.0, glm::vec3(0.0f), 0.0}, {-300.0, glm::vec3(0.0f), 0.0}, {0.0, glm::vec3(0.8f, 0.5f, 0.4f), 0.3},
-                  {1200.0, glm::vec3(1.0f), 0.9}});
+    tf.setPoints({ { -1000.0, glm::vec3(0.0f), 0.0 }, { -300.0, glm::vec3(0.0f), 0.0 },
+        { 0.0, glm::vec3(0.8f, 0.5f, 0.4f), 0.3 }, { 1200.0, glm::vec3(1.0f), 0.9 } });
     return tf;
 }
 
@@ -62,7 +62,7 @@ struct Subject
     TransferFunction tf;
     // The first visible point on the ray from the right through the centre (the phantom's head reaches to 10 mm
     // of the box at the front, the pinned faces would hold it; at the sides there are 40 mm of air).
-    glm::dvec3 surfaceBox{0.0};
+    glm::dvec3 surfaceBox { 0.0 };
 };
 
 Subject subject(const QString &name)
@@ -97,7 +97,8 @@ std::unique_ptr<DeformationEngine> engineFor(Subject &s)
     const glm::dvec3 centre = DeformationGrid::lpsFromBoxMm(g, 0.5 * g.boxSizeMm());
     for (double t = -200.0; t < 200.0; t += 0.25) {
         const glm::dvec3 b = DeformationGrid::boxMmFromLps(g, centre + glm::dvec3(t, 0.0, 0.0));
-        if (glm::all(glm::greaterThanEqual(b, glm::dvec3(0.0))) && glm::all(glm::lessThanEqual(b, g.boxSizeMm())) && e->isTissueAt(b)) {
+        if (glm::all(glm::greaterThanEqual(b, glm::dvec3(0.0))) && glm::all(glm::lessThanEqual(b, g.boxSizeMm()))
+            && e->isTissueAt(b)) {
             s.surfaceBox = b;
             break;
         }
@@ -119,15 +120,15 @@ glm::dvec3 superiorBox(const Subject &s)
 ScriptedStroke grabStroke(const Subject &s, const glm::dvec3 &atBox, const glm::dvec3 &dragBox, double r)
 {
     const VolumeGeometry &g = s.volume->geometry();
-    return {ScriptedStroke::Tool::Grab, DeformationGrid::lpsFromBoxMm(g, atBox), DeformationGrid::lpsVectorFromBox(g, dragBox), r,
-            DeformationEngine::defaultInfluenceMm(r)};
+    return { ScriptedStroke::Tool::Grab, DeformationGrid::lpsFromBoxMm(g, atBox),
+        DeformationGrid::lpsVectorFromBox(g, dragBox), r, DeformationEngine::defaultInfluenceMm(r) };
 }
 
 ScriptedStroke pushStroke(const Subject &s, const glm::dvec3 &fromBox, const glm::dvec3 &toBox, double r)
 {
     const VolumeGeometry &g = s.volume->geometry();
-    return {ScriptedStroke::Tool::Push, DeformationGrid::lpsFromBoxMm(g, fromBox), DeformationGrid::lpsFromBoxMm(g, toBox), r,
-            DeformationEngine::defaultInfluenceMm(r)};
+    return { ScriptedStroke::Tool::Push, DeformationGrid::lpsFromBoxMm(g, fromBox),
+        DeformationGrid::lpsFromBoxMm(g, toBox), r, DeformationEngine::defaultInfluenceMm(r) };
 }
 
 // The largest |u| of tissue nodes whose rest position lies farther than `distance` from `centre`.
@@ -165,13 +166,14 @@ private Q_SLOTS:
     {
         QFETCH(QString, name);
         Subject s = subjectWithSurface(name);
-        for (double drag : {10.0, 20.0}) {
+        for (double drag : { 10.0, 20.0 }) {
             auto e = engineFor(s);
             const double r = 20.0;
             StrokePlayer::play(*e, grabStroke(s, s.surfaceBox, drag * superiorBox(s), r));
             const double moved = glm::length(e->field().sample(s.surfaceBox));
             const double far = maxTissueBeyond(*e, s.surfaceBox, 3.0 * r);
-            qInfo("%s: grab %.0f mm: grabbed point %.2f D, tissue beyond 3r at most %.3f mm", qPrintable(name), drag, moved / drag, far);
+            qInfo("%s: grab %.0f mm: grabbed point %.2f D, tissue beyond 3r at most %.3f mm", qPrintable(name), drag,
+                moved / drag, far);
             // The phantom's surface is its skull, which its preset makes bone: a 20 mm pull on it saturates below
             // 0.8 D (bone stays or moves as one; README, "Deformation model"), so only the 10 mm grab is held to it.
             if (name == QLatin1String("synthetic") || drag <= 10.0)
@@ -211,7 +213,7 @@ private Q_SLOTS:
         Subject s = subjectWithSurface(name);
         const double r = 15.0;
         const glm::dvec3 in = inwardBox(s);
-        for (double depth : {10.0, 40.0}) {
+        for (double depth : { 10.0, 40.0 }) {
             auto e = engineFor(s);
             const glm::dvec3 touching = s.surfaceBox - r * in;
             // Touching alone changes nothing.
@@ -219,7 +221,8 @@ private Q_SLOTS:
             StrokePlayer::play(*e, pushStroke(s, touching, touching + depth * in, r));
             const double dent = glm::dot(e->field().sample(s.surfaceBox), in);
             const double far = maxTissueBeyond(*e, s.surfaceBox, 60.0);
-            qInfo("%s: push %.0f mm in: dent %.2f mm, tissue beyond 60 mm at most %.3f mm", qPrintable(name), depth, dent, far);
+            qInfo("%s: push %.0f mm in: dent %.2f mm, tissue beyond 60 mm at most %.3f mm", qPrintable(name), depth,
+                dent, far);
             if (depth == 10.0)
                 QVERIFY2(dent >= 7.0, qPrintable(QString::number(dent)));
             QVERIFY2(far <= 0.5, qPrintable(QString::number(far)));
@@ -230,7 +233,7 @@ private Q_SLOTS:
     {
         Subject s = subjectWithSurface(QStringLiteral("synthetic"));
         s.tf.setStiffnessCurve(stiffness::ctBoneRigid());
-        for (bool intoBone : {false, true}) {
+        for (bool intoBone : { false, true }) {
             auto e = engineFor(s);
             // A push through the scalp onto the skull, and a grab of the scalp sideways.
             const glm::dvec3 in = inwardBox(s);
@@ -247,7 +250,7 @@ private Q_SLOTS:
             for (std::int64_t i = 0; i < e->field().nodeCount(); ++i) {
                 if (e->nodeClass(i) != TissueClass::Bone || body[std::size_t(i)] >= 0)
                     continue;
-                std::vector<std::int64_t> stack{i};
+                std::vector<std::int64_t> stack { i };
                 body[std::size_t(i)] = bodies;
                 const glm::vec3 ref = e->field().at(i);
                 while (!stack.empty()) {
@@ -273,8 +276,8 @@ private Q_SLOTS:
                 ++bodies;
             }
             QVERIFY(count > 100);
-            qInfo("%s: %d bone nodes in %d bodies, each moved as one (at most %.3f mm)", intoBone ? "push onto the skull" : "grab of the scalp",
-                  count, bodies, moved);
+            qInfo("%s: %d bone nodes in %d bodies, each moved as one (at most %.3f mm)",
+                intoBone ? "push onto the skull" : "grab of the scalp", count, bodies, moved);
         }
     }
 
@@ -286,7 +289,8 @@ private Q_SLOTS:
         std::uniform_real_distribution<double> unit(-1.0, 1.0);
         const glm::dvec3 box = s.volume->geometry().boxSizeMm();
         for (int i = 0; i < 8; ++i) {
-            const glm::dvec3 at = glm::clamp(0.5 * box + 70.0 * glm::dvec3(unit(rng), unit(rng), unit(rng)), glm::dvec3(2.0), box - 2.0);
+            const glm::dvec3 at = glm::clamp(
+                0.5 * box + 70.0 * glm::dvec3(unit(rng), unit(rng), unit(rng)), glm::dvec3(2.0), box - 2.0);
             const double influence = 40.0;
             ScriptedStroke st = grabStroke(s, at, 30.0 * glm::dvec3(unit(rng), unit(rng), unit(rng)), 15.0);
             st.influence = influence;
@@ -309,7 +313,8 @@ private Q_SLOTS:
                                 QVERIFY2(e->field().at(j)[k] == before.at(j)[k], "a face node left its face");
                         }
                         const glm::dvec3 p = rest + glm::dvec3(e->field().at(j));
-                        QVERIFY(glm::all(glm::greaterThanEqual(p, glm::dvec3(-1e-4))) && glm::all(glm::lessThanEqual(p, box + 1e-4)));
+                        QVERIFY(glm::all(glm::greaterThanEqual(p, glm::dvec3(-1e-4)))
+                            && glm::all(glm::lessThanEqual(p, box + 1e-4)));
                     }
         }
     }
@@ -323,10 +328,13 @@ private Q_SLOTS:
         std::uniform_real_distribution<double> unit(-1.0, 1.0), rad(8.0, 30.0);
         const glm::dvec3 box = s.volume->geometry().boxSizeMm();
         for (int i = 0; i < 30; ++i) {
-            const glm::dvec3 at = glm::clamp(0.5 * box + 80.0 * glm::dvec3(unit(rng), unit(rng), unit(rng)), glm::dvec3(2.0), box - 2.0);
+            const glm::dvec3 at = glm::clamp(
+                0.5 * box + 80.0 * glm::dvec3(unit(rng), unit(rng), unit(rng)), glm::dvec3(2.0), box - 2.0);
             const double r = rad(rng);
             if (i % 3 == 2)
-                StrokePlayer::play(*e, pushStroke(s, at, glm::clamp(at + 25.0 * glm::dvec3(unit(rng), unit(rng), unit(rng)), glm::dvec3(0.0), box), r));
+                StrokePlayer::play(*e,
+                    pushStroke(s, at,
+                        glm::clamp(at + 25.0 * glm::dvec3(unit(rng), unit(rng), unit(rng)), glm::dvec3(0.0), box), r));
             else
                 StrokePlayer::play(*e, grabStroke(s, at, 40.0 * glm::dvec3(unit(rng), unit(rng), unit(rng)), r));
             const double det = Jacobian::minimumDeterminant(e->field());
@@ -337,7 +345,8 @@ private Q_SLOTS:
         std::uniform_real_distribution<double> pos(0.0, 1.0);
         double worst = 1e9;
         for (int i = 0; i < 50000; ++i)
-            worst = std::min(worst, Jacobian::determinantAt(e->field(), glm::dvec3(pos(rng), pos(rng), pos(rng)) * box));
+            worst
+                = std::min(worst, Jacobian::determinantAt(e->field(), glm::dvec3(pos(rng), pos(rng), pos(rng)) * box));
         qInfo("after 30 random strokes: smallest det J %.3f", worst);
         QVERIFY(worst > 0.0);
     }
@@ -350,7 +359,8 @@ private Q_SLOTS:
         auto e = engineFor(s);
         const glm::dvec3 in = inwardBox(s), up = superiorBox(s);
         StrokePlayer::play(*e, grabStroke(s, s.surfaceBox, 20.0 * up, 20.0));
-        StrokePlayer::play(*e, pushStroke(s, s.surfaceBox - 15.0 * in + 30.0 * up, s.surfaceBox - 5.0 * in + 30.0 * up, 15.0));
+        StrokePlayer::play(
+            *e, pushStroke(s, s.surfaceBox - 15.0 * in + 30.0 * up, s.surfaceBox - 5.0 * in + 30.0 * up, 15.0));
         StrokePlayer::play(*e, grabStroke(s, s.surfaceBox - 20.0 * up + 4.0 * in, glm::dvec3(-12.0, 9.0, 7.0), 20.0));
         const DisplacementField &f = e->field();
         QVERIFY(f.maxMagnitude() > 15.0f);
@@ -366,19 +376,20 @@ private Q_SLOTS:
         std::mt19937 rng(3);
         std::uniform_real_distribution<double> unit(0.0, 1.0);
         const RenderSettings defaults;
-        double worst[2] = {0.0, 0.0};
+        double worst[2] = { 0.0, 0.0 };
         int count = 0;
         while (count < 20000) {
             const glm::dvec3 y = lo + (hi - lo) * glm::dvec3(unit(rng), unit(rng), unit(rng));
             if (glm::length(f.sample(y)) < 1e-3)
                 continue;
             ++count;
-            const int ks[2] = {defaults.interactiveInverseIterations, defaults.inverseIterations};
+            const int ks[2] = { defaults.interactiveInverseIterations, defaults.inverseIterations };
             for (int i = 0; i < 2; ++i)
-                worst[i] = std::max(worst[i], glm::length(f.forward(f.inverse(y, ks[i])) - y) / s.volume->geometry().minSpacing());
+                worst[i] = std::max(
+                    worst[i], glm::length(f.forward(f.inverse(y, ks[i])) - y) / s.volume->geometry().minSpacing());
         }
-        qInfo("worst |phi(phi^-1(y)) - y|: interactive (%d) %.5f voxel, refined (%d) %.6f voxel", defaults.interactiveInverseIterations,
-              worst[0], defaults.inverseIterations, worst[1]);
+        qInfo("worst |phi(phi^-1(y)) - y|: interactive (%d) %.5f voxel, refined (%d) %.6f voxel",
+            defaults.interactiveInverseIterations, worst[0], defaults.inverseIterations, worst[1]);
         QVERIFY(worst[0] <= 0.1);
         QVERIFY(worst[1] <= 0.02);
     }
@@ -417,16 +428,19 @@ private Q_SLOTS:
         QTest::addColumn<QString>("expected");
         QTest::newRow("not json") << QByteArray("{ strokes: ") << QStringLiteral("not valid JSON");
         QTest::newRow("no list") << QByteArray("{\"s\": []}") << QStringLiteral("\"strokes\" array");
-        QTest::newRow("unknown tool") << QByteArray(R"({"strokes":[{"tool":"poke","at":[0,0,0],"drag":[1,0,0],"radius":5}]})")
+        QTest::newRow("unknown tool") << QByteArray(
+            R"({"strokes":[{"tool":"poke","at":[0,0,0],"drag":[1,0,0],"radius":5}]})")
                                       << QStringLiteral("stroke 1 (poke): unknown tool");
         QTest::newRow("outside") << QByteArray(R"({"strokes":[{"tool":"grab","at":[0,0,0],"drag":[1,0,0],"radius":5},
                                                              {"tool":"push","from":[0,0,0],"to":[900,0,0],"radius":5}]})")
                                  << QStringLiteral("stroke 2 (push): \"to\"");
         QTest::newRow("radius") << QByteArray(R"({"strokes":[{"tool":"grab","at":[0,0,0],"drag":[1,0,0],"radius":0}]})")
                                 << QStringLiteral("stroke 1 (grab): \"radius\" must be a positive");
-        QTest::newRow("influence") << QByteArray(R"({"strokes":[{"tool":"grab","at":[0,0,0],"drag":[1,0,0],"radius":3,"influence":-1}]})")
+        QTest::newRow("influence") << QByteArray(
+            R"({"strokes":[{"tool":"grab","at":[0,0,0],"drag":[1,0,0],"radius":3,"influence":-1}]})")
                                    << QStringLiteral("\"influence\" must be a positive");
-        QTest::newRow("short vector") << QByteArray(R"({"strokes":[{"tool":"grab","at":[0,0],"drag":[1,0,0],"radius":3}]})")
+        QTest::newRow("short vector") << QByteArray(
+            R"({"strokes":[{"tool":"grab","at":[0,0],"drag":[1,0,0],"radius":3}]})")
                                       << QStringLiteral("three numbers");
     }
     void strokesScriptErrors()

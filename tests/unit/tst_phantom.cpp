@@ -17,7 +17,7 @@ namespace {
 // The phantom coordinate of voxel (i, j, k) of an n³ Shepp–Logan volume: row j runs towards posterior.
 glm::dvec3 sheppPoint(int i, int j, int k, int n)
 {
-    return {phantomCoordinate(i, n), -phantomCoordinate(j, n), phantomCoordinate(k, n)};
+    return { phantomCoordinate(i, n), -phantomCoordinate(j, n), phantomCoordinate(k, n) };
 }
 
 } // namespace
@@ -28,16 +28,16 @@ class TestPhantom : public QObject
 private Q_SLOTS:
     void sheppLoganKnownPoints()
     {
-        QCOMPARE(sheppLoganHU(glm::dvec3(0.0)), 30.0);                // brain
+        QCOMPARE(sheppLoganHU(glm::dvec3(0.0)), 30.0); // brain
         QCOMPARE(sheppLoganHU(glm::dvec3(0.95, 0.95, 0.95)), -1000.0); // air
-        QCOMPARE(sheppLoganHU(glm::dvec3(0.0, 0.89, 0.0)), 1000.0);   // skull, anterior
-        QCOMPARE(sheppLoganHU(glm::dvec3(0.0, -0.9, 0.0)), 1000.0);   // skull, posterior
-        QCOMPARE(sheppLoganHU(glm::dvec3(0.0, 0.0, 0.795)), 1000.0);  // skull, vertex
+        QCOMPARE(sheppLoganHU(glm::dvec3(0.0, 0.89, 0.0)), 1000.0); // skull, anterior
+        QCOMPARE(sheppLoganHU(glm::dvec3(0.0, -0.9, 0.0)), 1000.0); // skull, posterior
+        QCOMPARE(sheppLoganHU(glm::dvec3(0.0, 0.0, 0.795)), 1000.0); // skull, vertex
         // Ventricle centre: phantom3d's centre (0.22, 0, 0) is in the frame rotated by phi + psi = −8°.
         const double a = glm::radians(-8.0);
         QCOMPARE(sheppLoganHU(glm::dvec3(0.22 * std::cos(a), 0.22 * std::sin(a), 0.0)), 5.0);
-        QCOMPARE(sheppLoganHU(glm::dvec3(0.0, 0.35, -0.15)), 50.0);  // the large lesion
-        QCOMPARE(sheppLoganHU(glm::dvec3(0.0, -0.606, 0.0)), 50.0);  // small lesion
+        QCOMPARE(sheppLoganHU(glm::dvec3(0.0, 0.35, -0.15)), 50.0); // the large lesion
+        QCOMPARE(sheppLoganHU(glm::dvec3(0.0, -0.606, 0.0)), 50.0); // small lesion
         QCOMPARE(sheppLoganHU(glm::dvec3(0.0, 0.1, 0.25)), 50.0);
     }
 
@@ -123,8 +123,8 @@ private Q_SLOTS:
         QCOMPARE(loadVolume(QStringLiteral("phantom:shell:16")).volume->dims(), glm::ivec3(16));
         QCOMPARE(loadVolume(QStringLiteral("phantom:orbital:16")).volume->dims(), glm::ivec3(16));
         QCOMPARE(loadVolume(QStringLiteral("phantom:shell")).volume->dims(), glm::ivec3(128));
-        for (const char *bad : {"phantom:teapot", "phantom:shell:0", "phantom:shell:-3", "phantom:shell:5000",
-                                "phantom:shell:abc", "phantom:", "phantom:shell:8:9"}) {
+        for (const char *bad : { "phantom:teapot", "phantom:shell:0", "phantom:shell:-3", "phantom:shell:5000",
+                 "phantom:shell:abc", "phantom:", "phantom:shell:8:9" }) {
             const LoadResult r = loadVolume(QString::fromLatin1(bad));
             QVERIFY2(!r.ok() && !r.error.isEmpty() && r.message().contains(QString::fromLatin1(bad)), bad);
         }

@@ -81,7 +81,8 @@ private Q_SLOTS:
 
     void headerSkipAndSpacing()
     {
-        const QString path = writeTestFile(m_dir.path(), QStringLiteral("skip.raw"), QByteArray(17, 'h') + int16Block(false));
+        const QString path
+            = writeTestFile(m_dir.path(), QStringLiteral("skip.raw"), QByteArray(17, 'h') + int16Block(false));
         RawLayout l = int16Layout();
         l.headerSkip = 17;
         l.spacing = glm::dvec3(0.5, 0.75, 2.5);
@@ -241,7 +242,7 @@ private Q_SLOTS:
         QVERIFY(QFileInfo::exists(w.headerPath));
         QCOMPARE(QFileInfo(raw).size(), v->byteSize());
 
-        for (const QString &open : {w.headerPath, raw}) { // the header, and the raw file found through it
+        for (const QString &open : { w.headerPath, raw }) { // the header, and the raw file found through it
             const LoadResult r = loadVolume(open);
             QVERIFY2(r.ok(), qPrintable(r.message()));
             QCOMPARE(r.volume->dims(), g.dims);

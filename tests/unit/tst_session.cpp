@@ -151,19 +151,17 @@ private Q_SLOTS:
         QTest::newRow("no tf") << head + "}}" << QStringLiteral("transferFunction is missing");
         QTest::newRow("bad tf") << head + R"(}, "transferFunction": {"format": "x"}})"
                                 << QStringLiteral("transferFunction:");
-        QTest::newRow("float beyond range") << head + R"(}, "renderSettings": {"material": {"ambient": 1e300}}, )" + tf + "}"
-                                            << QStringLiteral("renderSettings.material.ambient is out of range");
-        QTest::newRow("background beyond float")
-            << head + R"(}, "renderSettings": {"background": [1e300, 0, 0]}, )" + tf + "}"
-            << QStringLiteral("renderSettings.background");
+        QTest::newRow("float beyond range") << head + R"(}, "renderSettings": {"material": {"ambient": 1e300}}, )" + tf
+                + "}" << QStringLiteral("renderSettings.material.ambient is out of range");
+        QTest::newRow("background beyond float") << head + R"(}, "renderSettings": {"background": [1e300, 0, 0]}, )"
+                + tf + "}" << QStringLiteral("renderSettings.background");
         QTest::newRow("endless frame") << head + R"(}, "renderSettings": {"sampleDistance": 1e-9}, )" + tf + "}"
                                        << QStringLiteral("sampleDistance");
         QTest::newRow("camera at its focus")
             << head + R"(}, "camera": {"position": [1, 2, 3], "focalPoint": [1, 2, 3]}, )" + tf + "}"
             << QStringLiteral("position and focalPoint must differ");
-        QTest::newRow("up along the view")
-            << head + R"(}, "camera": {"position": [0, 0, 5], "viewUp": [0, 0, 2]}, )" + tf + "}"
-            << QStringLiteral("viewUp must cross");
+        QTest::newRow("up along the view") << head + R"(}, "camera": {"position": [0, 0, 5], "viewUp": [0, 0, 2]}, )"
+                + tf + "}" << QStringLiteral("viewUp must cross");
         QTest::newRow("view angle") << head + R"(}, "camera": {"viewAngleDeg": 180}, )" + tf + "}"
                                     << QStringLiteral("viewAngleDeg");
         QTest::newRow("crosshair") << head + R"(}, "crosshair": "here", )" + tf + "}" << QStringLiteral("crosshair");

@@ -20,7 +20,7 @@ private Q_SLOTS:
             QVERIFY2(!p.name.isEmpty(), qPrintable(p.id));
         }
         QCOMPARE(ids.front(), QLatin1String(TfPresets::kAutomaticId));
-        for (const char *id : {"ct-bone", "ct-soft-tissue", "ct-lung", "ct-angiography", "mr-default", "mr-t1-brain"})
+        for (const char *id : { "ct-bone", "ct-soft-tissue", "ct-lung", "ct-angiography", "mr-default", "mr-t1-brain" })
             QVERIFY2(ids.contains(QLatin1String(id)), id);
     }
 
@@ -28,14 +28,14 @@ private Q_SLOTS:
     {
         // Read the source files too, so a preset that is on disk but not embedded is noticed.
         const QDir dir(QStringLiteral(PALPATE_SOURCE_DIR "/resources/presets"));
-        const QStringList files = dir.entryList({QStringLiteral("*.json")}, QDir::Files);
+        const QStringList files = dir.entryList({ QStringLiteral("*.json") }, QDir::Files);
         QVERIFY(files.size() >= 6);
         for (const QString &file : files) {
             QString error;
             const auto fromDisk = TransferFunction::loadFromFile(dir.filePath(file), &error);
             QVERIFY2(fromDisk.has_value(), qPrintable(error));
             QVERIFY2(fromDisk->points().size() >= 2, qPrintable(file));
-            const auto embedded = TfPresets::load(file.chopped(5), Histogram{}, &error);
+            const auto embedded = TfPresets::load(file.chopped(5), Histogram {}, &error);
             QVERIFY2(embedded.has_value(), qPrintable(error));
             QVERIFY2(*embedded == *fromDisk, qPrintable(file));
         }
@@ -43,17 +43,17 @@ private Q_SLOTS:
 
     void ctPresetsMakeBoneRigid()
     {
-        for (const char *id : {"ct-bone", "ct-soft-tissue", "ct-lung", "ct-angiography"}) {
-            const auto tf = TfPresets::load(QLatin1String(id), Histogram{});
+        for (const char *id : { "ct-bone", "ct-soft-tissue", "ct-lung", "ct-angiography" }) {
+            const auto tf = TfPresets::load(QLatin1String(id), Histogram {});
             QVERIFY(tf.has_value());
             QVERIFY2(!tf->stiffnessCurve().empty(), id);
             QCOMPARE(tf->sampleStiffness(300.0), 1.0);
             QCOMPARE(tf->sampleStiffness(1500.0), 1.0);
-            QVERIFY2(tf->sampleStiffness(0.0) < 0.5, id);  // soft tissue deforms
+            QVERIFY2(tf->sampleStiffness(0.0) < 0.5, id); // soft tissue deforms
             QVERIFY2(tf->sampleStiffness(-1000.0) < tf->sampleStiffness(40.0), id);
         }
-        const auto bone = TfPresets::load(QStringLiteral("ct-bone"), Histogram{});
-        QCOMPARE(bone->sample(0.0).a, 0.0f);  // soft tissue hidden
+        const auto bone = TfPresets::load(QStringLiteral("ct-bone"), Histogram {});
+        QCOMPARE(bone->sample(0.0).a, 0.0f); // soft tissue hidden
         QVERIFY(bone->sample(1000.0).a > 0.5f);
     }
 
@@ -71,9 +71,9 @@ private Q_SLOTS:
     void unknownPresetIsAnError()
     {
         QString error;
-        QVERIFY(!TfPresets::load(QStringLiteral("ct-nothing"), Histogram{}, &error));
+        QVERIFY(!TfPresets::load(QStringLiteral("ct-nothing"), Histogram {}, &error));
         QVERIFY2(error.contains(QStringLiteral("ct-nothing")), qPrintable(error));
-        QVERIFY(!TfPresets::load(QStringLiteral("../ct-bone"), Histogram{}, &error));
+        QVERIFY(!TfPresets::load(QStringLiteral("../ct-bone"), Histogram {}, &error));
     }
 };
 

@@ -19,12 +19,12 @@ TransferFunction sampleTf()
 {
     TransferFunction tf;
     tf.setPoints({
-        {-1000.0, glm::vec3(0.0f, 0.0f, 0.0f), 0.0},
-        {0.125, glm::vec3(0.1f, 0.2f, 0.3f), 0.003}, // not exactly representable in short decimal floats
-        {400.5, glm::vec3(1.0f / 3.0f, 0.7f, 0.9f), 0.42},
-        {3071.0, glm::vec3(1.0f), 1.0},
+        { -1000.0, glm::vec3(0.0f, 0.0f, 0.0f), 0.0 },
+        { 0.125, glm::vec3(0.1f, 0.2f, 0.3f), 0.003 }, // not exactly representable in short decimal floats
+        { 400.5, glm::vec3(1.0f / 3.0f, 0.7f, 0.9f), 0.42 },
+        { 3071.0, glm::vec3(1.0f), 1.0 },
     });
-    tf.setStiffnessCurve({{-1000.0, 0.0}, {300.0, 1.0}, {40.0, 1.0 / 7.0}});
+    tf.setStiffnessCurve({ { -1000.0, 0.0 }, { 300.0, 1.0 }, { 40.0, 1.0 / 7.0 } });
     return tf;
 }
 
@@ -47,8 +47,8 @@ private Q_SLOTS:
     void onePointIsConstant()
     {
         TransferFunction tf;
-        tf.addPoint({10.0, glm::vec3(0.5f, 0.25f, 1.0f), 0.3});
-        for (double v : {-100.0, 10.0, 1000.0}) {
+        tf.addPoint({ 10.0, glm::vec3(0.5f, 0.25f, 1.0f), 0.3 });
+        for (double v : { -100.0, 10.0, 1000.0 }) {
             const glm::vec4 s = tf.sample(v);
             QCOMPARE(s.r, 0.5f);
             QCOMPARE(s.g, 0.25f);
@@ -60,8 +60,8 @@ private Q_SLOTS:
     void stepAtEqualValues()
     {
         TransferFunction tf;
-        tf.setPoints({{0.0, glm::vec3(0.0f), 0.0}, {5.0, glm::vec3(0.0f), 0.0}, {5.0, glm::vec3(1.0f), 1.0},
-                      {10.0, glm::vec3(1.0f), 1.0}});
+        tf.setPoints({ { 0.0, glm::vec3(0.0f), 0.0 }, { 5.0, glm::vec3(0.0f), 0.0 }, { 5.0, glm::vec3(1.0f), 1.0 },
+            { 10.0, glm::vec3(1.0f), 1.0 } });
         QCOMPARE(tf.sample(4.999).a, 0.0f);
         QCOMPARE(tf.sample(5.001).a, 1.0f);
         QCOMPARE(tf.sample(7.0).r, 1.0f);
@@ -70,7 +70,7 @@ private Q_SLOTS:
     void linearBetweenPoints()
     {
         TransferFunction tf;
-        tf.setPoints({{100.0, glm::vec3(1.0f, 0.0f, 0.0f), 1.0}, {0.0, glm::vec3(0.0f, 0.0f, 1.0f), 0.0}});
+        tf.setPoints({ { 100.0, glm::vec3(1.0f, 0.0f, 0.0f), 1.0 }, { 0.0, glm::vec3(0.0f, 0.0f, 1.0f), 0.0 } });
         QCOMPARE(tf.points().front().value, 0.0); // sorted
         const glm::vec4 s = tf.sample(25.0);
         QVERIFY(qAbs(s.r - 0.25f) < 1e-6f);
@@ -96,7 +96,7 @@ private Q_SLOTS:
     {
         TransferFunction tf = sampleTf();
         const auto r0 = tf.revision();
-        const int i = tf.addPoint({50.0, glm::vec3(0.5f), 0.1});
+        const int i = tf.addPoint({ 50.0, glm::vec3(0.5f), 0.1 });
         QCOMPARE(i, 2);
         QVERIFY(tf.revision() != r0);
         const auto r1 = tf.revision();
@@ -128,7 +128,8 @@ private Q_SLOTS:
         QTest::newRow("truncated") << (q("{'format': 'palpate-transfer-")) << QString("not valid JSON");
         QTest::newRow("array at top") << QByteArray("[1, 2]") << QString("top level");
         QTest::newRow("no format") << (q("{'version': 1, 'points': []}")) << QString("format");
-        QTest::newRow("future version") << "{" + head.left(head.size() - 1) + "7, \"points\": []}" << QString("version 7");
+        QTest::newRow("future version") << "{" + head.left(head.size() - 1) + "7, \"points\": []}"
+                                        << QString("version 7");
         QTest::newRow("no points") << "{" + head + "}" << QString("points");
         QTest::newRow("opacity range") << "{" + head + q(", 'points': [{'value': 1, 'color': [0,0,0], 'opacity': 2}]}")
                                        << QString("points[0].opacity");
@@ -136,7 +137,8 @@ private Q_SLOTS:
                                       << QString("points[0].color");
         QTest::newRow("string value") << "{" + head + q(", 'points': [{'value': '1', 'color': [0,0,0], 'opacity': 0}]}")
                                       << QString("points[0].value");
-        QTest::newRow("bad stiffness") << "{" + head + q(", 'points': [], 'stiffness': [{'value': 0, 'stiffness': -1}]}")
+        QTest::newRow("bad stiffness") << "{" + head
+                + q(", 'points': [], 'stiffness': [{'value': 0, 'stiffness': -1}]}")
                                        << QString("stiffness[0].stiffness");
     }
 
@@ -191,7 +193,7 @@ private Q_SLOTS:
         QCOMPARE(tf.sample(0.0).a, 0.0f);
         QVERIFY(tf.sample(98.0).a > 0.5f);
 
-        const TransferFunction degenerate = TransferFunction::defaultRamp(Histogram{});
+        const TransferFunction degenerate = TransferFunction::defaultRamp(Histogram {});
         QVERIFY(degenerate.points().back().value > degenerate.points().front().value);
     }
 };

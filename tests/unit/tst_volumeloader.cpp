@@ -76,8 +76,9 @@ private Q_SLOTS:
         for (int i = 0; i < 24; ++i)
             appendValue<qint16>(voxels, qint16(i - 12), true);
         file("data.bin", voxels);
-        const QString dat = file("text.dat", "ObjectFileName: data.bin\nResolution: 4 3 2\nSliceThickness: 0.5 0.5 2\n"
-                                             "Format: SHORT\nByteOrder: big-endian\nModality: CT\n");
+        const QString dat = file("text.dat",
+            "ObjectFileName: data.bin\nResolution: 4 3 2\nSliceThickness: 0.5 0.5 2\n"
+            "Format: SHORT\nByteOrder: big-endian\nModality: CT\n");
         const LoadResult r = loadVolume(dat);
         QVERIFY2(r.ok(), qPrintable(r.message()));
         QCOMPARE(r.volume->voxelType(), VoxelType::Int16);
@@ -90,9 +91,10 @@ private Q_SLOTS:
     void dispatchesDetachedNhdr()
     {
         file("vox.bin", QByteArray(5, 'x') + ramp(24));
-        const QString nhdr = file("vol.nhdr", "NRRD0004\ntype: unsigned char\ndimension: 3\nsizes: 4 3 2\n"
-                                              "space: right-anterior-superior\nspace directions: (2,0,0) (0,2,0) (0,0,3)\n"
-                                              "space origin: (10,20,30)\nencoding: raw\nbyte skip: 5\ndata file: vox.bin\n");
+        const QString nhdr = file("vol.nhdr",
+            "NRRD0004\ntype: unsigned char\ndimension: 3\nsizes: 4 3 2\n"
+            "space: right-anterior-superior\nspace directions: (2,0,0) (0,2,0) (0,0,3)\n"
+            "space origin: (10,20,30)\nencoding: raw\nbyte skip: 5\ndata file: vox.bin\n");
         const LoadResult r = loadVolume(nhdr);
         QVERIFY2(r.ok(), qPrintable(r.message()));
         QCOMPARE(r.volume->geometry().spacing, glm::dvec3(2, 2, 3));
@@ -155,30 +157,45 @@ private Q_SLOTS:
             const char *reason;
         };
         const Case cases[] = {
-            {"truncated SciVis raw", file("trunc_4x4x4_uint8.raw", ramp(63)), {}, "actual 63 bytes"},
-            {"oversized SciVis raw", file("big_4x4x4_uint8.raw", ramp(65)), {}, "expected 64 bytes"},
-            {"truncated Levoy", file("trunc.den", levoyHeader(4, 4, 4, 64, false) + ramp(10)), {}, "expects 126 bytes"},
-            {"wrong magic", file("magic.den", QByteArray("\x09\x09", 2) + ramp(80)), {}, "not a DEN file"},
-            {"Levoy zero dims", file("zerodims.den", levoyHeader(4, 0, 4, 0, false) + ramp(8)), {}, "positive"},
-            {"Levoy map_length", file("maplen.den", levoyHeader(2, 2, 2, 9, false) + ramp(8)), {}, "map_length 9"},
-            {"overflowing dims", file("ovf.bin", ramp(8)), huge, "overflow"},
-            {"zero dims", file("zero.bin", ramp(8)), zero, "positive"},
-            {"size mismatch", file("mismatch.bin", ramp(9)), skip, "larger than the file"},
-            {"empty file", file("empty.den", QByteArray()), {}, "empty"},
-            {"directory", m_dir.path(), {}, "no DICOM images found"},
-            {"missing file", m_dir.filePath(QStringLiteral("missing.raw")), {}, "does not exist"},
-            {"device", QStringLiteral("/dev/null"), {}, "not a regular file"},
-            {"dat without data file", file("nodata.dat", "ObjectFileName: gone.raw\nResolution: 2 2 2\nFormat: UCHAR\n"), {}, "does not exist"},
-            {"dat with bad resolution", file("badres.dat", "ObjectFileName: x.raw\nResolution: 2 two 2\nFormat: UCHAR\n"), {}, "Resolution"},
-            {"dat with unknown format", file("badfmt.dat", "ObjectFileName: x.raw\nResolution: 2 2 2\nFormat: COMPLEX\n"), {}, "Format"},
-            {"nhdr gzip", file("gz.nhdr", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: gzip\ndata file: x.raw.gz\n"), {}, "x.raw.gz"},
-            {"nhdr overflowing sizes", file("ovf.nhdr", "NRRD0004\ntype: float\ndimension: 3\nsizes: 2000000000 2000000000 2000000000\nendian: little\nencoding: raw\ndata file: ovf.bin\n"), {}, "too large"},
-            {"nhdr zero size", file("zero.nhdr", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 0 2\nencoding: raw\ndata file: ovf.bin\n"), {}, "size is zero"},
+            { "truncated SciVis raw", file("trunc_4x4x4_uint8.raw", ramp(63)), {}, "actual 63 bytes" },
+            { "oversized SciVis raw", file("big_4x4x4_uint8.raw", ramp(65)), {}, "expected 64 bytes" },
+            { "truncated Levoy", file("trunc.den", levoyHeader(4, 4, 4, 64, false) + ramp(10)), {},
+                "expects 126 bytes" },
+            { "wrong magic", file("magic.den", QByteArray("\x09\x09", 2) + ramp(80)), {}, "not a DEN file" },
+            { "Levoy zero dims", file("zerodims.den", levoyHeader(4, 0, 4, 0, false) + ramp(8)), {}, "positive" },
+            { "Levoy map_length", file("maplen.den", levoyHeader(2, 2, 2, 9, false) + ramp(8)), {}, "map_length 9" },
+            { "overflowing dims", file("ovf.bin", ramp(8)), huge, "overflow" },
+            { "zero dims", file("zero.bin", ramp(8)), zero, "positive" },
+            { "size mismatch", file("mismatch.bin", ramp(9)), skip, "larger than the file" },
+            { "empty file", file("empty.den", QByteArray()), {}, "empty" },
+            { "directory", m_dir.path(), {}, "no DICOM images found" },
+            { "missing file", m_dir.filePath(QStringLiteral("missing.raw")), {}, "does not exist" },
+            { "device", QStringLiteral("/dev/null"), {}, "not a regular file" },
+            { "dat without data file",
+                file("nodata.dat", "ObjectFileName: gone.raw\nResolution: 2 2 2\nFormat: UCHAR\n"), {},
+                "does not exist" },
+            { "dat with bad resolution",
+                file("badres.dat", "ObjectFileName: x.raw\nResolution: 2 two 2\nFormat: UCHAR\n"), {}, "Resolution" },
+            { "dat with unknown format",
+                file("badfmt.dat", "ObjectFileName: x.raw\nResolution: 2 2 2\nFormat: COMPLEX\n"), {}, "Format" },
+            { "nhdr gzip",
+                file("gz.nhdr",
+                    "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: gzip\ndata file: x.raw.gz\n"),
+                {}, "x.raw.gz" },
+            { "nhdr overflowing sizes",
+                file("ovf.nhdr",
+                    "NRRD0004\ntype: float\ndimension: 3\nsizes: 2000000000 2000000000 2000000000\nendian: "
+                    "little\nencoding: raw\ndata file: ovf.bin\n"),
+                {}, "too large" },
+            { "nhdr zero size",
+                file("zero.nhdr",
+                    "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 0 2\nencoding: raw\ndata file: ovf.bin\n"),
+                {}, "size is zero" },
         };
         for (const Case &c : cases) {
             const LoadResult r = expectFailure(c.path, c.options);
             QVERIFY2(r.error.contains(QString::fromUtf8(c.reason)),
-                     qPrintable(QStringLiteral("%1: %2").arg(QString::fromLatin1(c.what), r.message())));
+                qPrintable(QStringLiteral("%1: %2").arg(QString::fromLatin1(c.what), r.message())));
         }
     }
 
@@ -186,7 +203,7 @@ private Q_SLOTS:
     {
         // Not a fuzzer (issue 9 brings one), but every suffix and many sizes through every probe.
         QRandomGenerator rng(20261212);
-        const char *suffixes[] = {"den", "dat", "raw", "nhdr", "bin"};
+        const char *suffixes[] = { "den", "dat", "raw", "nhdr", "bin" };
         for (int n = 0; n < 150; ++n) {
             QByteArray bytes(int(rng.bounded(1, 300)), Qt::Uninitialized);
             for (char &b : bytes)
@@ -195,7 +212,8 @@ private Q_SLOTS:
                 bytes.replace(0, 2, QByteArray("\x01\x00", 2)); // Levoy magic on random rest
             if (n % 7 == 0)
                 bytes.prepend("NRRD0004\n");
-            const QString path = writeTestFile(m_dir.path(), QStringLiteral("random%1.%2").arg(n).arg(QLatin1String(suffixes[n % 5])), bytes);
+            const QString path = writeTestFile(
+                m_dir.path(), QStringLiteral("random%1.%2").arg(n).arg(QLatin1String(suffixes[n % 5])), bytes);
             const LoadResult r = loadVolume(path);
             QVERIFY2(r.ok() || r.message().contains(path), qPrintable(r.message()));
         }

@@ -5,12 +5,12 @@
 #include "core/deform/deformationgrid.h"
 #include "core/deform/deformationstatefile.h"
 #include "core/deform/inversedisplacement.h"
-#include "ui/deform/deformgridresolutioncommand.h"
 #include "core/deform/strokeplayer.h"
 #include "core/deform/strokescript.h"
+#include "ui/deform/deformgridresolutioncommand.h"
 #include "ui/deform/deformparamscommand.h"
-#include "ui/deform/deformstrokecommand.h"
 #include "ui/deform/deformresetcommand.h"
+#include "ui/deform/deformstrokecommand.h"
 #include "ui/deform/tissuedialog.h"
 #include "ui/tools/toolcontroller.h"
 #include "ui/window/unsavedchangesguard.h"
@@ -25,12 +25,12 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QSaveFile>
 #include <QFormLayout>
 #include <QMainWindow>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QSaveFile>
 #include <QSpinBox>
 #include <QStatusBar>
 
@@ -119,7 +119,8 @@ QMenu *DeformationActions::addDeformationMenu(QMenuBar *bar)
     QAction *tissue = menu->addAction(tr("&Tissue…"), this, &DeformationActions::editTissue);
     tissue->setObjectName(QStringLiteral("actionTissue"));
     menu->addSeparator();
-    QAction *exportStrokesAction = menu->addAction(tr("&Export Strokes…"), this, [this] { exportStrokesInteractively(); });
+    QAction *exportStrokesAction
+        = menu->addAction(tr("&Export Strokes…"), this, [this] { exportStrokesInteractively(); });
     exportStrokesAction->setObjectName(QStringLiteral("actionExportStrokes"));
     QAction *replay = menu->addAction(tr("Re&play Strokes…"), this, [this] { replayStrokesInteractively(); });
     replay->setObjectName(QStringLiteral("actionReplayStrokes"));
@@ -181,7 +182,8 @@ QString DeformationActions::askPath(PathKind kind, const QString &suggestion)
     case PathKind::ExportStrokes:
         return QFileDialog::getSaveFileName(m_window, tr("Export Strokes"), suggestion, tr("Strokes (*.json)"));
     case PathKind::ReplayStrokes:
-        return QFileDialog::getOpenFileName(m_window, tr("Replay Strokes"), suggestion, tr("Strokes (*.json);;All files (*)"));
+        return QFileDialog::getOpenFileName(
+            m_window, tr("Replay Strokes"), suggestion, tr("Strokes (*.json);;All files (*)"));
     }
     return {};
 }
@@ -313,7 +315,8 @@ bool DeformationActions::exportStrokes(const QString &path)
         return false;
     }
     QSaveFile file(path);
-    const QByteArray json = StrokeScript::write(StrokeScript::fromLog(m_workspace->deformation().strokes(), v->geometry()));
+    const QByteArray json
+        = StrokeScript::write(StrokeScript::fromLog(m_workspace->deformation().strokes(), v->geometry()));
     if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size() || !file.commit()) {
         m_lastError = tr("%1: %2").arg(path, file.errorString());
         return false;
@@ -344,7 +347,7 @@ bool DeformationActions::replayStrokes(const QString &path)
         if (played.delta.isEmpty() && played.strokes.empty())
             continue;
         m_workspace->undoStack()->push(new StrokeCommand(m_workspace, played.delta, played.strokes,
-                                                         tr("Replayed stroke %1 (%2)").arg(i + 1).arg(QFileInfo(path).fileName())));
+            tr("Replayed stroke %1 (%2)").arg(i + 1).arg(QFileInfo(path).fileName())));
     }
     return true;
 }

@@ -62,7 +62,6 @@ public:
 
     QString lastError() const { return m_lastError; }
     QAction *undoAction() const { return m_undo; }
-    QAction *redoAction() const { return m_redo; }
 
 private:
     QString askPath(PathKind kind, const QString &suggestion);

@@ -7,8 +7,8 @@
 
 namespace palpate {
 
-DeformParamsCommand::DeformParamsCommand(Workspace *workspace, const ChainMailParams &before, const ChainMailParams &after,
-                                         QUndoCommand *parent)
+DeformParamsCommand::DeformParamsCommand(
+    Workspace *workspace, const ChainMailParams &before, const ChainMailParams &after, QUndoCommand *parent)
     : QUndoCommand(QCoreApplication::translate("palpate::DeformParamsCommand", "Change tissue limits"), parent),
       m_workspace(workspace), m_before(before), m_after(after)
 {

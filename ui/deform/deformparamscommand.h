@@ -16,7 +16,7 @@ class DeformParamsCommand : public QUndoCommand
 {
 public:
     DeformParamsCommand(Workspace *workspace, const ChainMailParams &before, const ChainMailParams &after,
-                        QUndoCommand *parent = nullptr);
+        QUndoCommand *parent = nullptr);
 
     void undo() override;
     void redo() override;

@@ -18,7 +18,6 @@ class Workspace;
 class StrokeCommand : public QUndoCommand
 {
 public:
-
     StrokeCommand(Workspace *workspace, DeformationDelta delta, std::vector<Stroke> strokes, const QString &text,
         QUndoCommand *parent = nullptr);
 

@@ -14,7 +14,7 @@
 namespace palpate {
 
 namespace {
-const char *const kindNames[3] = {"Compression", "Stretch", "Shear"};
+const char *const kindNames[3] = { "Compression", "Stretch", "Shear" };
 } // namespace
 
 TissueDialog::TissueDialog(const ChainMailParams &params, QWidget *parent) : QDialog(parent), m_base(params)
@@ -22,21 +22,25 @@ TissueDialog::TissueDialog(const ChainMailParams &params, QWidget *parent) : QDi
     setObjectName(QStringLiteral("tissueDialog"));
     setWindowTitle(tr("Tissue"));
     auto *layout = new QVBoxLayout(this);
-    auto *intro = new QLabel(tr("How far a link between two grid nodes may deform, in % of its length. A link takes the "
-                                "limits of its softer end; bone at 0 % is rigid."), this);
+    auto *intro
+        = new QLabel(tr("How far a link between two grid nodes may deform, in % of its length. A link takes the "
+                        "limits of its softer end; bone at 0 % is rigid."),
+            this);
     intro->setWordWrap(true);
     layout->addWidget(intro);
     auto *grid = new QGridLayout;
     for (int k = 0; k < 3; ++k)
         grid->addWidget(new QLabel(tr(kindNames[k]), this), 0, k + 1);
-    const QString classLabels[tissueClassCount] = {tr("Void (air)"), tr("Soft tissue"), tr("Stiff tissue"), tr("Bone")};
+    const QString classLabels[tissueClassCount]
+        = { tr("Void (air)"), tr("Soft tissue"), tr("Stiff tissue"), tr("Bone") };
     for (int c = 0; c < tissueClassCount; ++c) {
         grid->addWidget(new QLabel(classLabels[c], this), c + 1, 0);
         const LinkLimits &l = params.tissue[std::size_t(c)];
-        const double values[3] = {l.compression, l.stretch, l.shear};
+        const double values[3] = { l.compression, l.stretch, l.shear };
         for (int k = 0; k < 3; ++k) {
             auto *s = new QDoubleSpinBox(this);
-            s->setObjectName(QStringLiteral("%1%2Spin").arg(QLatin1String(tissueClassName(TissueClass(c))), QLatin1String(kindNames[k])));
+            s->setObjectName(QStringLiteral("%1%2Spin")
+                                 .arg(QLatin1String(tissueClassName(TissueClass(c))), QLatin1String(kindNames[k])));
             s->setRange(0.0, k == 0 ? 99.0 : 1000.0);
             s->setDecimals(1);
             s->setSuffix(QStringLiteral(" %"));
@@ -79,7 +83,7 @@ ChainMailParams TissueDialog::params() const
     ChainMailParams p = m_base;
     for (int c = 0; c < tissueClassCount; ++c) {
         const auto &s = m_spins[std::size_t(c)];
-        p.tissue[std::size_t(c)] = LinkLimits{s[0]->value() / 100.0, s[1]->value() / 100.0, s[2]->value() / 100.0};
+        p.tissue[std::size_t(c)] = LinkLimits { s[0]->value() / 100.0, s[1]->value() / 100.0, s[2]->value() / 100.0 };
     }
     p.relaxIterations = m_relax->value();
     p.settleIterations = m_settle->value();

@@ -31,7 +31,7 @@ private:
     void updateValidity();
 
     ChainMailParams m_base;
-    std::array<std::array<QDoubleSpinBox *, 3>, tissueClassCount> m_spins{};
+    std::array<std::array<QDoubleSpinBox *, 3>, tissueClassCount> m_spins {};
     QSpinBox *m_relax = nullptr;
     QSpinBox *m_settle = nullptr;
     QCheckBox *m_pin = nullptr;

@@ -9,22 +9,23 @@ namespace palpate {
 
 namespace {
 
-QString vec(const glm::dvec3 &v) { return QStringLiteral("%1, %2, %3").arg(v.x, 0, 'g', 6).arg(v.y, 0, 'g', 6).arg(v.z, 0, 'g', 6); }
+QString vec(const glm::dvec3 &v)
+{
+    return QStringLiteral("%1, %2, %3").arg(v.x, 0, 'g', 6).arg(v.y, 0, 'g', 6).arg(v.z, 0, 'g', 6);
+}
 
 // Tags a clinician looks for first, in reading order; everything else follows alphabetically.
-const char *const kFirstKeys[] = {"Format", "Modality", "PatientName", "PatientID", "StudyDate", "StudyDescription",
-                                  "SeriesDescription", "SeriesNumber", "Manufacturer", "Units", "WindowCenter",
-                                  "WindowWidth", "RescaleSlope", "RescaleIntercept"};
+const char *const kFirstKeys[]
+    = { "Format", "Modality", "PatientName", "PatientID", "StudyDate", "StudyDescription", "SeriesDescription",
+          "SeriesNumber", "Manufacturer", "Units", "WindowCenter", "WindowWidth", "RescaleSlope", "RescaleIntercept" };
 
 } // namespace
 
-MetadataPanel::MetadataPanel(QWidget *parent)
-    : QWidget(parent)
-    , m_table(new QTableWidget(0, 2, this))
+MetadataPanel::MetadataPanel(QWidget *parent) : QWidget(parent), m_table(new QTableWidget(0, 2, this))
 {
     setObjectName(QStringLiteral("metadataPanel"));
     m_table->setObjectName(QStringLiteral("metadataTable"));
-    m_table->setHorizontalHeaderLabels({tr("Tag"), tr("Value")});
+    m_table->setHorizontalHeaderLabels({ tr("Tag"), tr("Value") });
     m_table->horizontalHeader()->setStretchLastSection(true);
     m_table->verticalHeader()->hide();
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -34,7 +35,10 @@ MetadataPanel::MetadataPanel(QWidget *parent)
     layout->addWidget(m_table);
 }
 
-void MetadataPanel::clear() { m_table->setRowCount(0); }
+void MetadataPanel::clear()
+{
+    m_table->setRowCount(0);
+}
 
 void MetadataPanel::addRow(const QString &key, const QString &value)
 {
@@ -58,8 +62,10 @@ void MetadataPanel::setVolume(const ConstVolumePtr &volume, const QString &sourc
     addRow(tr("Voxel type"), voxelTypeName(volume->voxelType()));
     addRow(tr("Spacing (mm)"), vec(g.spacing));
     addRow(tr("Origin (LPS mm)"), vec(g.origin));
-    addRow(tr("Direction"), QStringLiteral("[%1] [%2] [%3]").arg(vec(g.direction[0]), vec(g.direction[1]), vec(g.direction[2])));
-    addRow(tr("Value range"), QStringLiteral("%1 … %2").arg(volume->minValue(), 0, 'g', 6).arg(volume->maxValue(), 0, 'g', 6));
+    addRow(tr("Direction"),
+        QStringLiteral("[%1] [%2] [%3]").arg(vec(g.direction[0]), vec(g.direction[1]), vec(g.direction[2])));
+    addRow(tr("Value range"),
+        QStringLiteral("%1 … %2").arg(volume->minValue(), 0, 'g', 6).arg(volume->maxValue(), 0, 'g', 6));
     QMap<QString, QString> rest = volume->metadata;
     for (const char *k : kFirstKeys) {
         const QString key = QString::fromLatin1(k);

@@ -18,22 +18,23 @@
 namespace palpate {
 
 namespace {
-const VoxelType kTypes[] = {VoxelType::UInt8, VoxelType::Int8, VoxelType::UInt16, VoxelType::Int16,
-                            VoxelType::UInt32, VoxelType::Int32, VoxelType::Float32};
+const VoxelType kTypes[] = { VoxelType::UInt8, VoxelType::Int8, VoxelType::UInt16, VoxelType::Int16, VoxelType::UInt32,
+    VoxelType::Int32, VoxelType::Float32 };
 }
 
 RawImportDialog::RawImportDialog(const QString &path, const RawParameters &known, QWidget *parent)
-    : QDialog(parent)
-    , m_fileSize(QFileInfo(path).size())
+    : QDialog(parent), m_fileSize(QFileInfo(path).size())
 {
     setObjectName(QStringLiteral("rawImportDialog"));
     setWindowTitle(tr("Import RAW volume"));
     auto *form = new QFormLayout;
     form->addRow(new QLabel(tr("<b>%1</b> (%2 bytes) has no header. Describe its voxels:")
-                                .arg(QFileInfo(path).fileName().toHtmlEscaped()).arg(m_fileSize), this));
+                                .arg(QFileInfo(path).fileName().toHtmlEscaped())
+                                .arg(m_fileSize),
+        this));
 
     auto *dimRow = new QHBoxLayout;
-    const char *axes[] = {"X", "Y", "Z"};
+    const char *axes[] = { "X", "Y", "Z" };
     for (int a = 0; a < 3; ++a) {
         m_dims[a] = new QSpinBox(this);
         m_dims[a]->setObjectName(QStringLiteral("rawDim%1").arg(QLatin1String(axes[a])));
@@ -140,9 +141,13 @@ void RawImportDialog::update()
     if (consistent())
         m_check->setText(tr("The voxels fill the file exactly (%1 bytes).").arg(need));
     else if (need > have)
-        m_check->setText(tr("These voxels need %1 bytes, but only %2 follow the header: too large.").arg(need).arg(have));
+        m_check->setText(
+            tr("These voxels need %1 bytes, but only %2 follow the header: too large.").arg(need).arg(have));
     else
-        m_check->setText(tr("These voxels need %1 bytes, but %2 follow the header: %3 bytes left over.").arg(need).arg(have).arg(have - need));
+        m_check->setText(tr("These voxels need %1 bytes, but %2 follow the header: %3 bytes left over.")
+                             .arg(need)
+                             .arg(have)
+                             .arg(have - need));
     m_open->setEnabled(consistent());
     m_skipFromSize->setEnabled(need > 0 && need <= m_fileSize);
 }

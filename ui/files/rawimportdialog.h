@@ -26,7 +26,7 @@ public:
     RawImportDialog(const QString &path, const RawParameters &known, QWidget *parent = nullptr);
 
     RawParameters parameters() const;
-    bool consistent() const;     // skip + dims * type size == file size
+    bool consistent() const; // skip + dims * type size == file size
     qint64 fileSize() const { return m_fileSize; }
 
     static std::optional<RawParameters> ask(QWidget *parent, const QString &path, const RawParameters &known);

@@ -15,10 +15,8 @@
 namespace palpate {
 
 SeriesBrowserDialog::SeriesBrowserDialog(std::vector<DicomSeriesInfo> series, QWidget *parent)
-    : QDialog(parent)
-    , m_model(new SeriesTableModel(this))
-    , m_view(new QTableView(this))
-    , m_buttons(new QDialogButtonBox(QDialogButtonBox::Open | QDialogButtonBox::Cancel, this))
+    : QDialog(parent), m_model(new SeriesTableModel(this)), m_view(new QTableView(this)),
+      m_buttons(new QDialogButtonBox(QDialogButtonBox::Open | QDialogButtonBox::Cancel, this))
 {
     setObjectName(QStringLiteral("seriesBrowserDialog"));
     setWindowTitle(tr("Choose a DICOM series"));
@@ -51,7 +49,8 @@ SeriesBrowserDialog::SeriesBrowserDialog(std::vector<DicomSeriesInfo> series, QW
         if (i.isValid())
             accept();
     });
-    connect(m_view->selectionModel(), &QItemSelectionModel::selectionChanged, this, &SeriesBrowserDialog::updateButtons);
+    connect(
+        m_view->selectionModel(), &QItemSelectionModel::selectionChanged, this, &SeriesBrowserDialog::updateButtons);
 
     // The biggest series is usually the diagnostic one; localizers and scouts are small.
     const auto &all = m_model->series();

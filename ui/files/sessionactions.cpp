@@ -4,11 +4,11 @@
 #include "core/deform/deformationstatefile.h"
 #include "core/io/volumeloader.h"
 #include "core/session/sessionfile.h"
-#include "ui/window/mainwindow.h"
 #include "ui/views/crosshair.h"
-#include "ui/window/unsavedchangesguard.h"
 #include "ui/views/viewlayout.h"
 #include "ui/views/volumeview.h"
+#include "ui/window/mainwindow.h"
+#include "ui/window/unsavedchangesguard.h"
 #include "ui/window/workspace.h"
 
 #include <QAction>

@@ -10,7 +10,8 @@ namespace palpate {
 LoadResult VolumeOpener::open(QWidget *parent, const QString &path, LoadOptions options, LoadOptions *used)
 {
     return open(
-        parent, path, std::move(options), [](const QString &p, const LoadOptions &o) { return loadVolume(p, o); }, used);
+        parent, path, std::move(options), [](const QString &p, const LoadOptions &o) { return loadVolume(p, o); },
+        used);
 }
 
 } // namespace palpate

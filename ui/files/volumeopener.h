@@ -23,8 +23,8 @@ public:
     // ran with, including the series the browser chose and the RAW import dialog's answers (sessions keep them).
     static LoadResult open(QWidget *parent, const QString &path, LoadOptions options, LoadOptions *used = nullptr);
     // The same flow with another loader (tests, or a caller with its own dispatcher).
-    static LoadResult open(QWidget *parent, const QString &path, LoadOptions options, const Loader &loader,
-                           LoadOptions *used = nullptr);
+    static LoadResult open(
+        QWidget *parent, const QString &path, LoadOptions options, const Loader &loader, LoadOptions *used = nullptr);
 };
 
 } // namespace palpate

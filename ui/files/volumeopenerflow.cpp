@@ -21,11 +21,12 @@ namespace {
 
 // Runs work(progress) on a worker thread while a modal progress dialog keeps the GUI responsive. progress
 // takes 0..1 and returns false once the user pressed Cancel.
-template <typename T>
-T runWithProgress(QWidget *parent, const QString &label, const std::function<T(const std::function<bool(double)> &)> &work)
+template<typename T>
+T runWithProgress(
+    QWidget *parent, const QString &label, const std::function<T(const std::function<bool(double)> &)> &work)
 {
-    std::atomic<int> permille{0};
-    std::atomic<bool> cancel{false};
+    std::atomic<int> permille { 0 };
+    std::atomic<bool> cancel { false };
     QProgressDialog dialog(label, QObject::tr("Cancel"), 0, 1000, parent);
     dialog.setObjectName(QStringLiteral("loadProgressDialog"));
     dialog.setWindowModality(Qt::WindowModal);
@@ -73,8 +74,8 @@ LoadResult cancelledResult(const QString &path)
 
 } // namespace
 
-LoadResult VolumeOpener::open(QWidget *parent, const QString &path, LoadOptions options, const Loader &loader,
-                              LoadOptions *used)
+LoadResult VolumeOpener::open(
+    QWidget *parent, const QString &path, LoadOptions options, const Loader &loader, LoadOptions *used)
 {
     if (isDicomFolderLike(path) && options.seriesId.isEmpty()) {
         struct Scan
@@ -82,12 +83,13 @@ LoadResult VolumeOpener::open(QWidget *parent, const QString &path, LoadOptions 
             std::vector<DicomSeriesInfo> series;
             DicomScanReport report;
         };
-        const Scan scan = runWithProgress<Scan>(parent, QObject::tr("Scanning %1 for DICOM series…").arg(QFileInfo(path).fileName()),
-                                                [&path](const std::function<bool(double)> &progress) {
-                                                    Scan s;
-                                                    s.series = scanDicom(path, progress, &s.report);
-                                                    return s;
-                                                });
+        const Scan scan = runWithProgress<Scan>(parent,
+            QObject::tr("Scanning %1 for DICOM series…").arg(QFileInfo(path).fileName()),
+            [&path](const std::function<bool(double)> &progress) {
+                Scan s;
+                s.series = scanDicom(path, progress, &s.report);
+                return s;
+            });
         if (scan.report.cancelled)
             return cancelledResult(path);
         if (scan.series.empty())
@@ -104,11 +106,11 @@ LoadResult VolumeOpener::open(QWidget *parent, const QString &path, LoadOptions 
     for (;;) {
         const LoadOptions attempt = options;
         LoadResult r = runWithProgress<LoadResult>(parent, QObject::tr("Loading %1…").arg(QFileInfo(path).fileName()),
-                                                   [&](const std::function<bool(double)> &progress) {
-                                                       LoadOptions o = attempt;
-                                                       o.progress = progress;
-                                                       return loader(path, o);
-                                                   });
+            [&](const std::function<bool(double)> &progress) {
+                LoadOptions o = attempt;
+                o.progress = progress;
+                return loader(path, o);
+            });
         if (!r.needsRawParameters || r.cancelled) {
             if (used) {
                 *used = attempt;

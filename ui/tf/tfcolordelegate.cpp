@@ -18,9 +18,8 @@ QWidget *TfColorDelegate::createEditor(QWidget *parent, const QStyleOptionViewIt
         Q_EMIT self->commitData(dialog);
         Q_EMIT self->closeEditor(dialog, QAbstractItemDelegate::NoHint);
     });
-    connect(dialog, &QDialog::rejected, self, [self, dialog] {
-        Q_EMIT self->closeEditor(dialog, QAbstractItemDelegate::RevertModelCache);
-    });
+    connect(dialog, &QDialog::rejected, self,
+        [self, dialog] { Q_EMIT self->closeEditor(dialog, QAbstractItemDelegate::RevertModelCache); });
     return dialog;
 }
 
@@ -40,9 +39,7 @@ void TfColorDelegate::setModelData(QWidget *editor, QAbstractItemModel *model, c
         model->setData(index, c, Qt::EditRole);
 }
 
-void TfColorDelegate::updateEditorGeometry(QWidget *, const QStyleOptionViewItem &, const QModelIndex &) const
-{
-}
+void TfColorDelegate::updateEditorGeometry(QWidget *, const QStyleOptionViewItem &, const QModelIndex &) const { }
 
 bool TfColorDelegate::eventFilter(QObject *object, QEvent *event)
 {

@@ -44,12 +44,12 @@ TfCurveEditor::TfCurveEditor(TfPointModel *model, QWidget *parent) : QWidget(par
 
 QSize TfCurveEditor::sizeHint() const
 {
-    return {420, 220};
+    return { 420, 220 };
 }
 
 QSize TfCurveEditor::minimumSizeHint() const
 {
-    return {200, 120};
+    return { 200, 120 };
 }
 
 void TfCurveEditor::setHistogram(const Histogram &histogram, double dataLo, double dataHi)
@@ -137,7 +137,7 @@ void TfCurveEditor::fitToCurve()
 QRectF TfCurveEditor::plotRect() const
 {
     return QRectF(kLeftMargin, kTopMargin, std::max(1.0, width() - kLeftMargin - kRightMargin),
-                  std::max(1.0, height() - kTopMargin - kBottomMargin));
+        std::max(1.0, height() - kTopMargin - kBottomMargin));
 }
 
 QRectF TfCurveEditor::colorBarRect() const
@@ -187,13 +187,13 @@ double TfCurveEditor::yToStiffness(double y) const
 QPointF TfCurveEditor::pointPosition(int index) const
 {
     const TfPoint &p = m_model->transferFunction().points().at(std::size_t(index));
-    return {valueToX(p.value), opacityToY(p.opacity)};
+    return { valueToX(p.value), opacityToY(p.opacity) };
 }
 
 QPointF TfCurveEditor::stiffnessPointPosition(int index) const
 {
     const StiffnessPoint &s = m_model->transferFunction().stiffnessCurve().at(std::size_t(index));
-    return {valueToX(s.value), stiffnessToY(s.stiffness)};
+    return { valueToX(s.value), stiffnessToY(s.stiffness) };
 }
 
 // The nearest point within the hit radius, so that crowded points still pick the one under the cursor.
@@ -319,7 +319,7 @@ void TfCurveEditor::mouseDoubleClickEvent(QMouseEvent *event)
         if (hitStiffnessPoint(pos) >= 0 || !plotRect().contains(pos))
             return;
         std::vector<StiffnessPoint> curve = tf.stiffnessCurve();
-        const StiffnessPoint s{valueAt(pos.x()), yToStiffness(pos.y())};
+        const StiffnessPoint s { valueAt(pos.x()), yToStiffness(pos.y()) };
         curve.push_back(s);
         tf.setStiffnessCurve(curve);
         m_model->applyEdit(tf, tr("Add stiffness point"));
@@ -336,7 +336,7 @@ void TfCurveEditor::mouseDoubleClickEvent(QMouseEvent *event)
         Q_EMIT colorEditRequested(hit);
     } else if (plotRect().contains(pos)) {
         const double v = valueAt(pos.x());
-        const TfPoint p{v, glm::vec3(tf.points().empty() ? glm::vec4(1.0f) : tf.sample(v)), opacityAt(pos.y())};
+        const TfPoint p { v, glm::vec3(tf.points().empty() ? glm::vec4(1.0f) : tf.sample(v)), opacityAt(pos.y()) };
         const int index = tf.addPoint(p);
         m_model->applyEdit(tf, tr("Add transfer function point"));
         setSelectedPoint(index);
@@ -365,8 +365,7 @@ void TfCurveEditor::removeSelected()
 
 void TfCurveEditor::keyPressEvent(QKeyEvent *event)
 {
-    if ((event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) && !m_drag
-        && m_selected >= 0) {
+    if ((event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) && !m_drag && m_selected >= 0) {
         removeSelected();
         event->accept();
         return;

@@ -20,7 +20,7 @@ double niceStep(double span, int ticks)
 {
     const double raw = span / std::max(ticks, 1);
     const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-    for (double m : {1.0, 2.0, 5.0, 10.0})
+    for (double m : { 1.0, 2.0, 5.0, 10.0 })
         if (m * mag >= raw)
             return m * mag;
     return 10.0 * mag;
@@ -92,7 +92,7 @@ void TfCurveEditor::paintAxes(QPainter &p, const QRectF &plot) const
     QColor grid = palette().color(QPalette::Text);
     grid.setAlphaF(0.15f);
     p.setPen(QPen(grid, 1.0, Qt::DotLine));
-    for (double a : {0.01, 0.05, 0.1, 0.25, 0.5})
+    for (double a : { 0.01, 0.05, 0.1, 0.25, 0.5 })
         p.drawLine(QPointF(plot.left(), opacityToY(a)), QPointF(plot.right(), opacityToY(a)));
     const double step = niceStep(m_viewHi - m_viewLo, std::max(2, int(plot.width() / 70.0)));
     for (double v = std::ceil(m_viewLo / step) * step; v <= m_viewHi; v += step)
@@ -105,14 +105,14 @@ void TfCurveEditor::paintAxes(QPainter &p, const QRectF &plot) const
     QFont f = font();
     f.setPointSizeF(std::max(6.0, f.pointSizeF() * 0.8));
     p.setFont(f);
-    const auto label = m_stiffnessEditing ? std::vector<double>{0.0, 0.25, 0.5, 0.75, 1.0}
-                                          : std::vector<double>{0.0, 0.01, 0.05, 0.1, 0.25, 0.5, 1.0};
+    const auto label = m_stiffnessEditing ? std::vector<double> { 0.0, 0.25, 0.5, 0.75, 1.0 }
+                                          : std::vector<double> { 0.0, 0.01, 0.05, 0.1, 0.25, 0.5, 1.0 };
     for (double a : label) {
         const double y = m_stiffnessEditing ? stiffnessToY(a) : opacityToY(a);
         p.drawText(QRectF(0, y - 7, plot.left() - 4, 14), Qt::AlignRight | Qt::AlignVCenter, QString::number(a));
     }
     p.drawText(plot.adjusted(6, 2, -6, 0), Qt::AlignRight | Qt::AlignTop,
-               m_stiffnessEditing ? tr("stiffness (0 soft, 1 rigid)") : tr("opacity (square-root scale)"));
+        m_stiffnessEditing ? tr("stiffness (0 soft, 1 rigid)") : tr("opacity (square-root scale)"));
     const double labelTop = colorBarRect().bottom() + 1;
     for (double v = std::ceil(m_viewLo / step) * step; v <= m_viewHi; v += step) {
         const double shown = std::abs(v) < step * 1e-6 ? 0.0 : v;
@@ -184,7 +184,8 @@ void TfCurveEditor::paintStiffnessCurve(QPainter &p, const QRectF &plot) const
             continue;
         const bool selected = i == m_selected;
         const double r = selected ? 6.0 : 4.5;
-        p.setPen(QPen(selected ? palette().color(QPalette::Highlight) : kStiffnessColor.darker(), selected ? 2.5 : 1.2));
+        p.setPen(
+            QPen(selected ? palette().color(QPalette::Highlight) : kStiffnessColor.darker(), selected ? 2.5 : 1.2));
         p.setBrush(kStiffnessColor);
         const QPointF c = stiffnessPointPosition(i);
         p.drawRect(QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r));

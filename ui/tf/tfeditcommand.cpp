@@ -5,8 +5,8 @@
 
 namespace palpate {
 
-TfEditCommand::TfEditCommand(TfPointModel *model, TransferFunction before, TransferFunction after, const QString &text,
-                             QUndoCommand *parent)
+TfEditCommand::TfEditCommand(
+    TfPointModel *model, TransferFunction before, TransferFunction after, const QString &text, QUndoCommand *parent)
     : QUndoCommand(text, parent), m_model(model), m_before(std::move(before)), m_after(std::move(after))
 {
 }

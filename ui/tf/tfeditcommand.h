@@ -17,7 +17,7 @@ class TfEditCommand : public QUndoCommand
 {
 public:
     TfEditCommand(TfPointModel *model, TransferFunction before, TransferFunction after, const QString &text,
-                  QUndoCommand *parent = nullptr);
+        QUndoCommand *parent = nullptr);
 
     void undo() override;
     void redo() override;

@@ -23,7 +23,7 @@ QColor TfPointModel::toQColor(const glm::vec3 &c)
 glm::vec3 TfPointModel::fromQColor(const QColor &c)
 {
     const QColor rgb = c.toRgb();
-    return {float(rgb.redF()), float(rgb.greenF()), float(rgb.blueF())};
+    return { float(rgb.redF()), float(rgb.greenF()), float(rgb.blueF()) };
 }
 
 void TfPointModel::setTransferFunction(const TransferFunction &tf)
@@ -141,7 +141,8 @@ QVariant TfPointModel::data(const QModelIndex &index, int role) const
 
 bool TfPointModel::setData(const QModelIndex &index, const QVariant &value, int role)
 {
-    if (!m_editsEnabled || role != Qt::EditRole || !checkIndex(index, CheckIndexOption::IndexIsValid | CheckIndexOption::ParentIsInvalid))
+    if (!m_editsEnabled || role != Qt::EditRole
+        || !checkIndex(index, CheckIndexOption::IndexIsValid | CheckIndexOption::ParentIsInvalid))
         return false;
     TfPoint p = m_tf.points()[std::size_t(index.row())];
     QString text;

@@ -108,8 +108,8 @@ QWidget *TransferFunctionDock::buildControls()
     m_table->setModel(m_model);
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->setSelectionMode(QAbstractItemView::SingleSelection);
-    m_table->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed
-                             | QAbstractItemView::AnyKeyPressed);
+    m_table->setEditTriggers(
+        QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed | QAbstractItemView::AnyKeyPressed);
     m_table->horizontalHeader()->setStretchLastSection(true);
     m_table->verticalHeader()->setDefaultSectionSize(m_table->fontMetrics().height() + 6);
     m_table->setItemDelegateForColumn(TfPointModel::ValueColumn, new TfNumberDelegate(-1e12, 1e12, 3, 1.0, m_table));
@@ -129,7 +129,7 @@ QWidget *TransferFunctionDock::buildControls()
         m_table->edit(m_model->index(row, TfPointModel::ColorColumn));
     });
     connect(m_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
-            &TransferFunctionDock::onTableCurrentRow);
+        &TransferFunctionDock::onTableCurrentRow);
 
     auto *splitter = new QSplitter(Qt::Vertical, content);
     splitter->setObjectName(QStringLiteral("tfSplitter"));
@@ -172,7 +172,8 @@ void TransferFunctionDock::showMatchingPreset()
     const std::vector<TfPoint> &points = m_model->transferFunction().points();
     int match = -1;
     for (int i = 0; i < m_presets->count() && match < 0; ++i)
-        if (const auto tf = TfPresets::load(m_presets->itemData(i).toString(), m_histogram); tf && tf->points() == points)
+        if (const auto tf = TfPresets::load(m_presets->itemData(i).toString(), m_histogram);
+            tf && tf->points() == points)
             match = i;
     m_presets->setCurrentIndex(match);
 }
@@ -263,7 +264,8 @@ void TransferFunctionDock::chooseLoadFile()
         return;
     QString error;
     if (!loadFromFile(path, &error))
-        QMessageBox::warning(this, tr("Load transfer function"), tr("The transfer function was not changed.\n\n%1").arg(error));
+        QMessageBox::warning(
+            this, tr("Load transfer function"), tr("The transfer function was not changed.\n\n%1").arg(error));
 }
 
 void TransferFunctionDock::chooseSaveFile()
@@ -290,8 +292,8 @@ void TransferFunctionDock::onEditorSelection(int index)
     if (index < 0)
         m_table->selectionModel()->clearSelection();
     else
-        m_table->selectionModel()->setCurrentIndex(m_model->index(index, 0),
-                                                   QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+        m_table->selectionModel()->setCurrentIndex(
+            m_model->index(index, 0), QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
 }
 
 void TransferFunctionDock::onTableCurrentRow(const QModelIndex &current)

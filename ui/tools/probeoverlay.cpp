@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ui/tools/probeoverlay.h"
 
-#include "ui/tools/probetool.h"
 #include "core/raycast/viewplane.h"
+#include "ui/tools/probetool.h"
 #include "ui/views/volumeview.h"
 
 #include <QEvent>
@@ -49,7 +49,9 @@ void ProbeOverlay::paintEvent(QPaintEvent *)
     p.setRenderHint(QPainter::Antialiasing);
     // Saturated: the tissue is at its limit and the probe has run ahead of it (red, dashed).
     const bool saturated = m_probe->strokeActive() && m_probe->saturated();
-    const QColor ring = saturated ? QColor(235, 70, 60) : m_probe->strokeActive() ? QColor(255, 190, 60) : QColor(120, 200, 255);
+    const QColor ring = saturated ? QColor(235, 70, 60)
+        : m_probe->strokeActive() ? QColor(255, 190, 60)
+                                  : QColor(120, 200, 255);
     QColor fill = ring;
     fill.setAlpha(m_probe->strokeActive() ? 60 : 35);
     p.setPen(QPen(ring, saturated ? 2.5 : 1.5, saturated ? Qt::DashLine : Qt::SolidLine));

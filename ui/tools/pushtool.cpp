@@ -43,7 +43,7 @@ void PushTool::pushAt(const glm::dvec3 &centreLps)
 {
     const VolumeGeometry &g = m_workspace->deformation().volumeGeometry();
     const DeformationDelta d = m_workspace->push(DeformationGrid::boxMmFromLps(g, centreLps), radiusMm(), influenceMm(),
-                                                 DeformationGrid::boxVectorFromLps(g, m_normal), DeformationGrid::boxMmFromLps(g, m_start));
+        DeformationGrid::boxVectorFromLps(g, m_normal), DeformationGrid::boxMmFromLps(g, m_start));
     if (d.isEmpty()) {
         if (d.hasStroke)
             m_workspace->revertDeformationDelta(d); // touched nothing: keep the log free of it

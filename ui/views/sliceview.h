@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "render/sliceresampler.h"
 #include "ui/views/ruler.h"
 #include "ui/views/sliceorientation.h"
-#include "render/sliceresampler.h"
 
 #include <glm/glm.hpp>
 

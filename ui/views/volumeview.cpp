@@ -101,7 +101,8 @@ void VolumeView::setStandardView(StandardView view)
 {
     if (m_volume) {
         const VolumeGeometry &g = m_volume->geometry();
-        m_camera.setStandardView(view, g.indexToPhysical(glm::dvec3(g.dims - 1) * 0.5), 0.5 * glm::length(g.boxSizeMm()));
+        m_camera.setStandardView(
+            view, g.indexToPhysical(glm::dvec3(g.dims - 1) * 0.5), 0.5 * glm::length(g.boxSizeMm()));
     }
     update();
 }
@@ -154,7 +155,7 @@ void VolumeView::initializeGL()
     }
 }
 
-void VolumeView::resizeGL(int, int) {}
+void VolumeView::resizeGL(int, int) { }
 
 void VolumeView::paintGL()
 {

@@ -45,7 +45,11 @@ public:
     RenderSettings &renderSettings() { return m_settings; }
     const RenderSettings &renderSettings() const { return m_settings; }
     void setRenderSettings(const RenderSettings &settings); // emits settingsChanged()
-    void applySettings() { Q_EMIT settingsChanged(); update(); } // after editing renderSettings() in place
+    void applySettings()
+    {
+        Q_EMIT settingsChanged();
+        update();
+    } // after editing renderSettings() in place
 
     // LOD on while true (reduced resolution / sample rate from the measured frame time); full quality on false.
     void setInteracting(bool interacting);
@@ -55,7 +59,10 @@ public:
 
     // Not owned; null restores the default orbit/pan/zoom.
     void setInteraction(ViewInteraction *interaction);
-    ViewInteraction *interaction() const { return m_interaction ? m_interaction : const_cast<OrbitInteraction *>(&m_orbit); }
+    ViewInteraction *interaction() const
+    {
+        return m_interaction ? m_interaction : const_cast<OrbitInteraction *>(&m_orbit);
+    }
 
     QString notice() const { return m_notice; }
     VolumeRenderer &renderer() { return m_renderer; }

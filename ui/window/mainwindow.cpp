@@ -4,32 +4,32 @@
 #include "core/io/volumeinfo.h"
 #include "core/io/volumeloader.h"
 #include "core/tf/initialtransferfunction.h"
-#include "ui/window/controlsdialog.h"
 #include "ui/deform/deformationactions.h"
-#include "ui/window/historydock.h"
-#include "ui/window/inspectionmenus.h"
 #include "ui/files/filedrophandler.h"
 #include "ui/files/metadatapanel.h"
 #include "ui/files/recentfiles.h"
 #include "ui/files/screenshotaction.h"
 #include "ui/files/sessionactions.h"
+#include "ui/files/volumeopener.h"
+#include "ui/pacs/pacsqueryaction.h"
+#include "ui/tf/transferfunctiondock.h"
+#include "ui/tools/toolcontroller.h"
 #include "ui/views/cursorinfo.h"
 #include "ui/views/sliceview.h"
 #include "ui/views/viewlayout.h"
+#include "ui/views/volumeview.h"
+#include "ui/window/controlsdialog.h"
+#include "ui/window/historydock.h"
+#include "ui/window/inspectionmenus.h"
 #include "ui/window/preferences.h"
-#include "ui/tf/transferfunctiondock.h"
-#include "ui/tools/toolcontroller.h"
 #include "ui/window/unsavedchangesguard.h"
 #include "ui/window/viewmenu.h"
-#include "ui/files/volumeopener.h"
-#include "ui/pacs/pacsqueryaction.h"
-#include "ui/views/volumeview.h"
 #include "ui/window/workspace.h"
 
 #include <QAction>
-#include <QDockWidget>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QKeySequence>
@@ -66,7 +66,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), m_workspace(new W
     m_view->setDisplacementField(&m_workspace->deformation().field());
     connect(m_workspace, &Workspace::deformationChanged, m_view, &VolumeView::displacementChanged);
     connect(m_workspace, &Workspace::deformationReplaced, m_view,
-            [this] { m_view->setDisplacementField(&m_workspace->deformation().field()); });
+        [this] { m_view->setDisplacementField(&m_workspace->deformation().field()); });
 
     m_tools = new ToolController(m_workspace, m_view, this);
     addToolBar(m_tools->createToolBar(this));
@@ -92,7 +92,8 @@ void MainWindow::connectFileSources()
     connect(m_sessions, &SessionActions::sessionOpened, m_recent, &RecentFiles::add);
     connect(m_sessions, &SessionActions::sessionSaved, m_recent, &RecentFiles::add);
     new FileDropHandler(
-        this, [this](const QString &p) { openVolume(p); }, [this](const QString &p) { m_sessions->openSessionInteractively(p); });
+        this, [this](const QString &p) { openVolume(p); },
+        [this](const QString &p) { m_sessions->openSessionInteractively(p); });
 }
 
 void MainWindow::createDocks()
@@ -141,9 +142,9 @@ void MainWindow::createMenus()
     QMenu *phantoms = file->addMenu(tr("Open &Phantom"));
     phantoms->setObjectName(QStringLiteral("phantomMenu"));
     const std::pair<QString, QString> builtins[] = {
-        {tr("Shepp–Logan Head (256³)"), QStringLiteral("phantom:shepp-logan")},
-        {tr("Spherical Shell (128³)"), QStringLiteral("phantom:shell:128")},
-        {tr("Hydrogen Orbital (128³)"), QStringLiteral("phantom:orbital:128")},
+        { tr("Shepp–Logan Head (256³)"), QStringLiteral("phantom:shepp-logan") },
+        { tr("Spherical Shell (128³)"), QStringLiteral("phantom:shell:128") },
+        { tr("Hydrogen Orbital (128³)"), QStringLiteral("phantom:orbital:128") },
     };
     for (const auto &[label, source] : builtins) {
         QAction *a = phantoms->addAction(label, this, [this, s = source] { openVolume(s); });
@@ -184,9 +185,9 @@ void MainWindow::createMenus()
     controls->setShortcut(QKeySequence::HelpContents);
     QAction *about = help->addAction(tr("&About Palpate"), this, [this] {
         QMessageBox::about(this, tr("About Palpate"),
-                           tr("<b>Palpate %1</b><p>Inspect CT and MRI volumes with GPU ray casting and deform them "
-                              "interactively with 3D ChainMail on a displacement texture.</p>")
-                               .arg(QStringLiteral(PALPATE_VERSION)));
+            tr("<b>Palpate %1</b><p>Inspect CT and MRI volumes with GPU ray casting and deform them "
+               "interactively with 3D ChainMail on a displacement texture.</p>")
+                .arg(QStringLiteral(PALPATE_VERSION)));
     });
     about->setObjectName(QStringLiteral("actionAbout"));
 }
@@ -201,11 +202,12 @@ void MainWindow::createStatusBar()
     // The slice views' cursor read-out: position, voxel and value, displayed and at the tissue's rest position.
     auto *info = new CursorInfo(this);
     statusBar()->addWidget(info, 2);
-    for (SliceOrientation o : {SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal}) {
+    for (SliceOrientation o : { SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal }) {
         SliceView *s = m_layout->sliceView(o);
         connect(s, &SliceView::cursorMoved, info, [this, s, info](const glm::dvec3 &lps) {
             if (const ConstVolumePtr v = m_workspace->volume())
-                info->showSample(CursorInfo::sample(*v, &m_workspace->deformation().field(), s->inverseIterations(), lps));
+                info->showSample(
+                    CursorInfo::sample(*v, &m_workspace->deformation().field(), s->inverseIterations(), lps));
         });
         connect(s, &SliceView::cursorLeft, info, &CursorInfo::clearSample);
     }
@@ -213,22 +215,23 @@ void MainWindow::createStatusBar()
     statusBar()->addPermanentWidget(m_noticeLabel);
     connect(m_view, &VolumeView::noticeChanged, m_noticeLabel, &QLabel::setText);
     // A GL failure (out of GPU memory, a shader that does not build) is shown, and the app keeps running.
-    connect(m_view, &VolumeView::glError, m_noticeLabel, [this](const QString &why) { m_noticeLabel->setText(tr("3D view: %1").arg(why)); });
+    connect(m_view, &VolumeView::glError, m_noticeLabel,
+        [this](const QString &why) { m_noticeLabel->setText(tr("3D view: %1").arg(why)); });
 }
 
 void MainWindow::showOpenFileDialog()
 {
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Open Volume"), QFileInfo(m_workspace->source()).absolutePath(),
-        tr("Volumes (*.raw *.den *.dat *.nrrd *.nhdr *.nii *.nii.gz *.hdr *.dcm *.ima DICOMDIR);;All files (*)"));
+    const QString path
+        = QFileDialog::getOpenFileName(this, tr("Open Volume"), QFileInfo(m_workspace->source()).absolutePath(),
+            tr("Volumes (*.raw *.den *.dat *.nrrd *.nhdr *.nii *.nii.gz *.hdr *.dcm *.ima DICOMDIR);;All files (*)"));
     if (!path.isEmpty())
         openVolume(path);
 }
 
 void MainWindow::showOpenFolderDialog()
 {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Open DICOM Folder"),
-                                                          QFileInfo(m_workspace->source()).absolutePath());
+    const QString dir = QFileDialog::getExistingDirectory(
+        this, tr("Open DICOM Folder"), QFileInfo(m_workspace->source()).absolutePath());
     if (!dir.isEmpty())
         openVolume(dir);
 }
@@ -244,7 +247,7 @@ bool MainWindow::openVolume(const QString &path, const LoadOptions &options)
     if (!result.ok()) {
         m_lastError = result.message();
         QMessageBox box(QMessageBox::Warning, tr("Cannot open volume"),
-                        tr("Palpate could not open the volume; the current one is kept."), QMessageBox::Ok, this);
+            tr("Palpate could not open the volume; the current one is kept."), QMessageBox::Ok, this);
         box.setObjectName(QStringLiteral("openErrorBox"));
         box.setInformativeText(result.message());
         box.exec();
@@ -253,7 +256,7 @@ bool MainWindow::openVolume(const QString &path, const LoadOptions &options)
     applyLoadResult(result, path, used);
     if (!result.warnings.isEmpty()) {
         QMessageBox box(QMessageBox::Information, tr("Volume loaded with warnings"),
-                        result.warnings.join(QLatin1Char('\n')), QMessageBox::Ok, this);
+            result.warnings.join(QLatin1Char('\n')), QMessageBox::Ok, this);
         box.setObjectName(QStringLiteral("openWarningBox"));
         box.exec();
     }

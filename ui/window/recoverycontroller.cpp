@@ -116,14 +116,14 @@ RecoveryController::Answer RecoveryController::askWithMessageBox(const RecoveryS
 {
     const QString name = s.source.startsWith(u"phantom:") ? s.source : QFileInfo(s.source).fileName();
     const int strokes = s.deformation.strokes.userStrokeCount();
-    const QString work = strokes == 1 ? tr("1 stroke")
-                         : strokes > 1 ? tr("%1 strokes").arg(strokes)
-                         : !s.deformation.field.isZero() ? tr("a deformation")
-                                                         : tr("an edited transfer function");
+    const QString work = strokes == 1   ? tr("1 stroke")
+        : strokes > 1                   ? tr("%1 strokes").arg(strokes)
+        : !s.deformation.field.isZero() ? tr("a deformation")
+                                        : tr("an edited transfer function");
     QMessageBox box(QMessageBox::Question, tr("Restore unsaved work?"),
-                    tr("Palpate did not exit cleanly. Restore the work on %1 (%2) from %3?")
-                        .arg(name, work, QFileInfo(folder).lastModified().toString(Qt::TextDate)),
-                    QMessageBox::NoButton, m_window);
+        tr("Palpate did not exit cleanly. Restore the work on %1 (%2) from %3?")
+            .arg(name, work, QFileInfo(folder).lastModified().toString(Qt::TextDate)),
+        QMessageBox::NoButton, m_window);
     box.setObjectName(QStringLiteral("recoveryPrompt"));
     box.setInformativeText(tr("The volume is loaded again from %1.").arg(s.source));
     QPushButton *restoreButton = box.addButton(tr("&Restore"), QMessageBox::AcceptRole);

@@ -35,12 +35,12 @@ QMenu *createViewMenu(QWidget *parent, VolumeView *view)
         StandardView view;
         Qt::Key key;
     } standard[] = {
-        {"&Anterior", "actionViewAnterior", StandardView::Anterior, Qt::Key_1},
-        {"&Posterior", "actionViewPosterior", StandardView::Posterior, Qt::Key_2},
-        {"&Left", "actionViewLeft", StandardView::Left, Qt::Key_3},
-        {"&Right", "actionViewRight", StandardView::Right, Qt::Key_4},
-        {"&Superior", "actionViewSuperior", StandardView::Superior, Qt::Key_5},
-        {"&Inferior", "actionViewInferior", StandardView::Inferior, Qt::Key_6},
+        { "&Anterior", "actionViewAnterior", StandardView::Anterior, Qt::Key_1 },
+        { "&Posterior", "actionViewPosterior", StandardView::Posterior, Qt::Key_2 },
+        { "&Left", "actionViewLeft", StandardView::Left, Qt::Key_3 },
+        { "&Right", "actionViewRight", StandardView::Right, Qt::Key_4 },
+        { "&Superior", "actionViewSuperior", StandardView::Superior, Qt::Key_5 },
+        { "&Inferior", "actionViewInferior", StandardView::Inferior, Qt::Key_6 },
     };
     for (const auto &s : standard) {
         QAction *a = menu->addAction(QObject::tr(s.text), view, [view, v = s.view] { view->setStandardView(v); });
@@ -51,10 +51,10 @@ QMenu *createViewMenu(QWidget *parent, VolumeView *view)
     reset->setObjectName(QStringLiteral("actionResetCamera"));
     reset->setShortcut(QKeySequence(Qt::Key_Home));
     addToggle(menu, QObject::tr("&Orthographic Projection"), QStringLiteral("actionOrthographic"),
-              view->camera().orthographic, [view](bool on) {
-                  view->camera().orthographic = on;
-                  view->cameraChanged();
-              });
+        view->camera().orthographic, [view](bool on) {
+            view->camera().orthographic = on;
+            view->cameraChanged();
+        });
     menu->addSeparator();
 
     QMenu *blend = menu->addMenu(QObject::tr("&Blend Mode"));
@@ -66,11 +66,11 @@ QMenu *createViewMenu(QWidget *parent, VolumeView *view)
         const char *name;
         BlendMode mode;
     } modes[] = {
-        {"&Composite", "actionBlendComposite", BlendMode::Composite},
-        {"&Maximum Intensity (MIP)", "actionBlendMip", BlendMode::Maximum},
-        {"M&inimum Intensity (MinIP)", "actionBlendMinip", BlendMode::Minimum},
-        {"&Average", "actionBlendAverage", BlendMode::Average},
-        {"&Isosurface", "actionBlendIso", BlendMode::Isosurface},
+        { "&Composite", "actionBlendComposite", BlendMode::Composite },
+        { "&Maximum Intensity (MIP)", "actionBlendMip", BlendMode::Maximum },
+        { "M&inimum Intensity (MinIP)", "actionBlendMinip", BlendMode::Minimum },
+        { "&Average", "actionBlendAverage", BlendMode::Average },
+        { "&Isosurface", "actionBlendIso", BlendMode::Isosurface },
     };
     for (const auto &m : modes) {
         QAction *a = blend->addAction(QObject::tr(m.text));
@@ -91,12 +91,13 @@ QMenu *createViewMenu(QWidget *parent, VolumeView *view)
         };
     };
     const RenderSettings &rs = view->renderSettings();
-    QAction *shading = addToggle(menu, QObject::tr("&Shading"), QStringLiteral("actionShading"), rs.shading,
-                                 setting(&RenderSettings::shading));
+    QAction *shading = addToggle(
+        menu, QObject::tr("&Shading"), QStringLiteral("actionShading"), rs.shading, setting(&RenderSettings::shading));
     shading->setShortcut(QKeySequence(Qt::Key_L));
-    addToggle(menu, QObject::tr("Ray &Jitter"), QStringLiteral("actionJitter"), rs.jitter, setting(&RenderSettings::jitter));
+    addToggle(
+        menu, QObject::tr("Ray &Jitter"), QStringLiteral("actionJitter"), rs.jitter, setting(&RenderSettings::jitter));
     addToggle(menu, QObject::tr("&Empty-Space Skipping"), QStringLiteral("actionSkipping"), rs.emptySpaceSkipping,
-              setting(&RenderSettings::emptySpaceSkipping));
+        setting(&RenderSettings::emptySpaceSkipping));
     return menu;
 }
 

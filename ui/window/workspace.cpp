@@ -20,7 +20,8 @@ void Workspace::setVolume(VolumePtr volume, const QString &source, const LoadOpt
     m_undo.clear();
     m_tf = m_volume ? initialTransferFunction(*m_volume) : TransferFunction();
     if (m_volume) {
-        m_deformation.setVolume(m_volume->geometry(), DeformationGrid::nodeCountsFor(m_volume->geometry(), m_defaultGridNodes));
+        m_deformation.setVolume(
+            m_volume->geometry(), DeformationGrid::nodeCountsFor(m_volume->geometry(), m_defaultGridNodes));
         m_deformation.setMaterialSource(m_volume, m_tf);
     }
     Q_EMIT volumeChanged(m_volume);
@@ -46,15 +47,16 @@ void Workspace::emitDelta(const DeformationDelta &delta)
         Q_EMIT deformationChanged(delta.dirtyMin, delta.dirtyMax);
 }
 
-DeformationDelta Workspace::grab(const glm::dvec3 &materialPointBoxMm, double radiusMm, const glm::dvec3 &dragMm, double influenceMm)
+DeformationDelta Workspace::grab(
+    const glm::dvec3 &materialPointBoxMm, double radiusMm, const glm::dvec3 &dragMm, double influenceMm)
 {
     DeformationDelta d = m_deformation.grab(materialPointBoxMm, radiusMm, dragMm, influenceMm);
     emitDelta(d);
     return d;
 }
 
-DeformationDelta Workspace::push(const glm::dvec3 &centreBoxMm, double radiusMm, double influenceMm, const glm::dvec3 &directionBox,
-                                 const std::optional<glm::dvec3> &anchorBoxMm)
+DeformationDelta Workspace::push(const glm::dvec3 &centreBoxMm, double radiusMm, double influenceMm,
+    const glm::dvec3 &directionBox, const std::optional<glm::dvec3> &anchorBoxMm)
 {
     DeformationDelta d = m_deformation.push(centreBoxMm, radiusMm, influenceMm, directionBox, anchorBoxMm);
     emitDelta(d);

@@ -39,15 +39,16 @@ public:
     // The deformation of the current volume. Views read its field(); every change goes through the calls
     // below so that deformationChanged() reports the dirty node box (uploaded with glTexSubImage3D).
     const DeformationEngine &deformation() const { return m_deformation; }
-    DeformationDelta grab(const glm::dvec3 &materialPointBoxMm, double radiusMm, const glm::dvec3 &dragMm, double influenceMm = -1.0);
+    DeformationDelta grab(
+        const glm::dvec3 &materialPointBoxMm, double radiusMm, const glm::dvec3 &dragMm, double influenceMm = -1.0);
     DeformationDelta push(const glm::dvec3 &centreBoxMm, double radiusMm, double influenceMm = -1.0,
-                          const glm::dvec3 &directionBox = glm::dvec3(0.0), const std::optional<glm::dvec3> &anchorBoxMm = std::nullopt);
+        const glm::dvec3 &directionBox = glm::dvec3(0.0), const std::optional<glm::dvec3> &anchorBoxMm = std::nullopt);
     DeformationDelta settle(const std::vector<std::int64_t> &nodes); // a stroke's relaxation after release
     // A scripted stroke through the engine as the probe tools play it (StrokePlayer); the caller makes it an
     // undo step.
     StrokePlayer::Played playStroke(const ScriptedStroke &stroke);
     DeformationDelta resetDeformation();
-    void applyDeformationDelta(const DeformationDelta &delta);  // redo
+    void applyDeformationDelta(const DeformationDelta &delta); // redo
     void revertDeformationDelta(const DeformationDelta &delta); // undo
     // Resamples the field onto another node grid (the whole field changes: deformationReplaced()).
     void setDeformationResolution(const glm::ivec3 &nodes);
