@@ -18,7 +18,7 @@ struct RaycastFeatures
     BlendMode blend = BlendMode::Composite;
     bool shading = false;
     bool deform = false;
-    int inverseIterations = 5;
+    int inverseIterations = 6;
     bool neighbours = false; // shading from NeighbourTextures (at the rest position when deformed)
     bool skipping = false;
     bool jitter = false;

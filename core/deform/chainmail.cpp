@@ -9,12 +9,6 @@
 
 namespace palpate {
 
-namespace {
-// Rounds of sweeps before an inhomogeneous solve hands over to the Dijkstra wave (both are exact; the wave
-// is cheaper when the stiffness makes paths wind).
-constexpr int maxSweepRounds = 24;
-} // namespace
-
 void ChainMail::configure(const glm::ivec3 &nodes, const glm::dvec3 &nodeSpacingMm, const ChainMailParams &params)
 {
     m_nodes = nodes;
@@ -50,28 +44,10 @@ void ChainMail::setClasses(std::vector<TissueClass> classes)
 
 void ChainMail::updateBase()
 {
-    std::size_t count[tissueClassCount] = {};
-    if (m_class.empty())
-        count[std::size_t(TissueClass::Soft)] = 1;
-    for (TissueClass c : m_class)
-        ++count[std::size_t(c)];
     for (int k = 0; k < 3; ++k)
         for (int a = 0; a < 3; ++a)
-            for (int s = 0; s < 2; ++s) {
-                const int kind = kindOf(a, s ? 1 : -1, k);
-                m_base[k][a][s] = m_h[a] * m_lim[std::size_t(m_uniformClass)][kind];
-                // The sweeps' first box: the reach through the commonest class that gives way at all. Where a
-                // stiffer class carries the move further, the box grows at the face the wave arrives at; starting
-                // from the stiffest class instead made every box the whole grid (a stiff node anywhere).
-                std::size_t most = 0;
-                double slack = 0.0;
-                for (int c = 0; c < tissueClassCount; ++c)
-                    if (count[c] > most && m_lim[c][kind] > 0.0) {
-                        most = count[c];
-                        slack = m_lim[c][kind];
-                    }
-                m_reach[k][a][s] = m_h[a] * slack;
-            }
+            for (int s = 0; s < 2; ++s)
+                m_base[k][a][s] = m_h[a] * m_lim[std::size_t(m_uniformClass)][kindOf(a, s ? 1 : -1, k)];
 }
 
 void ChainMail::setPinned(std::vector<std::uint8_t> pinned)
@@ -95,101 +71,154 @@ bool ChainMail::solve(DisplacementField &field, const std::vector<Seed> &seeds, 
         m_seedStart[i] = field.at(seeds[i].node);
     bool ok = true;
     for (int k = 0; k < 3 && ok; ++k) {
-        SweepResult r = sweepWave<true>(field, k, seeds, recorder);
-        ok = r == SweepResult::NotConverged ? wave<true>(field, k, seeds, recorder) : r == SweepResult::Done;
+        ok = (m_uniform && sweepWave<true>(field, k, seeds, recorder) == SweepResult::Done)
+            || limitedWave<true>(field, k, seeds, recorder);
         if (!ok)
             break;
-        r = sweepWave<false>(field, k, seeds, recorder);
-        ok = r == SweepResult::NotConverged ? wave<false>(field, k, seeds, recorder) : r == SweepResult::Done;
+        ok = (m_uniform && sweepWave<false>(field, k, seeds, recorder) == SweepResult::Done)
+            || limitedWave<false>(field, k, seeds, recorder);
     }
     field.touch(recorder.dirtyMin(), recorder.dirtyMax());
     return ok;
 }
 
-template<bool Raise> bool ChainMail::sweepBox(int k, const glm::ivec3 &lo, const glm::ivec3 &hi)
+template<bool Raise>
+bool ChainMail::limitedWave(DisplacementField &field, int k, const std::vector<Seed> &seeds, DeltaRecorder &recorder)
+{
+    m_violations.clear();
+    m_waveLog.clear();
+    if (wave<Raise>(field, k, seeds, recorder, &m_violations))
+        return true;
+    // Held nodes would move. Undo this wave, then lower each seed to the most the held nodes allow, the
+    // envelope min over held p of (u_p + dist(p -> seed)): raised no further, no path from it lifts a held node.
+    std::vector<glm::vec3> &u = field.mutableValues();
+    for (const auto &[node, old] : m_waveLog)
+        u[std::size_t(node)][k] = old;
+    const std::uint32_t region = m_wave;
+    if (!envelope<Raise>(k, region))
+        return false;
+    const std::uint32_t env = m_wave;
+    // Below the envelope by a margin far above double rounding, so the held nodes see no move at all.
+    constexpr double margin = 1e-4;
+    m_limited = seeds;
+    for (std::size_t si = 0; si < seeds.size(); ++si) {
+        const std::size_t n = std::size_t(seeds[si].node);
+        if (m_done[n] != env)
+            continue;
+        const double start = m_seedStart[si][k];
+        const double t = m_limited[si].target[k];
+        if (Raise && t > start)
+            m_limited[si].target[k] = float(std::max(start, std::min(t, m_best[n] - margin)));
+        else if (!Raise && t < start)
+            m_limited[si].target[k] = float(std::min(start, std::max(t, m_best[n] + margin)));
+    }
+    m_waveLog.clear();
+    return wave<Raise>(field, k, m_limited, recorder, nullptr);
+}
+
+template<bool Raise> bool ChainMail::envelope(int k, std::uint32_t region)
+{
+    // The mirror of wave(): from the held nodes a raise would have moved, at their values, through the nodes that
+    // raise reached (a path that leaves them cannot lift a held node: the field before already met every link).
+    auto better = [](double cand, double cur) { return Raise ? cand < cur : cand > cur; };
+    auto cmp = [](const HeapEntry &x, const HeapEntry &y) { return x.key > y.key; };
+    if (++m_wave == 0)
+        return false; // the stamps wrapped: the caller falls back to scaling the whole operation
+    const std::uint32_t w = m_wave;
+    m_heap.clear();
+    const std::int64_t sx = m_nodes.x;
+    for (const Violation &p : m_violations) {
+        const std::size_t i = std::size_t(p.node);
+        if (m_seen[i] == w && !better(p.value, m_best[i]))
+            continue;
+        m_seen[i] = w;
+        m_best[i] = p.value;
+        m_heap.push_back({ Raise ? p.value : -p.value, std::int32_t(p.node), std::uint16_t(p.node % sx),
+            std::uint16_t((p.node / sx) % m_nodes.y), std::uint16_t(p.node / (sx * m_nodes.y)) });
+    }
+    std::make_heap(m_heap.begin(), m_heap.end(), cmp);
+    const std::int64_t stride[3] = { 1, sx, sx * m_nodes.y };
+    while (!m_heap.empty()) {
+        std::pop_heap(m_heap.begin(), m_heap.end(), cmp);
+        const HeapEntry e = m_heap.back();
+        m_heap.pop_back();
+        const std::size_t j = std::size_t(e.node);
+        const double v = Raise ? e.key : -e.key;
+        if (m_done[j] == w || v != m_best[j])
+            continue;
+        m_done[j] = w;
+        const int c[3] = { e.x, e.y, e.z };
+        for (int a = 0; a < 3; ++a) {
+            for (int sign = -1; sign <= 1; sign += 2) {
+                const int ca = c[a] + sign;
+                if (ca < 0 || ca >= m_nodes[a])
+                    continue;
+                const std::int64_t nb = e.node + sign * stride[a];
+                const std::size_t ni = std::size_t(nb);
+                if (m_done[ni] != region)
+                    continue; // final here already, or not reached by the raise
+                // Raise: u_nb <= u_j + slack(j -> nb) bounds nb from above; lower: the mirror.
+                const double cand = Raise ? v + slack(e.node, nb, a, sign, k) : v - slack(nb, e.node, a, -sign, k);
+                if (m_seen[ni] == w && !better(cand, m_best[ni]))
+                    continue;
+                m_seen[ni] = w;
+                m_best[ni] = cand;
+                HeapEntry ne { Raise ? cand : -cand, std::int32_t(nb), e.x, e.y, e.z };
+                (a == 0 ? ne.x : a == 1 ? ne.y : ne.z) = std::uint16_t(ca);
+                m_heap.push_back(ne);
+                std::push_heap(m_heap.begin(), m_heap.end(), cmp);
+            }
+        }
+    }
+    return true;
+}
+
+template<bool Raise> void ChainMail::sweepBox(int k, const glm::ivec3 &lo, const glm::ivec3 &hi)
 {
     const glm::ivec3 B = hi - lo + 1;
     const std::int64_t bs[3] = { 1, B.x, std::int64_t(B.x) * B.y };
     float *V = m_box.data();
-    const std::uint8_t *S = m_uniform ? nullptr : m_boxClass.data();
-    bool changed = false;
-    // The slack of a link between two classes (the softer one's limits), per step direction.
-    float table[tissueClassCount * tissueClassCount];
-    auto fillTable = [&](int a, int sign) {
-        const int kind = kindOf(a, sign, k);
-        for (int c1 = 0; c1 < tissueClassCount; ++c1)
-            for (int c2 = 0; c2 < tissueClassCount; ++c2)
-                table[c1 * tissueClassCount + c2] = float(m_h[a] * m_lim[std::min(c1, c2)][kind]);
-    };
     // One step of the running max (min): dst = max(dst, src - w), over n contiguous values when the link
     // runs along y or z (so it vectorises), or one value along x.
-    auto step
-        = [&](float *dst, const float *src, const std::uint8_t *cd, const std::uint8_t *cs, std::int64_t n, float w) {
-              if (!S) {
-                  for (std::int64_t j = 0; j < n; ++j) {
-                      const float cand = Raise ? src[j] - w : src[j] + w;
-                      dst[j] = Raise ? std::max(dst[j], cand) : std::min(dst[j], cand);
-                  }
-                  return;
-              }
-              bool ch = false;
-              for (std::int64_t j = 0; j < n; ++j) {
-                  const float ww = table[cd[j] * tissueClassCount + cs[j]];
-                  const float cand = Raise ? src[j] - ww : src[j] + ww;
-                  const bool better = Raise ? cand > dst[j] : cand < dst[j];
-                  dst[j] = better ? cand : dst[j];
-                  ch |= better;
-              }
-              changed |= ch;
-          };
+    auto step = [](float *dst, const float *src, std::int64_t n, float w) {
+        for (std::int64_t j = 0; j < n; ++j) {
+            const float cand = Raise ? src[j] - w : src[j] + w;
+            dst[j] = Raise ? std::max(dst[j], cand) : std::min(dst[j], cand);
+        }
+    };
     for (int a = 0; a < 3; ++a) {
         if (B[a] < 2)
             continue;
-        // Forward (from i-1 to i) and backward (from i+1 to i) link slacks; see wave() for the directions.
+        // Forward (from i-1 to i) and backward (from i+1 to i) link slacks; see wave() for the directions:
+        // forward steps go from i-1 to i, the link's far node is i, so raising checks its compression (sign -1
+        // from i's side) and lowering its stretch; backward steps the mirror.
         const float wf = float(Raise ? m_base[k][a][0] : m_base[k][a][1]);
         const float wb = float(Raise ? m_base[k][a][1] : m_base[k][a][0]);
-        // Forward steps go from i-1 to i: the link's far node is i, so raising checks its compression
-        // (sign -1 from i's side) and lowering its stretch; backward steps the mirror.
-        const int fwdSign = Raise ? -1 : 1;
-        if (a == 0 && !S) {
+        if (a == 0) {
             // Each row is a dependency chain (max after subtract); run eight rows side by side so the chains
             // overlap instead of waiting on each other.
             constexpr int lanes = 8;
             const std::int64_t rows = std::int64_t(B.y) * B.z;
-            const float wwf = wf, wwb = wb;
             std::int64_t r = 0;
             for (; r + lanes <= rows; r += lanes) {
                 float *line = V + r * B.x;
                 for (int i = 1; i < B.x; ++i)
                     for (int l = 0; l < lanes; ++l) {
                         float *p = line + l * B.x + i;
-                        *p = Raise ? std::max(*p, p[-1] - wwf) : std::min(*p, p[-1] + wwf);
+                        *p = Raise ? std::max(*p, p[-1] - wf) : std::min(*p, p[-1] + wf);
                     }
                 for (int i = B.x - 2; i >= 0; --i)
                     for (int l = 0; l < lanes; ++l) {
                         float *p = line + l * B.x + i;
-                        *p = Raise ? std::max(*p, p[1] - wwb) : std::min(*p, p[1] + wwb);
+                        *p = Raise ? std::max(*p, p[1] - wb) : std::min(*p, p[1] + wb);
                     }
             }
             for (; r < rows; ++r) {
                 float *line = V + r * B.x;
                 for (int i = 1; i < B.x; ++i)
-                    step(line + i, line + i - 1, nullptr, nullptr, 1, wf);
+                    step(line + i, line + i - 1, 1, wf);
                 for (int i = B.x - 2; i >= 0; --i)
-                    step(line + i, line + i + 1, nullptr, nullptr, 1, wb);
-            }
-            continue;
-        }
-        if (a == 0) {
-            for (std::int64_t r = 0; r < std::int64_t(B.y) * B.z; ++r) {
-                float *line = V + r * B.x;
-                const std::uint8_t *sl = S + r * B.x;
-                fillTable(a, fwdSign);
-                for (int i = 1; i < B.x; ++i)
-                    step(line + i, line + i - 1, sl + i, sl + i - 1, 1, wf);
-                fillTable(a, -fwdSign);
-                for (int i = B.x - 2; i >= 0; --i)
-                    step(line + i, line + i + 1, sl + i, sl + i + 1, 1, wb);
+                    step(line + i, line + i + 1, 1, wb);
             }
             continue;
         }
@@ -199,20 +228,12 @@ template<bool Raise> bool ChainMail::sweepBox(int k, const glm::ivec3 &lo, const
         const std::int64_t st = bs[a];
         for (int o = 0; o < outer; ++o) {
             float *base = V + (a == 1 ? o * bs[2] : 0);
-            const std::uint8_t *sbase = S ? S + (a == 1 ? o * bs[2] : 0) : nullptr;
-            if (S)
-                fillTable(a, fwdSign);
             for (int i = 1; i < B[a]; ++i)
-                step(base + i * st, base + (i - 1) * st, sbase ? sbase + i * st : nullptr,
-                    sbase ? sbase + (i - 1) * st : nullptr, run, wf);
-            if (S)
-                fillTable(a, -fwdSign);
+                step(base + i * st, base + (i - 1) * st, run, wf);
             for (int i = B[a] - 2; i >= 0; --i)
-                step(base + i * st, base + (i + 1) * st, sbase ? sbase + i * st : nullptr,
-                    sbase ? sbase + (i + 1) * st : nullptr, run, wb);
+                step(base + i * st, base + (i + 1) * st, run, wb);
         }
     }
-    return changed;
 }
 
 template<bool Raise>
@@ -239,12 +260,11 @@ ChainMail::SweepResult ChainMail::sweepWave(
     }
     if (!any)
         return SweepResult::Done;
-    // The box the move can reach through the least slack of the classes present (exact for one class; where
-    // stiffer links carry it further, the face check below grows the box).
+    // The box the move can reach through the links (the face check below only guards against rounding).
     glm::ivec3 lo, hi;
     for (int a = 0; a < 3; ++a) {
-        const double wHigh = Raise ? m_reach[k][a][0] : m_reach[k][a][1];
-        const double wLow = Raise ? m_reach[k][a][1] : m_reach[k][a][0];
+        const double wHigh = Raise ? m_base[k][a][0] : m_base[k][a][1];
+        const double wLow = Raise ? m_base[k][a][1] : m_base[k][a][0];
         // Reach in nodes, clamped before the int conversion (a near-zero slack would overflow it).
         auto reach = [&](double w) { return int(std::min(std::ceil(maxMove / w), double(m_nodes[a]))); };
         lo[a] = wLow > 0.0 ? std::max(0, slo[a] - reach(wLow) - 1) : 0;
@@ -259,16 +279,12 @@ ChainMail::SweepResult ChainMail::sweepWave(
         bs[1] = B.x;
         bs[2] = std::int64_t(B.x) * B.y;
         m_box.resize(std::size_t(bs[2] * B.z));
-        if (!m_uniform)
-            m_boxClass.resize(m_box.size());
         std::size_t b = 0;
         for (int z = 0; z < B.z; ++z)
             for (int y = 0; y < B.y; ++y) {
                 const std::size_t g0 = global(0, y, z);
                 for (int x = 0; x < B.x; ++x, ++b) {
                     m_box[b] = u[g0 + std::size_t(x)][k];
-                    if (!m_uniform)
-                        m_boxClass[b] = std::uint8_t(m_class[g0 + std::size_t(x)]);
                 }
             }
         for (std::size_t si = 0; si < seeds.size(); ++si) {
@@ -280,11 +296,7 @@ ChainMail::SweepResult ChainMail::sweepWave(
             if (better(t, v))
                 v = float(t);
         }
-        bool converged = false;
-        for (int round = 0; round < maxSweepRounds && !converged; ++round)
-            converged = !sweepBox<Raise>(k, lo, hi) || m_uniform;
-        if (!converged)
-            return SweepResult::NotConverged;
+        sweepBox<Raise>(k, lo, hi);
         // Grow the box past any face (inside the grid) where the wave arrived: it may go on beyond.
         bool grow = false;
         for (int a = 0; a < 3; ++a) {
@@ -315,7 +327,17 @@ ChainMail::SweepResult ChainMail::sweepWave(
         if (!grow)
             break;
     }
+    // A held node that would move: write nothing, so that the wave can limit the seeds from an unchanged field.
     std::size_t b = 0;
+    for (int z = 0; z < B.z; ++z)
+        for (int y = 0; y < B.y; ++y) {
+            const std::size_t g0 = global(0, y, z);
+            for (int x = 0; x < B.x; ++x, ++b)
+                if (m_box[b] != u[g0 + std::size_t(x)][k]
+                    && isPinnedAt(g0 + std::size_t(x), lo.x + x, lo.y + y, lo.z + z, k))
+                    return SweepResult::PinnedHit;
+        }
+    b = 0;
     glm::ivec3 dlo(INT_MAX), dhi(-1);
     for (int z = 0; z < B.z; ++z)
         for (int y = 0; y < B.y; ++y) {
@@ -325,11 +347,6 @@ ChainMail::SweepResult ChainMail::sweepWave(
                 const float nv = m_box[b];
                 if (nv == u[g][k])
                     continue;
-                if (isPinnedAt(g, lo.x + x, lo.y + y, lo.z + z, k)) {
-                    if (dhi.x >= 0) // nothing written yet: dlo is still INT_MAX
-                        recorder.extendDirtyBox(dlo + lo, dhi + lo);
-                    return SweepResult::PinnedHit;
-                }
                 recorder.note(std::int64_t(g), u[g]);
                 u[g][k] = nv;
                 dlo = glm::min(dlo, glm::ivec3(x, y, z));
@@ -342,7 +359,8 @@ ChainMail::SweepResult ChainMail::sweepWave(
 }
 
 template<bool Raise>
-bool ChainMail::wave(DisplacementField &field, int k, const std::vector<Seed> &seeds, DeltaRecorder &recorder)
+bool ChainMail::wave(DisplacementField &field, int k, const std::vector<Seed> &seeds, DeltaRecorder &recorder,
+    std::vector<Violation> *violations)
 {
     std::vector<glm::vec3> &u = field.mutableValues();
     // Raising wants the largest value first (it is final), lowering the smallest: key = -value or value.
@@ -381,10 +399,16 @@ bool ChainMail::wave(DisplacementField &field, int k, const std::vector<Seed> &s
         if (m_done[j] == w || v != m_best[j])
             continue; // already final, or a stale entry superseded by a better one
         m_done[j] = w;
-        if (isPinnedAt(j, e.x, e.y, e.z, k))
-            return false;
+        if (isPinnedAt(j, e.x, e.y, e.z, k)) {
+            if (!violations)
+                return false;
+            violations->push_back({ e.node, double(u[j][k]) }); // it holds: the wave goes no further here
+            continue;
+        }
         recorder.note(e.node, u[j]);
         recorder.extendDirtyBox(glm::ivec3(e.x, e.y, e.z), glm::ivec3(e.x, e.y, e.z));
+        if (violations)
+            m_waveLog.push_back({ e.node, u[j][k] });
         u[j][k] = float(v);
         const int c[3] = { e.x, e.y, e.z };
         for (int a = 0; a < 3; ++a) {
@@ -410,7 +434,7 @@ bool ChainMail::wave(DisplacementField &field, int k, const std::vector<Seed> &s
             }
         }
     }
-    return true;
+    return !violations || violations->empty();
 }
 
 void ChainMail::relax(DisplacementField &field, const std::vector<std::int64_t> &nodes,

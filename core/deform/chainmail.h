@@ -23,11 +23,16 @@ namespace palpate {
 // stops the wave (the previous state already met every link). Lowering is the mirror image. Every node
 // moves at most once per wave and every link holds afterwards (up to float rounding of the stored values).
 //
-// The same function is computed faster by sweeps: within a node box around the seeds, running max (min)
-// passes forward and backward along x, then y, then z. For uniform stiffness the weighted-L1 path metric is
-// separable and one round is exact; otherwise rounds repeat until nothing changes (a label-correcting solve
-// of the same constraints), and after a bounded number of rounds the Dijkstra wave takes over. The box starts
-// at the reach of the largest move through the softest links and grows wherever the wave touches its faces.
+// For uniform stiffness the same function is computed faster by sweeps: within the node box the largest move can
+// reach, running max (min) passes forward and backward along x, then y, then z; the weighted-L1 path metric is
+// separable, so one round is exact. With mixed classes the wave alone runs: it visits only the nodes that move,
+// where rounds of sweeps over a box (tried before) paid for the whole box many times over while paths wound
+// around stiff tissue and bone (README, "Palpation").
+//
+// Saturation: a held node (pinned, on a face, anchored) the wave would move stops the seeds instead. The seeds
+// are lowered to the envelope min over held p of (u_p + dist(p -> seed)), the most the links to the held nodes
+// allow (a second wave, from the held nodes the first one reached), and the wave runs again: each seed goes as far
+// as its tissue can follow and stays there, and nothing held moves.
 class ChainMail
 {
 public:
@@ -90,8 +95,10 @@ public:
     }
 
     // Moves each seed's components towards its target (raising where the target is above, lowering where
-    // below) and propagates. Changed nodes are noted in `recorder`. Returns false, with the field partly
-    // changed (restore it from the recorder), when a pinned node would have had to move.
+    // below) and propagates. Where a held node (pinned, on a face, anchored) would have to move, the seeds stop
+    // short: each goes as far as the links to the held nodes allow (saturation). Changed nodes are noted in
+    // `recorder`. Returns false, with the field partly changed (restore it from the recorder), only in the rare
+    // case that this limit could not be found.
     bool solve(DisplacementField &field, const std::vector<Seed> &seeds, DeltaRecorder &recorder);
 
     // Gauss-Seidel smoothing of `nodes` toward the mean of their neighbours (tissue nodes average over tissue
@@ -118,13 +125,27 @@ private:
     }
     void updateBase();
 
-    enum class SweepResult { Done, PinnedHit, NotConverged };
+    enum class SweepResult { Done, PinnedHit };
     template<bool Raise>
     SweepResult sweepWave(
         DisplacementField &field, int component, const std::vector<Seed> &seeds, DeltaRecorder &recorder);
-    template<bool Raise> bool sweepBox(int component, const glm::ivec3 &lo, const glm::ivec3 &hi);
+    template<bool Raise> void sweepBox(int component, const glm::ivec3 &lo, const glm::ivec3 &hi);
+    struct Violation
+    {
+        std::int64_t node;
+        double value; // the held node's value
+    };
+    // The wave from the seeds. A held node it reaches fails it at once, or with `violations` is noted there and
+    // stops the wave on that path (the changed values are logged in m_waveLog for undoing).
     template<bool Raise>
-    bool wave(DisplacementField &field, int component, const std::vector<Seed> &seeds, DeltaRecorder &recorder);
+    bool wave(DisplacementField &field, int component, const std::vector<Seed> &seeds, DeltaRecorder &recorder,
+        std::vector<Violation> *violations = nullptr);
+    // The wave, with each seed lowered (raised) where held nodes would have to move, to the most they allow:
+    // tissue goes as far as its links let it and stays there. False only if it still reaches a held node.
+    template<bool Raise>
+    bool limitedWave(DisplacementField &field, int component, const std::vector<Seed> &seeds, DeltaRecorder &recorder);
+    // Into m_best (stamped m_done == m_wave): the bound the violated held nodes put on each node of `region`.
+    template<bool Raise> bool envelope(int component, std::uint32_t region);
 
     struct HeapEntry
     {
@@ -136,7 +157,6 @@ private:
     glm::ivec3 m_nodes { 0 };
     ChainMailParams m_params;
     double m_base[3][3][2] = {}; // uniform class: [component][link axis][sign < 0, sign > 0], mm
-    double m_reach[3][3][2] = {}; // the slack of the commonest class that gives way, mm (0: none): the first box
     double m_lim[tissueClassCount][3] = {}; // [class][compression, stretch, shear], fractions
     glm::dvec3 m_h { 1.0 };
     std::vector<TissueClass> m_class;
@@ -152,10 +172,12 @@ private:
     std::uint32_t m_wave = 0;
     std::vector<HeapEntry> m_heap;
     std::vector<glm::vec3> m_seedStart;
-    bool m_uniform = true; // every node of one class: one round of axis sweeps is exact
+    std::vector<Violation> m_violations;
+    std::vector<std::pair<std::int64_t, float>> m_waveLog;
+    std::vector<Seed> m_limited;
+    bool m_uniform = true; // every node of one class: the axis sweeps are exact in one round
     TissueClass m_uniformClass = TissueClass::Soft;
     std::vector<float> m_box; // the sweep's values over its node box (float, as stored: one rounding per link)
-    std::vector<std::uint8_t> m_boxClass; // and the classes there, when not uniform
 };
 
 } // namespace palpate

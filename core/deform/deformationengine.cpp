@@ -13,8 +13,8 @@ Q_LOGGING_CATEGORY(lcDeform, "palpate.deform")
 namespace palpate {
 
 namespace {
-// How many halvings of an operation to try when pinned nodes stop it at full strength.
-// Six: the drag that saturates is found to 1/64 of itself, and each try is a whole solve.
+// How many halvings of an operation to try when ChainMail could not limit its seeds (a fallback; each try is a
+// whole solve). Six: the drag that saturates is found to 1/64 of itself.
 constexpr int pinBisectionSteps = 6;
 } // namespace
 
@@ -317,8 +317,26 @@ DeformationDelta DeformationEngine::runOperation(
     m_recorder.begin(m_field.nodeCount());
     std::vector<ChainMail::Seed> seeds = makeSeeds(1.0);
     double scale = 1.0;
-    if (!m_mail.solve(m_field, seeds, m_recorder)) {
-        // Pinned nodes would have to move: find the largest fraction of the operation that leaves them be.
+    bool moved = true; // whether the field may have changed
+    // The seed asked to move farthest: how much of its move it made says how far the operation got.
+    std::size_t lead = 0;
+    for (std::size_t i = 1; i < seeds.size(); ++i)
+        if (glm::length(seeds[i].target - m_field.at(seeds[i].node))
+            > glm::length(seeds[lead].target - m_field.at(seeds[lead].node)))
+            lead = i;
+    const glm::vec3 leadStart = seeds.empty() ? glm::vec3(0.0f) : m_field.at(seeds[lead].node);
+    if (m_mail.solve(m_field, seeds, m_recorder)) {
+        if (!seeds.empty()) {
+            const glm::dvec3 want(seeds[lead].target - leadStart);
+            const glm::dvec3 got(m_field.at(seeds[lead].node) - leadStart);
+            const double ww = glm::dot(want, want);
+            // Seeds stopped short where held nodes would have moved (saturation): below 1, the ring says so.
+            const double f = ww > 0.0 ? std::clamp(glm::dot(got, want) / ww, 0.0, 1.0) : 1.0;
+            scale = f > 0.999 ? 1.0 : f;
+        }
+    } else {
+        // The limit could not be found (see ChainMail::solve): the largest fraction of the whole operation that
+        // leaves the held nodes be.
         m_recorder.restore(m_field);
         double ok = 0.0, bad = 1.0;
         for (int i = 0; i < pinBisectionSteps; ++i) {
@@ -334,6 +352,7 @@ DeformationDelta DeformationEngine::runOperation(
             m_recorder.restore(m_field);
             scale = 0.0;
         }
+        moved = scale > 0.0;
     }
     for (int round = 0; followUp && scale == 1.0 && round < 3; ++round) {
         std::vector<ChainMail::Seed> more = followUp();
@@ -355,14 +374,14 @@ DeformationDelta DeformationEngine::runOperation(
     }
     // settle() keeps the seeds of the last operation that moved anything: a saturated step (scale 0) leaves
     // the probe where the previous one held the tissue.
-    if (scale > 0.0 && !seeds.empty()) {
+    if (moved && !seeds.empty()) {
         m_lastSeeds.clear();
         for (const ChainMail::Seed &s : seeds) {
             m_lastSeeds.push_back(s.node);
             m_strokeSeeds.push_back(s.node);
         }
     }
-    if (m_mail.params().relaxIterations > 0 && scale > 0.0) {
+    if (m_mail.params().relaxIterations > 0 && moved) {
         std::vector<std::int64_t> nodes;
         for (const NodeDelta &d : m_recorder.touched())
             nodes.push_back(d.node);

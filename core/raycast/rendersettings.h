@@ -65,10 +65,10 @@ struct RenderSettings
     double targetFrameMs = 50.0;
 
     // Iterations of phi^-1 per sample in a refined frame: the inverse start s, then Newton steps
-    // (DisplacementField::inverse). 5 meets a fiftieth of a voxel at the tissue limits (README, "Inverse");
-    // interactiveInverseIterations while the tissue is being dragged (a tenth of a voxel).
-    int inverseIterations = 5;
-    int interactiveInverseIterations = 4;
+    // (DisplacementField::inverse). 6 meets a fiftieth of a voxel at the tissue limits with margin (README,
+    // "Inverse"); interactiveInverseIterations while the tissue is being dragged (a tenth of a voxel).
+    int inverseIterations = 6;
+    int interactiveInverseIterations = 5;
 
     glm::vec3 background { 0.0f };
 

@@ -380,6 +380,30 @@ private Q_SLOTS:
                         QCOMPARE(e.field().at(e.field().nodeIndex(a, b, c)), glm::vec3(0.0f));
     }
 
+    void saturatedGrabGoesAsFarAsTheLinksAllow()
+    {
+        // One node three links from the pinned face x = 0, pulled 20 mm towards it: its links can close by
+        // compression * h each, so it stops at exactly 3 * compression * h from rest (every other held node is
+        // farther by shear or diagonal paths), and a longer drag moves it no further.
+        const VolumeGeometry g = cube(40, 1.0);
+        ChainMailParams p;
+        p.pinBorder = true;
+        for (double drag : { 20.0, 40.0 }) {
+            DeformationEngine e(g, 16, p);
+            const glm::dvec3 h = e.field().nodeSpacingMm();
+            const glm::dvec3 at = e.field().nodeRestPosition(3, 8, 8);
+            // No anchoring (an influence beyond the box): only the faces hold.
+            const DeformationDelta d = e.grab(at, 0.5 * h.x, glm::dvec3(-drag, 0.0, 0.0), 100.0);
+            const double limit = 3.0 * p.tissue[std::size_t(TissueClass::Soft)].compression * h.x;
+            const double moved = -double(e.field().at(e.field().nodeIndex(3, 8, 8)).x);
+            qInfo("drag %.0f mm: moved %.4f mm, the links allow %.4f mm", drag, moved, limit);
+            QVERIFY2(std::abs(moved - limit) < 1e-3, qPrintable(QString::number(moved)));
+            QVERIFY(std::abs(d.appliedScale - moved / drag) < 1e-3);
+            QVERIFY(e.maxConstraintViolationMm() <= linkTolMm);
+            QCOMPARE(e.field().at(e.field().nodeIndex(0, 8, 8)), glm::vec3(0.0f));
+        }
+    }
+
     void relaxationSmoothsWithinLimits()
     {
         const VolumeGeometry g = cube(64, 1.0);

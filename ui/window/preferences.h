@@ -17,7 +17,7 @@ struct Preferences
 {
     int gridNodes = 32;
     double targetFrameMs = 50.0;
-    int inverseIterations = 5; // the refined frame's (RenderSettings::inverseIterations)
+    int inverseIterations = 6; // the refined frame's (RenderSettings::inverseIterations)
     QColor background = Qt::black;
     QList<PacsServer> pacsServers;
 
