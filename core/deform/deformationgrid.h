@@ -16,6 +16,10 @@ class DeformationGrid
 public:
     static constexpr int minNodes = 4;
     static constexpr int maxNodes = 128;
+    // Nodes along the longest axis a newly opened volume's grid gets (Preferences can change it). Finer grids
+    // resolve thin bone and dent next to a box face better, but a long saturated drag then costs the interaction
+    // latency goal on a machine without a GPU (README, "Palpation", measured at 32, 48 and 64).
+    static constexpr int defaultNodes = 32;
 
     // Per-axis node counts for a volume: the longest box axis gets `target` nodes and the others as many as
     // keep the node spacing closest to isotropic in mm, each clamped to [minNodes, maxNodes].

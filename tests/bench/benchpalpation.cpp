@@ -6,7 +6,7 @@
 // a push whose sphere (radius 15) reaches 10 mm into the surface: the dent and |u| beyond 60 mm; the inverse's
 // worst residual |phi(phi^-1(y)) - y| over random points of the deformed region per iteration count; step
 // times at 32^3 and 64^3.
-//   palpate-bench palpation [--outdir DIR] [--grid 32] [--phantom-only]
+//   palpate-bench palpation [--outdir DIR] [--grid N (default 32)] [--phantom-only]
 #include "benchregistry.h"
 
 #include "core/deform/deformationengine.h"
@@ -270,7 +270,7 @@ QJsonObject stepTimes(const Subject &s)
 int runPalpation(const QStringList &args)
 {
     QString outdir;
-    int grid = 32;
+    int grid = DeformationGrid::defaultNodes;
     bool phantomOnly = false;
     for (int i = 0; i < args.size(); ++i) {
         if (args[i] == QLatin1String("--outdir") && i + 1 < args.size())
@@ -280,7 +280,8 @@ int runPalpation(const QStringList &args)
         else if (args[i] == QLatin1String("--phantom-only"))
             phantomOnly = true;
         else {
-            std::fprintf(stderr, "usage: palpate-bench palpation [--outdir DIR] [--grid 32] [--phantom-only]\n");
+            std::fprintf(
+                stderr, "usage: palpate-bench palpation [--outdir DIR] [--grid N (default 32)] [--phantom-only]\n");
             return 2;
         }
     }

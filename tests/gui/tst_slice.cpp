@@ -284,7 +284,9 @@ private Q_SLOTS:
         DeformationState folded = f.window.workspace()->deformation().state();
         DisplacementField &u = folded.field;
         const glm::ivec3 mid = u.nodes() / 2;
-        u.set(u.nodeIndex(mid.x, mid.y, mid.z), glm::vec3(float(2.5 * u.nodeSpacingMm().x), 0.0f, 0.0f));
+        // 2.5 node spacings past its +x neighbour's displacement: the node lands beyond that neighbour.
+        const glm::vec3 next = u.at(u.nodeIndex(mid.x + 1, mid.y, mid.z));
+        u.set(u.nodeIndex(mid.x, mid.y, mid.z), next + glm::vec3(float(2.5 * u.nodeSpacingMm().x), 0.0f, 0.0f));
         u.touch();
         QString error;
         // A state file made elsewhere may fold; the view must load it and show where.

@@ -91,7 +91,7 @@ Subject subjectWithSurface(const QString &name)
 
 std::unique_ptr<DeformationEngine> engineFor(Subject &s)
 {
-    auto e = std::make_unique<DeformationEngine>(s.volume->geometry(), 32);
+    auto e = std::make_unique<DeformationEngine>(s.volume->geometry(), DeformationGrid::defaultNodes);
     e->setMaterialSource(s.volume, s.tf);
     const VolumeGeometry &g = s.volume->geometry();
     const glm::dvec3 centre = DeformationGrid::lpsFromBoxMm(g, 0.5 * g.boxSizeMm());
@@ -223,7 +223,10 @@ private Q_SLOTS:
             const double far = maxTissueBeyond(*e, s.surfaceBox, 60.0);
             qInfo("%s: push %.0f mm in: dent %.2f mm, tissue beyond 60 mm at most %.3f mm", qPrintable(name), depth,
                 dent, far);
-            if (depth == 10.0)
+            // The phantom's surface is its skull, bone in its preset and anchored beyond the influence distance: it
+            // may not bend (boneIsRigid), so only the soft layer at its edge gives way, and only the tissue surface
+            // of the synthetic head is held to the 7 mm dent.
+            if (depth == 10.0 && name == QLatin1String("synthetic"))
                 QVERIFY2(dent >= 7.0, qPrintable(QString::number(dent)));
             QVERIFY2(far <= 0.5, qPrintable(QString::number(far)));
         }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "core/deform/deformationgrid.h"
 #include "core/pacs/pacsserver.h"
 
 #include <QColor>
@@ -15,7 +16,7 @@ namespace palpate {
 // servers (kept apart, as "pacs/servers", by PacsServerSettings).
 struct Preferences
 {
-    int gridNodes = 32;
+    int gridNodes = DeformationGrid::defaultNodes;
     double targetFrameMs = 50.0;
     int inverseIterations = 6; // the refined frame's (RenderSettings::inverseIterations)
     QColor background = Qt::black;

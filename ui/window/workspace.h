@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/deform/deformationengine.h"
+#include "core/deform/deformationgrid.h"
 #include "core/deform/strokeplayer.h"
 #include "core/io/loadoptions.h"
 #include "core/tf/transferfunction.h"
@@ -19,7 +20,7 @@ class Workspace : public QObject
 {
     Q_OBJECT
 public:
-    static constexpr int kDefaultGridNodes = 32; // per axis, adjusted per axis for near-isotropic node spacing
+    static constexpr int kDefaultGridNodes = DeformationGrid::defaultNodes; // longest axis; near-isotropic spacing
 
     explicit Workspace(QObject *parent = nullptr);
 
