@@ -302,6 +302,11 @@ QByteArray Session::toJson() const
     const QJsonObject raw = rawToJson(loadOptions.raw);
     if (!raw.isEmpty())
         volume[QLatin1String("raw")] = raw;
+    QJsonObject window { { QLatin1String("geometry"), QString::fromLatin1(windowGeometry.toBase64()) },
+        { QLatin1String("state"), QString::fromLatin1(windowState.toBase64()) },
+        { QLatin1String("maximisedView"), maximisedView } };
+    if (!layout.isEmpty())
+        window[QLatin1String("layout")] = layout;
     QJsonObject root {
         { QLatin1String("format"), QLatin1String(kFormat) },
         { QLatin1String("version"), kVersion },
@@ -309,10 +314,7 @@ QByteArray Session::toJson() const
         { QLatin1String("transferFunction"), QJsonDocument::fromJson(transferFunction.toJson()).object() },
         { QLatin1String("camera"), cameraToJson(camera) },
         { QLatin1String("renderSettings"), settingsToJson(renderSettings) },
-        { QLatin1String("window"),
-            QJsonObject { { QLatin1String("geometry"), QString::fromLatin1(windowGeometry.toBase64()) },
-                { QLatin1String("state"), QString::fromLatin1(windowState.toBase64()) },
-                { QLatin1String("maximisedView"), maximisedView } } },
+        { QLatin1String("window"), window },
     };
     if (!deformationFile.isEmpty())
         root[QLatin1String("deformation")] = deformationFile;
@@ -358,7 +360,8 @@ std::optional<Session> Session::fromJson(const QByteArray &json, QString *error)
         || !r.string(root, "deformation", &s.deformationFile, top) || !r.object(root, "window", &window, top)
         || !r.base64(window, "geometry", &s.windowGeometry, QStringLiteral("window"))
         || !r.base64(window, "state", &s.windowState, QStringLiteral("window"))
-        || !r.integer(window, "maximisedView", &s.maximisedView, QStringLiteral("window")))
+        || !r.integer(window, "maximisedView", &s.maximisedView, QStringLiteral("window"))
+        || !r.string(window, "layout", &s.layout, QStringLiteral("window")))
         return failWith(r.error);
     if (s.volumeSource.isEmpty())
         return failWith(QStringLiteral("volume.source is missing"));
@@ -386,7 +389,7 @@ bool Session::operator==(const Session &o) const
         && a.type == b.type && a.bigEndian == b.bigEndian && a.headerSkip == b.headerSkip && a.spacing == b.spacing
         && transferFunction == o.transferFunction && camera == o.camera && renderSettings == o.renderSettings
         && deformationFile == o.deformationFile && crosshair == o.crosshair && windowGeometry == o.windowGeometry
-        && windowState == o.windowState && maximisedView == o.maximisedView;
+        && windowState == o.windowState && maximisedView == o.maximisedView && layout == o.layout;
 }
 
 } // namespace palpate

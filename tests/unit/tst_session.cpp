@@ -56,6 +56,7 @@ Session richSession()
     s.windowGeometry = QByteArray("\x01\xd9\xd0\xcb\x00\x03", 6);
     s.windowState = QByteArray(300, '\x7f');
     s.maximisedView = 2;
+    s.layout = QStringLiteral("3d-column");
     return s;
 }
 
@@ -83,6 +84,8 @@ private Q_SLOTS:
         QVERIFY2(m, qPrintable(error));
         QVERIFY(*m == minimal);
         QVERIFY(!m->loadOptions.raw.dims && !m->crosshair && m->deformationFile.isEmpty());
+        QVERIFY(!minimal.toJson().contains("\"layout\""));
+        QVERIFY(s.toJson().contains("\"layout\": \"3d-column\""));
     }
 
     void fileUsesRelativePaths()
@@ -148,6 +151,8 @@ private Q_SLOTS:
                                     << QStringLiteral("inverseIterations");
         QTest::newRow("window base64") << head + R"(}, "window": {"state": "@@@"}, )" + tf + "}"
                                        << QStringLiteral("window.state");
+        QTest::newRow("layout not a name")
+            << head + R"(}, "window": {"layout": 3}, )" + tf + "}" << QStringLiteral("window.layout must be a string");
         QTest::newRow("no tf") << head + "}}" << QStringLiteral("transferFunction is missing");
         QTest::newRow("bad tf") << head + R"(}, "transferFunction": {"format": "x"}})"
                                 << QStringLiteral("transferFunction:");
