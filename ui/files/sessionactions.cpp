@@ -58,6 +58,7 @@ Session SessionActions::capture() const
     s.windowGeometry = m_window->saveGeometry();
     s.windowState = m_window->saveState();
     s.maximisedView = m_layout->maximised();
+    s.layout = ViewLayout::arrangementName(m_layout->arrangement());
     return s;
 }
 
@@ -121,6 +122,8 @@ bool SessionActions::openSession(const QString &path, QString *error)
         m_window->restoreGeometry(s->windowGeometry);
     if (!s->windowState.isEmpty())
         m_window->restoreState(s->windowState);
+    // A session from before arrangements (no "layout"), or naming one this build does not know, opens as 2×2.
+    m_layout->setArrangement(ViewLayout::arrangementNamed(s->layout).value_or(ViewLayout::Arrangement::Grid));
     m_layout->setMaximised(s->maximisedView);
     ws->markSaved();
     m_path = path;

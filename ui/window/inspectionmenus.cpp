@@ -22,34 +22,10 @@ void applyPreferences(const Preferences &p, Workspace *ws, VolumeView *view)
     view->setRenderSettings(s);
 }
 
-QMenu *addLayoutMenu(QMenu *viewMenu, ViewLayout *layout)
+QMenu *addOverlaysMenu(QMenu *viewMenu, ViewLayout *layout)
 {
-    QMenu *m = viewMenu->addMenu(QObject::tr("Layout && &Overlays"));
-    m->setObjectName(QStringLiteral("layoutMenu"));
-    const struct
-    {
-        const char *text;
-        const char *name;
-        int index;
-        Qt::Key key;
-    } items[] = {
-        { "Show &All Views", "actionShowAllViews", -1, Qt::Key_0 },
-        { "Maximise &3D View", "actionMaximise3D", ViewLayout::View3D, Qt::Key_1 },
-        { "Maximise A&xial View", "actionMaximiseAxial", ViewLayout::ViewAxial, Qt::Key_2 },
-        { "Maximise &Coronal View", "actionMaximiseCoronal", ViewLayout::ViewCoronal, Qt::Key_3 },
-        { "Maximise &Sagittal View", "actionMaximiseSagittal", ViewLayout::ViewSagittal, Qt::Key_4 },
-    };
-    for (const auto &it : items) {
-        QAction *a = m->addAction(QObject::tr(it.text), layout, [layout, i = it.index] {
-            if (i < 0)
-                layout->setMaximised(-1);
-            else
-                layout->toggleMaximised(i);
-        });
-        a->setObjectName(QString::fromLatin1(it.name));
-        a->setShortcut(QKeySequence(Qt::ALT | it.key));
-    }
-    m->addSeparator();
+    QMenu *m = viewMenu->addMenu(QObject::tr("O&verlays"));
+    m->setObjectName(QStringLiteral("overlaysMenu"));
     QAction *heat = m->addAction(QObject::tr("Displacement &Heat Map"));
     heat->setObjectName(QStringLiteral("actionHeatMap"));
     heat->setCheckable(true);

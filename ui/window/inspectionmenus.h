@@ -14,8 +14,8 @@ class Workspace;
 
 // Menu entries of the inspection layout that MainWindow builds into its menus.
 
-// View ▸ Layout & Overlays: maximise a view (Alt+0…4), the displacement heat map, the fold-over warning.
-QMenu *addLayoutMenu(QMenu *viewMenu, ViewLayout *layout);
+// View ▸ Overlays on the slice views: the displacement heat map, the fold-over warning.
+QMenu *addOverlaysMenu(QMenu *viewMenu, ViewLayout *layout);
 // File ▸ Preferences…: the dialog; accepted preferences are saved and applied at once.
 QAction *createPreferencesAction(QWidget *window, Workspace *workspace, VolumeView *view);
 // Grid size for new volumes, the 3D view's frame target, inverse iterations and background.

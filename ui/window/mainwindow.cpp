@@ -21,6 +21,7 @@
 #include "ui/window/controlsdialog.h"
 #include "ui/window/historydock.h"
 #include "ui/window/inspectionmenus.h"
+#include "ui/window/layoutmenu.h"
 #include "ui/window/preferences.h"
 #include "ui/window/unsavedchangesguard.h"
 #include "ui/window/viewmenu.h"
@@ -46,7 +47,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), m_workspace(new W
     setObjectName(QStringLiteral("mainWindow"));
     m_view = new VolumeView(this);
     m_view->setObjectName(QStringLiteral("volumeView"));
-    m_layout = new ViewLayout(m_view, m_workspace, this); // the 3D view and the three slices, 2×2
+    m_layout = new ViewLayout(m_view, m_workspace, this); // the 3D view and the three slices, 2×2 at first
     setCentralWidget(m_layout);
     resize(1280, 860);
 
@@ -175,6 +176,7 @@ void MainWindow::createMenus()
         panels->addAction(dock->toggleViewAction());
     viewMenu->addSeparator();
     addLayoutMenu(viewMenu, m_layout);
+    addOverlaysMenu(viewMenu, m_layout);
     menuBar()->addMenu(viewMenu);
     m_deformActions->addDeformationMenu(menuBar());
 

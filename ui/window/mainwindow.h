@@ -21,7 +21,7 @@ class ViewLayout;
 class VolumeView;
 class Workspace;
 
-// The main window: the 3D view and the axial, coronal and sagittal slices in a 2×2 layout in the centre, the
+// The main window: the 3D view and the axial, coronal and sagittal slices in the centre (View ▸ Layout), the
 // transfer function, metadata and history docks around it, menus (files, sessions, recent files, export,
 // preferences, editing, view, deformation, help), a tool bar and a status bar with the cursor read-out.
 // It owns the Workspace; everything else observes it.
