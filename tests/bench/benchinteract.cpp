@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: MIT
 // palpate-bench interact: latency from a mouse move to the updated frame on screen while the user drags tissue.
 //   palpate-bench interact [--volume SOURCE] [--tool grab|push|rotate] [--moves N] [--width W --height H] [--radius MM]
-// A W x H main window (default 1024 x 768) on the volume (default the 256^3 Shepp-Logan phantom) in Grab
-// mode; a press on the tissue under the centre of the view, then N mouse moves (real QMouseEvents sent to the
-// view, through its event() and the tool), each timed from the event to the next QOpenGLWidget::frameSwapped
-// (the frame holding the change, composed and swapped). Also split out: the time in the event handler (pick at
-// the press; revert + ChainMail on moves), and the renderer's GPU time of the frame.
+//                          [--layout 2x2|3d|3d-column|slices]
+// A W x H main window (default 1024 x 768) in the given View > Layout arrangement (default 2x2) on the volume
+// (default the 256^3 Shepp-Logan phantom) in Grab mode; the 3D view's own pixel size is printed with the results; a
+// press on the tissue under the centre of the view, then N mouse moves (real QMouseEvents sent to the view, through its
+// event() and the tool), each timed from the event to the next QOpenGLWidget::frameSwapped (the frame holding the
+// change, composed and swapped). Also split out: the time in the event handler (pick at the press; revert + ChainMail
+// on moves), and the renderer's GPU time of the frame.
 #include "benchregistry.h"
 
 #include "ui/tools/toolcontroller.h"
+#include "ui/views/viewlayout.h"
 #include "ui/views/volumeview.h"
 #include "ui/window/mainwindow.h"
 #include "ui/window/workspace.h"
@@ -75,6 +78,7 @@ int runInteract(const QStringList &args)
     QString tool = QStringLiteral("grab");
     int moves = 60, width = 1024, height = 768;
     double radius = 0.0;
+    ViewLayout::Arrangement arrangement = ViewLayout::Arrangement::Grid;
     for (int i = 0; i + 1 < args.size(); i += 2) {
         const QString &k = args[i], &v = args[i + 1];
         if (k == u"--volume")
@@ -89,12 +93,24 @@ int runInteract(const QStringList &args)
             height = v.toInt();
         else if (k == u"--radius")
             radius = v.toDouble();
-        else {
+        else if (k == u"--layout") {
+            const auto a = ViewLayout::arrangementNamed(v);
+            if (!a) {
+                std::fprintf(stderr, "unknown layout %s (2x2, 3d, 3d-column, slices)\n", qPrintable(v));
+                return 2;
+            }
+            arrangement = *a;
+        } else {
             std::fprintf(stderr, "unknown option %s\n", qPrintable(k));
             return 2;
         }
     }
+    if (arrangement == ViewLayout::Arrangement::SlicesOnly) {
+        std::fprintf(stderr, "the slices layout shows no 3D view to drag in\n");
+        return 2;
+    }
     MainWindow window;
+    window.viewLayout()->setArrangement(arrangement);
     window.resize(width, height);
     window.show();
     const LoadResult loaded = window.openVolumeQuietly(source);
@@ -154,6 +170,8 @@ int runInteract(const QStringList &args)
         if (paintedAt >= 0.0)
             painted.push_back(paintedAt);
     }
+    const double lodResolution = view->levelOfDetail().resolutionScale();
+    const double lodSample = view->levelOfDetail().sampleScale();
     t.restart();
     send(view, QEvent::MouseButtonRelease, start, Qt::NoButton);
     waitForSwap(view);
@@ -162,9 +180,13 @@ int runInteract(const QStringList &args)
     const Stats l = stats(latency), hs = stats(handler), g = stats(gpu), p = stats(painted);
     const glm::ivec3 d = window.workspace()->volume()->dims();
     const glm::ivec3 n = window.workspace()->deformation().nodes();
-    std::printf("interact: %s %dx%dx%d, grid %dx%dx%d, %s radius %.1f mm, window %dx%d (view %dx%d), %d moves\n",
+    const QSize px = view->size() * view->devicePixelRatioF();
+    std::printf("interact: %s %dx%dx%d, grid %dx%dx%d, %s radius %.1f mm, window %dx%d, layout %s (3D view %dx%d px), "
+                "%d moves\n",
         qPrintable(source), d.x, d.y, d.z, n.x, n.y, n.z, qPrintable(tool), tools->radiusMm(), width, height,
-        view->width(), view->height(), moves);
+        qPrintable(ViewLayout::arrangementName(arrangement)), px.width(), px.height(), moves);
+    std::printf("  interactive level of detail at the end: resolution scale %.3f, sample scale %.2f\n", lodResolution,
+        lodSample);
     std::printf("  move -> frame swapped  median %7.1f ms  p95 %7.1f ms  mean %7.1f  max %7.1f\n", l.median, l.p95,
         l.mean, l.max);
     std::printf("  event handler          median %7.1f ms  p95 %7.1f ms  (revert + ChainMail)\n", hs.median, hs.p95);
