@@ -199,6 +199,30 @@ private Q_SLOTS:
         QCOMPARE(shownViews(w), QList<int>({ 0, 1, 2, 3 }));
     }
 
+    void hidingTheFocusedViewKeepsTheShortcuts()
+    {
+        // The 3D view has the keyboard focus and the slices arrangement hides it: M must still reach the layout,
+        // not a line edit the focus fell to.
+        MainWindow w;
+        QVERIFY(showWindow(w));
+        ViewLayout *layout = layoutOf(w);
+        w.volumeView()->setFocus();
+        QTRY_VERIFY(w.volumeView()->hasFocus());
+        press(w, Qt::Key_4);
+        QCOMPARE(shownViews(w), QList<int>({ 1, 2, 3 }));
+        QWidget *focus = QApplication::focusWidget();
+        QVERIFY2(focus && layout->isAncestorOf(focus) && focus->isVisible(),
+            qPrintable(focus ? focus->objectName() : QStringLiteral("nothing")));
+        QWidget *axial = layout->sliceView(SliceOrientation::Axial);
+        QTest::mouseMove(axial, axial->rect().center());
+        QTRY_VERIFY(axial->underMouse());
+        press(w, Qt::Key_M, Qt::NoModifier);
+        QCOMPARE(layout->maximised(), int(ViewLayout::ViewAxial));
+        press(w, Qt::Key_M, Qt::NoModifier);
+        QCOMPARE(layout->maximised(), -1);
+        QCOMPARE(shownViews(w), QList<int>({ 1, 2, 3 }));
+    }
+
     void sessionKeepsTheArrangement()
     {
         QTemporaryDir dir;

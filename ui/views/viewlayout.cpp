@@ -7,6 +7,7 @@
 #include "ui/views/volumeview.h"
 #include "ui/window/workspace.h"
 
+#include <QApplication>
 #include <QGridLayout>
 
 namespace palpate {
@@ -131,8 +132,26 @@ void ViewLayout::arrange()
             break;
         }
     }
+    // Hiding the view that has the keyboard focus would hand it to the next widget in the tab chain (the tool
+    // bar's radius box), which then takes the views' single-key shortcuts (M, R, G, P, L) as typing: give it to
+    // a view that stays.
+    QWidget *focus = QApplication::focusWidget();
+    bool focusHidden = false;
     for (int i = 0; i < ViewCount; ++i)
-        view(i)->setVisible(shown[std::size_t(i)]);
+        if (!shown[std::size_t(i)] && focus && (focus == view(i) || view(i)->isAncestorOf(focus)))
+            focusHidden = true;
+    for (int i = 0; i < ViewCount; ++i)
+        if (shown[std::size_t(i)])
+            view(i)->setVisible(true);
+    if (focusHidden)
+        for (int i = 0; i < ViewCount; ++i)
+            if (shown[std::size_t(i)]) {
+                view(i)->setFocus(Qt::OtherFocusReason);
+                break;
+            }
+    for (int i = 0; i < ViewCount; ++i)
+        if (!shown[std::size_t(i)])
+            view(i)->setVisible(false);
 }
 
 void ViewLayout::setArrangement(Arrangement a)

@@ -36,7 +36,8 @@ QMenu *addLayoutMenu(QMenu *viewMenu, ViewLayout *layout)
         a->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | it.key));
         group->addAction(a);
         // Choosing the arrangement already shown still ends a maximised view.
-        QObject::connect(a, &QAction::triggered, layout, [layout, arr = it.arrangement] { layout->setArrangement(arr); });
+        QObject::connect(
+            a, &QAction::triggered, layout, [layout, arr = it.arrangement] { layout->setArrangement(arr); });
         QObject::connect(layout, &ViewLayout::arrangementChanged, a,
             [a, arr = it.arrangement](ViewLayout::Arrangement now) { a->setChecked(now == arr); });
     }
