@@ -105,6 +105,27 @@ private Q_SLOTS:
         }
     }
 
+    void noShortcutIsTakenTwice()
+    {
+        // The layout's keys were picked against every other action of the window: a clash would make Qt trigger
+        // neither ("ambiguous shortcut").
+        MainWindow w;
+        QHash<QKeySequence, QString> owner;
+        for (QAction *a : w.findChildren<QAction *>()) {
+            if (a->shortcutContext() == Qt::WidgetShortcut)
+                continue; // only where its widget has the focus
+            for (const QKeySequence &k : a->shortcuts()) {
+                QVERIFY2(!owner.contains(k),
+                    qPrintable(QStringLiteral("%1 is %2 and %3")
+                                   .arg(k.toString(), owner.value(k), a->objectName() + QLatin1Char('/') + a->text())));
+                owner.insert(k, a->objectName() + QLatin1Char('/') + a->text());
+            }
+        }
+        for (const char *name : { "actionLayout3D", "actionLayoutGrid", "actionLayoutColumn", "actionLayoutSlices",
+                 "actionMaximiseUnderCursor" })
+            QVERIFY2(!action(w, name)->shortcut().isEmpty(), name);
+    }
+
     void shortcutsArrangeTheViews()
     {
         MainWindow w;
