@@ -73,16 +73,27 @@ private Q_SLOTS:
         m_view->setRenderSettings(s);
         const Camera before = m_view->camera();
         QSignalSpy completed(m_view.get(), &VolumeView::frameCompleted);
+        QTRY_VERIFY_WITH_TIMEOUT(completed.count() >= 1, 10000); // a full-quality frame, over 1 ms
+        completed.clear();
         QTest::mousePress(m_view.get(), Qt::LeftButton, {}, QPoint(20, 30));
         QVERIFY(m_view->interacting());
+        // The last full-quality frame cost more than the target: the drag starts below full resolution.
+        const LodController &lod = m_view->levelOfDetail();
+        const double startScale = lod.resolutionScale(), startSample = lod.sampleScale();
+        QVERIFY2(startScale < 0.99, qPrintable(QString::number(startScale)));
         QMouseEvent move(QEvent::MouseMove, QPointF(40, 30), m_view->mapToGlobal(QPointF(40, 30)), Qt::NoButton,
             Qt::LeftButton, Qt::NoModifier);
         QApplication::sendEvent(m_view.get(), &move);
         // Each interactive frame feeds its cost to the level of detail, which asks for the next frame while the
-        // scale changes: the scale falls without further input.
-        QTRY_VERIFY_WITH_TIMEOUT(m_view->levelOfDetail().resolutionScale() < 0.99, 10000);
+        // scale changes: the level falls further without further input (unless it started at its floor).
+        const auto atFloor = [&] {
+            return lod.resolutionScale() == LodController::minResolution
+                && lod.sampleScale() == LodController::maxSampleScale;
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(completed.count() >= 1
+                && (lod.resolutionScale() < startScale - 1e-9 || lod.sampleScale() > startSample + 1e-9 || atFloor()),
+            10000);
         const int dragFrames = int(completed.count());
-        QVERIFY(dragFrames >= 1);
         QTest::mouseRelease(m_view.get(), Qt::LeftButton, {}, QPoint(40, 30));
         QVERIFY(!m_view->interacting());
         QCOMPARE(m_view->levelOfDetail().resolutionScale(), 1.0); // released: full quality again

@@ -42,6 +42,35 @@ private Q_SLOTS:
         QCOMPARE(lod.resolutionScale(), 1.0);
     }
 
+    void startsAtTheLevelTheLastFullFrameAllows()
+    {
+        LodController lod;
+        lod.setTargetMs(50.0);
+        lod.fullFrameFinished(800.0); // a big view: full quality costs 16 targets
+        lod.setInteracting(true);
+        QVERIFY2(std::abs(lod.resolutionScale() - 0.25) < 1e-9, qPrintable(QString::number(lod.resolutionScale())));
+        QCOMPARE(lod.sampleScale(), 1.0);
+        lod.fullFrameFinished(5.0); // frames while interacting are not full quality
+        lod.setInteracting(false);
+        QCOMPARE(lod.resolutionScale(), 1.0);
+
+        // A level remembered from the last drag that the view can afford is kept...
+        lod.fullFrameFinished(100.0);
+        lod.setInteracting(true);
+        QVERIFY(std::abs(lod.resolutionScale() - 0.25) < 1e-9);
+        lod.setInteracting(false);
+        // ...and one it cannot (the view grew) starts coarser; beyond the resolution floor, sampling coarsens.
+        lod.fullFrameFinished(50.0 / (LodController::minResolution * LodController::minResolution) * 1.5);
+        lod.setInteracting(true);
+        QCOMPARE(lod.resolutionScale(), LodController::minResolution);
+        QVERIFY(std::abs(lod.sampleScale() - 1.5) < 1e-9);
+
+        // Without a full frame seen, a first interaction starts at full resolution and adapts from there.
+        LodController fresh;
+        fresh.setInteracting(true);
+        QCOMPARE(fresh.resolutionScale(), 1.0);
+    }
+
     void verySlowFramesAlsoCoarsenSampling()
     {
         LodController lod;

@@ -38,7 +38,9 @@ void VolumeView::onFrameSwapped()
     const double frameMs = std::max(double(m_frameClock.nsecsElapsed()) * 1e-6, m_frameGpuMs);
     m_frameClock.invalidate();
     Q_EMIT frameCompleted(frameMs);
-    if (m_lod.interacting() && m_lod.frameFinished(frameMs))
+    if (!m_lod.interacting())
+        m_lod.fullFrameFinished(frameMs); // where the next interaction's level of detail starts from
+    else if (m_lod.frameFinished(frameMs))
         update(); // the next frame uses the new level
 }
 
