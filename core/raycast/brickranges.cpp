@@ -95,6 +95,34 @@ std::vector<std::uint8_t> BrickRanges::classify(const TfTable &table, const glm:
     return occ;
 }
 
+std::vector<std::uint8_t> classifyRanges(
+    const TfTable &table, const std::vector<float> &lo, const std::vector<float> &hi, BlendMode mode)
+{
+    std::vector<std::uint8_t> occ(lo.size(), 255);
+    const double top = double(std::max(table.size() - 1, 0));
+    for (std::size_t i = 0; i < occ.size(); ++i) {
+        if (!(lo[i] <= hi[i])) // all NaN: unknown, keep it
+            continue;
+        const double a = table.coordinate(lo[i]);
+        const double b = table.coordinate(hi[i]);
+        switch (mode) {
+        case BlendMode::Composite:
+            occ[i] = table.anyOpaque(a, b) ? 255 : 0;
+            break;
+        case BlendMode::Maximum:
+            occ[i] = table.anyOpaque(0.0, std::max(b, 0.0)) ? 255 : 0;
+            break;
+        case BlendMode::Minimum:
+            occ[i] = table.anyOpaque(std::min(a, top), top) ? 255 : 0;
+            break;
+        case BlendMode::Average:
+        case BlendMode::Isosurface:
+            break;
+        }
+    }
+    return occ;
+}
+
 std::vector<std::uint8_t> BrickRanges::emptyDistance(const std::vector<std::uint8_t> &occ) const
 {
     return chebyshevDistance(occ, count);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "core/raycast/rendersettings.h"
 #include "core/raycast/tftable.h"
 #include "core/volume.h"
 
@@ -40,5 +41,17 @@ struct BrickRanges
     // every brick within distance-1 of a brick is empty, so one lookup lets a ray leave that whole cube.
     std::vector<std::uint8_t> emptyDistance(const std::vector<std::uint8_t> &occupancy) const;
 };
+
+// What a projection can leave out whatever the ray has seen so far: 255 where a brick whose samples lie in
+// [lo[i], hi[i]] (data units) may change the image, 0 where it cannot.
+// - Maximum: no entry at or below hi has opacity. The ray's maximum then either comes from elsewhere, unchanged, or
+//   lies at or below hi too, where the table shows nothing with or without the brick (the background).
+// - Minimum: the mirror, no entry at or above lo has opacity.
+// - Composite: no entry within [lo, hi] has opacity (BrickRanges::classify).
+// - Average: every sample counts in the denominator, so no brick is empty under the table; 255 everywhere (the
+//   renderer instead adds a constant brick's samples as one product: resources/shaders/blend_projection.glsl).
+// - Isosurface: 255 everywhere.
+std::vector<std::uint8_t> classifyRanges(
+    const TfTable &table, const std::vector<float> &lo, const std::vector<float> &hi, BlendMode mode);
 
 } // namespace palpate

@@ -3,12 +3,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace palpate {
 
 namespace {
 constexpr float ertThreshold = 1.0f - 1.0f / 255.0f; // VTK 9.1's early ray termination
 constexpr float gradientEpsilon2 = 1e-14f;
+// The average sums its samples' TF coordinates in units of 1/65536 (a sixteenth of a 4096-entry table's step), as
+// integers, so that the GL renderer's skipping can add a constant brick's n samples as one product n * q and still
+// reach the very same sum (resources/shaders/blend_projection.glsl).
+constexpr float averageQuantum = 65536.0f;
 
 std::uint8_t toByte(float v)
 {
@@ -173,6 +178,7 @@ glm::vec3 CpuRayCaster::castRay(const RayFrame &f, const TexRay &ray, float jitt
             ? -1e30f
             : (m_settings.blendMode == BlendMode::Minimum ? 1e30f : 0.0f);
         float count = 0.0f;
+        std::uint64_t sum = 0; // the average's, in averageQuantum units: integer sums are exact in any order
         for (int k = 0; k <= kEnd; ++k) {
             const Sample s = sampleAt(position(t0 + float(k) * f.step));
             if (s.inside == 0.0f)
@@ -182,13 +188,13 @@ glm::vec3 CpuRayCaster::castRay(const RayFrame &f, const TexRay &ray, float jitt
             else if (m_settings.blendMode == BlendMode::Minimum)
                 m = std::min(m, s.value);
             else
-                m += s.value;
+                sum += std::uint32_t(std::clamp(s.value, 0.0f, 1.0f) * averageQuantum + 0.5f);
             count += 1.0f;
         }
         if (count == 0.0f)
             return bg;
         if (m_settings.blendMode == BlendMode::Average)
-            m /= count;
+            m = float(double(sum) / (double(averageQuantum) * double(count)));
         const glm::vec4 c = lookup(m);
         return glm::vec3(c) * c.a + (1.0f - c.a) * bg;
     }

@@ -17,7 +17,9 @@ namespace palpate {
 
 // The reference ray caster: the definition of what the GL renderer must draw. Same rays (RayFrame), same
 // samples, the same baked TF table, shading, compositing and deformation inverse as the shaders in
-// resources/shaders/, written plainly, single-threaded, without empty-space skipping. Tests compare the GPU
+// resources/shaders/, written plainly, single-threaded, without empty-space skipping (the GL renderer's skipping,
+// for composite and the projections alike, only ever leaves out samples that cannot change the pixel, so this
+// stays the definition of both). Tests compare the GPU
 // image to this; the probe uses pickFirstVisible() to find what is under the cursor in the deformed volume.
 class CpuRayCaster
 {

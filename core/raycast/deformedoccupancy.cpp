@@ -157,4 +157,45 @@ std::vector<std::uint8_t> gatherOccupancy(const BrickRanges &ranges, const std::
     return out;
 }
 
+void gatherRanges(const BrickRanges &ranges, const std::vector<ReachBox> &reach, const glm::dvec3 &brickMm,
+    const glm::dvec3 &slackMm, double outsideMm, std::vector<float> &lo, std::vector<float> &hi)
+{
+    const glm::ivec3 n = ranges.count;
+    lo = ranges.lo;
+    hi = ranges.hi;
+    std::vector<int> slices(std::size_t(n.z));
+    std::iota(slices.begin(), slices.end(), 0);
+    QtConcurrent::blockingMap(slices, [&](int z) {
+        for (int y = 0; y < n.y; ++y)
+            for (int x = 0; x < n.x; ++x) {
+                const std::size_t i = std::size_t(ranges.index(x, y, z));
+                // As gatherOccupancy: D reads within D + [lo, hi] less the slack its own border covers.
+                const glm::dvec3 rLo = glm::dvec3(reach[i].lo) + slackMm;
+                const glm::dvec3 rHi = glm::dvec3(reach[i].hi) - slackMm;
+                if (glm::all(glm::greaterThanEqual(rLo, glm::dvec3(0.0)))
+                    && glm::all(glm::lessThanEqual(rHi, glm::dvec3(0.0))))
+                    continue; // its rest range
+                glm::dvec3 boxLo, boxHi;
+                brickExtent(glm::ivec3(x, y, z), n, brickMm, outsideMm, boxLo, boxHi);
+                const glm::ivec3 a = glm::clamp(glm::ivec3(glm::floor((boxLo + rLo) / brickMm)), glm::ivec3(0), n - 1);
+                const glm::ivec3 b
+                    = glm::clamp(glm::ivec3(glm::ceil((boxHi + rHi) / brickMm)) - 1, glm::ivec3(0), n - 1);
+                float l = std::numeric_limits<float>::infinity();
+                float h = -l;
+                bool unknown = false;
+                for (int c = a.z; c <= b.z; ++c)
+                    for (int bb = a.y; bb <= b.y; ++bb)
+                        for (int aa = a.x; aa <= b.x; ++aa) {
+                            const std::size_t j = std::size_t(ranges.index(aa, bb, c));
+                            unknown = unknown || !(ranges.lo[j] <= ranges.hi[j]);
+                            l = std::min(l, ranges.lo[j]);
+                            h = std::max(h, ranges.hi[j]);
+                        }
+                // A brick of NaNs only is unknown (classifyRanges keeps it): so is every brick that reads it.
+                lo[i] = unknown ? std::numeric_limits<float>::quiet_NaN() : l;
+                hi[i] = unknown ? std::numeric_limits<float>::quiet_NaN() : h;
+            }
+    });
+}
+
 } // namespace palpate

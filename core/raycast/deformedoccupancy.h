@@ -29,5 +29,9 @@ std::vector<ReachBox> brickReach(const DisplacementField &field, const BrickRang
 // one-voxel border covers half a voxel), so sub-half-voxel motion marks nothing new.
 std::vector<std::uint8_t> gatherOccupancy(const BrickRanges &ranges, const std::vector<std::uint8_t> &restOccupancy,
     const std::vector<ReachBox> &reach, const glm::dvec3 &brickMm, const glm::dvec3 &slackMm, double outsideMm);
+// The projections' counterpart: the range [lo, hi] (data units) of every value a sample in deformed-space brick D can
+// read, the union of the rest ranges of the bricks gatherOccupancy looks at for D (the same box, the same slack).
+void gatherRanges(const BrickRanges &ranges, const std::vector<ReachBox> &reach, const glm::dvec3 &brickMm,
+    const glm::dvec3 &slackMm, double outsideMm, std::vector<float> &lo, std::vector<float> &hi);
 
 } // namespace palpate
