@@ -9,11 +9,74 @@
 
 namespace palpate {
 
+namespace {
+
+// The first voxel, within the brick whose range holds the volume's extreme value, that holds it (a brick's range
+// covers its one-voxel border, so the window searched is the one BrickRanges::compute took it from).
+glm::ivec3 findExtremeVoxel(const Volume &v, const BrickRanges &r, bool maximum)
+{
+    std::int64_t best = -1;
+    for (std::int64_t i = 0; i < r.brickCount(); ++i) {
+        const std::size_t k = std::size_t(i);
+        if (!(r.lo[k] <= r.hi[k]))
+            continue;
+        if (best < 0 || (maximum ? r.hi[k] > r.hi[std::size_t(best)] : r.lo[k] < r.lo[std::size_t(best)]))
+            best = i;
+    }
+    if (best < 0)
+        return glm::ivec3(0);
+    const float target = maximum ? r.hi[std::size_t(best)] : r.lo[std::size_t(best)];
+    const glm::ivec3 n = v.dims();
+    const glm::ivec3 b(
+        int(best % r.count.x), int((best / r.count.x) % r.count.y), int(best / (std::int64_t(r.count.x) * r.count.y)));
+    const glm::ivec3 lo = glm::max(b * r.brickSize - 1, glm::ivec3(0));
+    const glm::ivec3 hi = glm::min((b + 1) * r.brickSize, n - 1);
+    glm::ivec3 found(0);
+    dispatchVoxelType(v.voxelType(), [&](auto tag) {
+        using T = decltype(tag);
+        const T *d = v.dataAs<T>();
+        for (int z = lo.z; z <= hi.z; ++z)
+            for (int y = lo.y; y <= hi.y; ++y)
+                for (int x = lo.x; x <= hi.x; ++x)
+                    if (float(d[v.linearIndex(x, y, z)]) == target) {
+                        found = glm::ivec3(x, y, z);
+                        return;
+                    }
+    });
+    return found;
+}
+
+// MIP: above every value a brick's samples can take; MinIP: below; in TF texture coordinates (u + 0.5) / size.
+std::vector<float> sampleBounds(
+    const TfTable &table, const std::vector<float> &lo, const std::vector<float> &hi, bool maximum, double margin)
+{
+    std::vector<float> out(lo.size());
+    const double n = double(table.size());
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        if (!(lo[i] <= hi[i])) { // unknown: never skipped
+            out[i] = maximum ? 1e30f : -1e30f;
+            continue;
+        }
+        const double tc = (table.coordinate(maximum ? hi[i] : lo[i]) + 0.5) / n;
+        out[i] = float(maximum ? tc + margin : tc - margin);
+    }
+    return out;
+}
+
+bool isProjection(BlendMode mode)
+{
+    return mode == BlendMode::Maximum || mode == BlendMode::Minimum;
+}
+
+} // namespace
+
 void OccupancyTexture::setVolume(const ConstVolumePtr &sampled)
 {
     m_volume = sampled;
     m_ranges
         = sampled ? BrickRanges::compute(*sampled, BrickRanges::defaultBrickSize(sampled->dims())) : BrickRanges {};
+    m_maxVoxel = sampled ? findExtremeVoxel(*sampled, m_ranges, true) : glm::ivec3(0);
+    m_minVoxel = sampled ? findExtremeVoxel(*sampled, m_ranges, false) : glm::ivec3(0);
     m_dirty = true;
 }
 
@@ -32,18 +95,39 @@ glm::dvec3 OccupancyTexture::brickSizeMm() const
     return m_volume ? glm::dvec3(m_ranges.brickSize) * m_volume->geometry().spacing : glm::dvec3(1.0);
 }
 
-bool OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64_t tableBake,
-    const DisplacementField *field, std::uint64_t fieldVersion, int iterations)
+bool OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64_t tableBake, BlendMode mode,
+    double boundMargin, const DisplacementField *field, std::uint64_t fieldVersion, int iterations)
 {
+    if (mode == BlendMode::Average)
+        field = nullptr; // the renderer skips the average only undeformed
     const std::uint64_t fieldRevision = field ? fieldVersion * 64 + std::uint64_t(std::clamp(iterations, 1, 63)) : 0;
-    const bool restChanged = m_dirty || m_tableBake != tableBake;
+    const bool restChanged = m_dirty || m_tableBake != tableBake || m_mode != mode || m_boundMargin != boundMargin;
     if (!m_volume)
         return false;
     if (!restChanged && m_field == field && m_fieldRevision == fieldRevision)
         return m_id != 0;
+    const bool projection = isProjection(mode);
+    const bool maximum = mode == BlendMode::Maximum;
     if (restChanged) {
-        m_rest = m_ranges.classify(table, glm::ivec3(0));
-        m_restDistance = m_ranges.emptyDistance(m_rest);
+        m_mode = mode;
+        m_boundMargin = boundMargin;
+        m_restBound.clear();
+        if (mode == BlendMode::Composite) {
+            m_rest = m_ranges.classify(table, glm::ivec3(0));
+            m_restDistance = m_ranges.emptyDistance(m_rest);
+        } else if (projection) {
+            m_rest = classifyRanges(table, m_ranges.lo, m_ranges.hi, mode);
+            m_restDistance = m_ranges.emptyDistance(m_rest);
+            m_restBound = sampleBounds(table, m_ranges.lo, m_ranges.hi, maximum, boundMargin);
+        } else { // average: one brick at a time where every sample has the same value
+            m_rest.assign(m_ranges.lo.size(), 255);
+            m_restDistance.assign(m_ranges.lo.size(), 0);
+            for (std::size_t i = 0; i < m_rest.size(); ++i)
+                if (m_ranges.lo[i] == m_ranges.hi[i]) {
+                    m_rest[i] = 0;
+                    m_restDistance[i] = 1;
+                }
+        }
         m_deformedDistance.clear();
     }
     // Switching the deformation off and back on (the same field, unchanged) re-uploads the kept classification.
@@ -53,8 +137,16 @@ bool OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64
         // Samples outside the box (the ray bounds grow by at most max|u| + a voxel) look up the edge bricks.
         const double outside = double(field->maxMagnitude()) + m_volume->geometry().minSpacing();
         const std::vector<ReachBox> reach = brickReach(*field, m_ranges, brickSizeMm(), iterations, outside);
-        const std::vector<std::uint8_t> classified
-            = gatherOccupancy(m_ranges, m_rest, reach, brickSizeMm(), 0.5 * m_volume->geometry().spacing, outside);
+        const glm::dvec3 slack = 0.5 * m_volume->geometry().spacing;
+        std::vector<std::uint8_t> classified;
+        if (projection) {
+            std::vector<float> lo, hi;
+            gatherRanges(m_ranges, reach, brickSizeMm(), slack, outside, lo, hi);
+            classified = classifyRanges(table, lo, hi, mode);
+            m_deformedBound = sampleBounds(table, lo, hi, maximum, boundMargin);
+        } else {
+            classified = gatherOccupancy(m_ranges, m_rest, reach, brickSizeMm(), slack, outside);
+        }
         m_deformedEmpty = classified.empty()
             ? 0.0
             : double(std::count(classified.begin(), classified.end(), std::uint8_t(0))) / double(classified.size());
@@ -77,7 +169,17 @@ bool OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64
     }
     gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     const glm::ivec3 c = m_ranges.count;
-    gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, c.x, c.y, c.z, 0, GL_RED, GL_UNSIGNED_BYTE, occ.data());
+    if (projection) {
+        const std::vector<float> &bound = field ? m_deformedBound : m_restBound;
+        std::vector<float> texels(occ.size() * 2);
+        for (std::size_t i = 0; i < occ.size(); ++i) {
+            texels[2 * i] = float(occ[i]) / 255.0f;
+            texels[2 * i + 1] = bound[i];
+        }
+        gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_RG32F, c.x, c.y, c.z, 0, GL_RG, GL_FLOAT, texels.data());
+    } else {
+        gl.glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, c.x, c.y, c.z, 0, GL_RED, GL_UNSIGNED_BYTE, occ.data());
+    }
     gl.glBindTexture(GL_TEXTURE_3D, 0);
     m_allocationError = textureAllocationError(gl);
     if (!m_allocationError.isEmpty()) {

@@ -10,8 +10,15 @@
 namespace palpate {
 
 // TF-aware empty-space skipping: brick min/max ranges computed once per volume, classified against the baked
-// TF table, turned into each brick's Chebyshev distance to the nearest visible brick and uploaded as an R8 3D
-// texture (nearest filtering); re-classified when the table or the deformation's dilation changes.
+// TF table for the blend mode (classifyRanges), turned into each brick's Chebyshev distance to the nearest brick
+// that may show something and uploaded as a 3D texture (nearest filtering); re-classified when the table, the
+// mode or the deformation's dilation changes.
+// - Composite: R8, the distance.
+// - MIP / MinIP: RG32F, the distance / 255 and a bound on the brick's sample values, in TF texture coordinates:
+//   above the largest (MIP) or below the smallest (MinIP) value a sample of the brick can take, by `boundMargin`,
+//   which covers the GPU's single-precision rounding of the samples. Deformed, both come from the ranges each
+//   deformed brick can read (gatherRanges), as composite's occupancy does.
+// - Average: R8, 1 (one brick) where a brick holds one value only, else 0; undeformed only.
 class OccupancyTexture
 {
 public:
@@ -19,8 +26,10 @@ public:
     // field: null when undeformed; fieldVersion (DisplacementTexture::version) and the inverse iterations say
     // when to recompute. False when the texture could not be allocated (allocationError() says why): draw
     // without skipping then.
-    bool update(GlFunctions &gl, const TfTable &table, std::uint64_t classificationKey, const DisplacementField *field,
-        std::uint64_t fieldVersion, int iterations);
+    bool update(GlFunctions &gl, const TfTable &table, std::uint64_t classificationKey, BlendMode mode,
+        double boundMargin, const DisplacementField *field, std::uint64_t fieldVersion, int iterations);
+    // A voxel of the sampled volume that holds its largest (maximum) or smallest value.
+    glm::ivec3 extremeVoxel(bool maximum) const { return maximum ? m_maxVoxel : m_minVoxel; }
     void release(GlFunctions &gl);
 
     GLuint id() const { return m_id; }
@@ -36,9 +45,15 @@ private:
     ConstVolumePtr m_volume;
     BrickRanges m_ranges;
     std::uint64_t m_tableBake = 0;
+    BlendMode m_mode = BlendMode::Composite;
+    double m_boundMargin = 0.0;
+    glm::ivec3 m_maxVoxel { 0 };
+    glm::ivec3 m_minVoxel { 0 };
     std::vector<std::uint8_t> m_rest; // classified in rest space
+    std::vector<float> m_restBound; // MIP / MinIP
     std::vector<std::uint8_t> m_restDistance; // emptyDistance of m_rest
     std::vector<std::uint8_t> m_deformedDistance; // and of the last deformed classification, kept for toggling
+    std::vector<float> m_deformedBound;
     const DisplacementField *m_deformedField = nullptr;
     std::uint64_t m_deformedRevision = 0;
     double m_deformedEmpty = 0.0;

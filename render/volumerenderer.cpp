@@ -35,6 +35,33 @@ QVector3D qv(const glm::vec3 &v)
 {
     return QVector3D(v.x, v.y, v.z);
 }
+
+// Texel value -> TF texture coordinate (u + 0.5) / N with u = (v - lo) / (hi - lo) * (N - 1): scale and offset.
+void tfCoordinateMapping(const TfTable &t, const VolumeTexture &volume, double &scale, double &offset)
+{
+    const double n = double(t.size());
+    const double alpha = (n - 1.0) / ((t.hi - t.lo) * n);
+    const double beta = (-t.lo * (n - 1.0) / (t.hi - t.lo) + 0.5) / n;
+    scale = double(volume.valueScale()) * alpha;
+    offset = double(volume.valueOffset()) * alpha + beta;
+}
+
+// Which blend modes skip, and when (resources/shaders/blend_*.glsl says what each may leave out). The average's
+// constant bricks hold only where a sample reads V(y), so it skips undeformed only.
+bool modeSkips(BlendMode mode, bool deformed)
+{
+    switch (mode) {
+    case BlendMode::Composite:
+    case BlendMode::Maximum:
+    case BlendMode::Minimum:
+        return true;
+    case BlendMode::Average:
+        return !deformed;
+    case BlendMode::Isosurface:
+        return false;
+    }
+    return false;
+}
 } // namespace
 
 VolumeRenderer::VolumeRenderer(QObject *parent) : QObject(parent) { }
@@ -239,12 +266,11 @@ RayFrame VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &came
 
     // texel -> data (texture format) -> TF texture coordinate (u + 0.5) / N with u = (v - lo) / (hi - lo) * (N - 1).
     const TfTable &t = m_tfTexture.table();
-    const double n = double(t.size());
-    const double alpha = (n - 1.0) / ((t.hi - t.lo) * n);
-    const double beta = (-t.lo * (n - 1.0) / (t.hi - t.lo) + 0.5) / n;
-    p.setUniformValue("u_valueScale", float(double(m_volumeTexture.valueScale()) * alpha));
-    p.setUniformValue("u_valueOffset", float(double(m_volumeTexture.valueOffset()) * alpha + beta));
-    p.setUniformValue("u_iso", float((t.coordinate(s.isoValue) + 0.5) / n));
+    double valueScale = 1.0, valueOffset = 0.0;
+    tfCoordinateMapping(t, m_volumeTexture, valueScale, valueOffset);
+    p.setUniformValue("u_valueScale", float(valueScale));
+    p.setUniformValue("u_valueOffset", float(valueOffset));
+    p.setUniformValue("u_iso", float((t.coordinate(s.isoValue) + 0.5) / double(t.size())));
 
     p.setUniformValue("u_gradDelta", qv(f.gradDelta));
     p.setUniformValue("u_gradScale", qv(f.gradScale));
@@ -261,6 +287,8 @@ RayFrame VolumeRenderer::setUniforms(QOpenGLShaderProgram &p, const Camera &came
         p.setUniformValue("u_occupancy", int(OccupancyUnit));
         p.setUniformValue("u_brickScale", qv(m_occupancy.brickScale()));
         p.setUniformValue("u_occScale", qv(m_occupancy.occScale()));
+        const glm::ivec3 e = m_occupancy.extremeVoxel(s.blendMode == BlendMode::Maximum);
+        m_gl->glUniform3i(p.uniformLocation("u_extremeVoxel"), e.x, e.y, e.z);
     }
     if (deform && m_field) {
         const glm::dvec3 nodes(m_field->nodes());
@@ -348,14 +376,22 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
         composite ? double(probe.opacityExponent) : 1.0, m_tableSize);
     Q_UNUSED(rebaked);
     const bool deform = m_fieldTexture.sync(gl, m_field);
-    bool skipping = composite && settings.emptySpaceSkipping;
-    if (skipping)
-        skipping = m_occupancy.update(gl, m_tfTexture.table(), m_tfTexture.classificationKey(),
-            deform ? m_field : nullptr, m_fieldTexture.version(), std::clamp(settings.inverseIterations, 1, 16));
+    const bool modeSkipping = settings.emptySpaceSkipping && modeSkips(settings.blendMode, deform);
+    bool skipping = modeSkipping;
+    if (skipping) {
+        double valueScale = 1.0, valueOffset = 0.0;
+        tfCoordinateMapping(m_tfTexture.table(), m_volumeTexture, valueScale, valueOffset);
+        // The GPU's samples and the bounds' own rounding stay within 2^-21 of this (a few single-precision roundings
+        // of the texel, its filter, the scale and the offset); four times that keeps every bound on the safe side.
+        const double margin = std::ldexp(std::abs(valueScale) + std::abs(valueOffset) + 1.0, -19);
+        skipping
+            = m_occupancy.update(gl, m_tfTexture.table(), m_tfTexture.classificationKey(), settings.blendMode, margin,
+                deform ? m_field : nullptr, m_fieldTexture.version(), std::clamp(settings.inverseIterations, 1, 16));
+    }
     QStringList gpu;
     if (m_field && !m_fieldTexture.allocationError().isEmpty())
         gpu << QStringLiteral("Deformation not shown: %1.").arg(m_fieldTexture.allocationError());
-    if (composite && settings.emptySpaceSkipping && !skipping && !m_occupancy.allocationError().isEmpty())
+    if (modeSkipping && !skipping && !m_occupancy.allocationError().isEmpty())
         gpu << QStringLiteral("Empty-space skipping off: its texture could not be allocated (%1).")
                    .arg(m_occupancy.allocationError());
     setGpuNotice(gpu.join(QLatin1Char(' ')));

@@ -31,3 +31,13 @@ vec3 blendEnd(BlendState s, Ray ray)
 {
     return s.acc.rgb + (1.0 - s.acc.a) * u_background;
 }
+
+// Skipping: only the static occupancy (what the table shows as empty), nothing the ray has seen.
+float blendSkipsBrick(BlendState s, float bound)
+{
+    return 0.0;
+}
+
+void blendSkipped(inout BlendState s, vec3 y, float samples)
+{
+}

@@ -40,3 +40,13 @@ vec3 blendEnd(BlendState s, Ray ray)
 #endif
     return rgb;
 }
+
+// Skipping: only the static occupancy (what the table shows as empty), nothing the ray has seen.
+float blendSkipsBrick(BlendState s, float bound)
+{
+    return 0.0;
+}
+
+void blendSkipped(inout BlendState s, vec3 y, float samples)
+{
+}

@@ -4,7 +4,8 @@
 // fills one extension point; core/raycast/cpuraycaster.cpp computes the same function on the CPU.
 //
 // Samples sit at t0 + k * step along the ray, so empty-space skipping only ever drops samples, never moves
-// them: images with skipping on and off agree.
+// them: images with skipping on and off agree. What each blend mode may drop is its own (blendSkipsBrick,
+// blendSkipped in the blend parts), so skipping comes after the blend part.
 //
 // Deformed: only the samples between a ray's first and last point in a deformed cell (CellMarks for the shading
 // in use, marched on their distance texture within the cells' bounds u_deformMin/Max) take the inverse
@@ -19,8 +20,8 @@
 #include "raycast_ray.glsl"
 #include "raycast_sample.glsl"
 #include "raycast_shade.glsl"
-#include "raycast_skip.glsl"
 #include "raycast_blend.glsl"
+#include "raycast_skip.glsl"
 
 out vec4 fragColor;
 
@@ -91,7 +92,7 @@ void march(inout BlendState state, inout bool done, inout int k, SkipState skip,
 {
     while (!done && k < kLimit) {
         vec3 y = ray.origin + ray.dir * (t0 + float(k) * u_step);
-        skipEmpty(skip, ray, t0, kEnd, k, y);
+        skipEmpty(skip, ray, t0, kEnd, k, y, state);
         float valid = float(k < kLimit);
         done = blendStep(state, ray, t0 + float(k) * u_step, y, valid, iterations);
         k += int(valid);

@@ -21,15 +21,20 @@ SkipState skipBegin(Ray r)
     return s;
 }
 
-void skipEmpty(SkipState s, Ray r, float t0, int kEnd, inout int k, inout vec3 y)
+// blendSkipsBrick (1.0: the ray's state so far makes the current brick unable to change it) adds the brick to
+// the static distance; blendSkipped learns how many samples were left out (the average counts them).
+void skipEmpty(SkipState s, Ray r, float t0, int kEnd, inout int k, inout vec3 y, inout BlendState state)
 {
     vec3 q = y * u_brickScale;
-    float dist = floor(textureLod(u_occupancy, q * u_occScale, 0.0).r * 255.0 + 0.5);
+    vec2 occ = textureLod(u_occupancy, q * u_occScale, 0.0).rg;
+    float dist = max(floor(occ.r * 255.0 + 0.5), blendSkipsBrick(state, occ.g));
     vec3 bound = floor(q) + mix(vec3(1.0 - dist), vec3(dist), s.sgn);
     vec3 tq = (bound - q) * s.inv;
     float tExit = max(min(min(tq.x, tq.y), tq.z), 0.0);
     float jump = dist > 0.5 ? ceil(tExit / u_step) : 0.0;
-    k += int(min(jump, float(kEnd + 1 - k)));
+    jump = min(jump, min(float(kEnd + 1 - k), 65535.0));
+    blendSkipped(state, y, jump);
+    k += int(jump);
     y = r.origin + r.dir * (t0 + float(k) * u_step);
 }
 #else
@@ -43,7 +48,7 @@ SkipState skipBegin(Ray r)
     return SkipState(0.0);
 }
 
-void skipEmpty(SkipState s, Ray r, float t0, int kEnd, inout int k, inout vec3 y)
+void skipEmpty(SkipState s, Ray r, float t0, int kEnd, inout int k, inout vec3 y, inout BlendState state)
 {
 }
 #endif

@@ -27,10 +27,12 @@ uniform vec3 u_gradScale;
 uniform vec3 u_lightDir;
 uniform vec4 u_material; // ambient, diffuse, specular, specular power
 
-// Empty-space skipping.
+// Empty-space skipping. u_occupancy's red channel: each brick's Chebyshev distance / 255 to the nearest brick
+// that may show something; green (MIP, MinIP): a bound on the brick's sample values (render/occupancytexture.h).
 uniform sampler3D u_occupancy;
 uniform vec3 u_brickScale; // texture -> brick coordinates
 uniform vec3 u_occScale;   // brick coordinates -> occupancy texture coordinates
+uniform ivec3 u_extremeVoxel; // MIP: a voxel holding the volume's largest value, MinIP: its smallest
 
 // Deformation: u(x) in mm on a node grid spanning the box.
 uniform sampler3D u_field;
