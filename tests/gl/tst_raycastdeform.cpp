@@ -162,23 +162,58 @@ private Q_SLOTS:
     void skippingAgreesUnderDeformation_data()
     {
         QTest::addColumn<bool>("local");
-        QTest::newRow("global") << false;
-        QTest::newRow("local") << true;
+        QTest::addColumn<int>("blend");
+        QTest::newRow("global") << false << int(BlendMode::Composite);
+        QTest::newRow("local") << true << int(BlendMode::Composite);
+        QTest::newRow("global-mip") << false << int(BlendMode::Maximum);
+        QTest::newRow("local-mip") << true << int(BlendMode::Maximum);
+        QTest::newRow("global-minip") << false << int(BlendMode::Minimum);
+        QTest::newRow("local-minip") << true << int(BlendMode::Minimum);
+        QTest::newRow("local-average") << true << int(BlendMode::Average);
     }
 
     void skippingAgreesUnderDeformation()
     {
         QFETCH(bool, local);
+        QFETCH(int, blend);
         DisplacementField field(
             local ? glm::ivec3(17, 16, 18) : glm::ivec3(9, 8, 10), m_volume->geometry().boxSizeMm());
         bulge(field, 5.0, local ? 1.0 : 0.0);
         RenderSettings on;
-        on.shading = true;
+        on.blendMode = BlendMode(blend);
+        on.shading = on.blendMode == BlendMode::Composite;
         RenderSettings off = on;
         off.emptySpaceSkipping = false;
+        // The MinIP of this volume is its air (the ramp below the shell): a table that shows the ramp.
+        TransferFunction tf = m_tf;
+        if (on.blendMode == BlendMode::Minimum)
+            tf.setPoints({
+                { 0.0, glm::vec3(0.2f, 0.3f, 1.0f), 0.9 },
+                { 25.0, glm::vec3(0.9f, 0.6f, 0.3f), 0.6 },
+                { 50.0, glm::vec3(1.0f), 0.3 },
+                { 255.0, glm::vec3(1.0f), 0.0 },
+            });
+        m_gl.renderer().setTransferFunction(tf);
         const QImage a = renderGl(on, &field);
+        const double skipped = m_gl.renderer().emptyBrickFraction();
         const QImage b = renderGl(off, &field);
-        compare(QStringLiteral("deformed-skipping"), a, b, skippingPsnr);
+        m_gl.renderer().setTransferFunction(m_tf);
+        QVERIFY(nonBlank(a));
+        const QString name = QStringLiteral("deformed-skipping-") + QString::fromLatin1(QTest::currentDataTag());
+        compare(name, a, b, skippingPsnr);
+        if (on.blendMode != BlendMode::Composite) {
+            // The projections' skipping (bounds gathered over what each deformed brick can read) is exact.
+            const int d = maxChannelDifference(a, b);
+            if (d != 0)
+                QFAIL(qPrintable(QStringLiteral("%1: skipping changes the image by up to %2 levels; images in %3")
+                                     .arg(name)
+                                     .arg(d)
+                                     .arg(writeDiffImages(name, a, b))));
+            const QImage cpu = toQImage(CpuRayCaster(m_volume, tf, on, &field).render(m_camera, imageSize, imageSize));
+            compare(name + QStringLiteral("-cpu"), a, cpu, goldenPsnr);
+        }
+        if (on.blendMode == BlendMode::Maximum)
+            QVERIFY2(skipped > 0.05, qPrintable(QStringLiteral("skips only %1 of the bricks").arg(skipped)));
     }
 
     void splitFrameEqualsOnePass_data()
@@ -252,6 +287,85 @@ private Q_SLOTS:
             const QImage withZero = renderGl(rs, &zero);
             QCOMPARE(withZero, none);
         }
+    }
+
+    // Tissue carried into air must keep its bricks from being skipped: a bright plateau pushed 6 mm into the air
+    // behind a ball, seen through the ball. A ray's maximum from the ball beats the air's rest bound, so only the
+    // bounds gathered over what each deformed brick reads (gatherRanges) keep the moved plateau in the picture.
+    void projectionSkippingFollowsMovedTissue_data()
+    {
+        QTest::addColumn<int>("blend");
+        QTest::newRow("mip") << int(BlendMode::Maximum);
+        QTest::newRow("minip") << int(BlendMode::Minimum);
+    }
+
+    void projectionSkippingFollowsMovedTissue()
+    {
+        QFETCH(int, blend);
+        const bool maximum = BlendMode(blend) == BlendMode::Maximum;
+        VolumeGeometry g;
+        g.dims = glm::ivec3(40, 36, 32);
+        VolumePtr v = Volume::create(g, VoxelType::UInt8);
+        // MinIP: the mirror, a dark plateau in bright "air".
+        const double air = maximum ? 30.0 : 225.0;
+        for (int k = 0; k < g.dims.z; ++k)
+            for (int j = 0; j < g.dims.y; ++j)
+                for (int i = 0; i < g.dims.x; ++i) {
+                    const glm::dvec3 p = (glm::dvec3(i, j, k) + 0.5) / glm::dvec3(g.dims) * 2.0 - 1.0;
+                    double s = air;
+                    if (glm::length(p - glm::dvec3(-0.2, 0.0, 0.0)) < 0.45)
+                        s = 128.0 + 25.0 * std::sin(7.0 * p.y) * std::cos(5.0 * p.z);
+                    if (glm::length(p - glm::dvec3(0.42, 0.0, 0.0)) < 0.2)
+                        s = maximum ? 255.0 : 0.0;
+                    v->setValue(i, j, k, s);
+                }
+        v->markModified();
+        TransferFunction tf;
+        if (maximum)
+            tf.setPoints({ { 0.0, glm::vec3(0.0f), 0.0 }, { 40.0, glm::vec3(0.4f, 0.2f, 0.1f), 0.0 },
+                { 255.0, glm::vec3(1.0f), 0.9 } });
+        else
+            tf.setPoints({ { 0.0, glm::vec3(0.2f, 0.4f, 1.0f), 0.9 }, { 215.0, glm::vec3(0.9f, 0.6f, 0.3f), 0.2 },
+                { 255.0, glm::vec3(1.0f), 0.0 } });
+        DisplacementField field(glm::ivec3(17, 16, 15), g.boxSizeMm());
+        addBulge(field, glm::dvec3(0.71, 0.5, 0.5), glm::dvec3(1.0, 0.0, 0.0), 6.0, 1.0);
+        const glm::dvec3 centre = g.indexToPhysical(glm::dvec3(g.dims - 1) * 0.5);
+        Camera camera;
+        camera.setStandardView(StandardView::Right, centre, 0.5 * glm::length(g.boxSizeMm())); // looking along +x
+        camera.azimuth(12.0);
+        camera.elevation(8.0);
+        RenderSettings on;
+        on.blendMode = BlendMode(blend);
+        on.inverseIterations = 3;
+        RenderSettings off = on;
+        off.emptySpaceSkipping = false;
+        m_gl.renderer().setVolume(v);
+        m_gl.renderer().setTransferFunction(tf);
+        m_gl.renderer().setDisplacementField(&field);
+        QString error;
+        QVERIFY2(m_gl.draw(camera, on, &error), qPrintable(error));
+        const QImage a = m_gl.image();
+        QVERIFY2(m_gl.draw(camera, off, &error), qPrintable(error));
+        const QImage b = m_gl.image();
+        m_gl.renderer().setVolume(m_volume);
+        m_gl.renderer().setTransferFunction(m_tf);
+        m_gl.renderer().setDisplacementField(nullptr);
+        const QImage cpu = toQImage(CpuRayCaster(v, tf, on, &field).render(camera, imageSize, imageSize));
+        const QImage rest = toQImage(CpuRayCaster(v, tf, on).render(camera, imageSize, imageSize));
+        QVERIFY2(psnr(cpu, rest) < 40.0, "the deformation does not change the picture: the test shows nothing");
+        const int d = maxChannelDifference(a, b);
+        if (d != 0)
+            QFAIL(qPrintable(QStringLiteral("skipping changes the image by up to %1 levels; images in %2")
+                                 .arg(d)
+                                 .arg(writeDiffImages(QStringLiteral("moved-tissue"), a, b))));
+        // Against the reference by PSNR only: a ray grazing the box's silhouette may take one sample more or less
+        // in single precision than in the reference, and the MinIP's air is bright (one pixel, 35 levels).
+        const double p = psnr(a, cpu);
+        QVERIFY2(p >= goldenPsnr,
+            qPrintable(QStringLiteral("against the reference: %1 dB; images in %2")
+                           .arg(p)
+                           .arg(writeDiffImages(QStringLiteral("moved-tissue-cpu"), a, cpu))));
+        qInfo() << "PSNR to the reference" << p;
     }
 
     void gpuAllocationFailureIsReportedAndRecovered()

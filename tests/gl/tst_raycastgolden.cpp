@@ -8,6 +8,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cmath>
+
 using namespace palpate;
 using namespace palpate::test;
 
@@ -37,6 +39,34 @@ Scene makeScene(
     s.tf = makeTestTf(lo, hi);
     s.camera = makeObliqueCamera(*s.volume, ortho);
     return s;
+}
+
+// For the projections' skipping: air of one value (constant bricks for the average, bricks the MIP's table shows as
+// empty), a soft ball with a ramp inside it, a saturated bright plateau at the front (the MIP may stop there) and a
+// dark plateau at the back (the MinIP's global minimum), so a ray's maximum or minimum is reached early and the
+// bricks after it cannot beat it.
+VolumePtr makeProjectionVolume()
+{
+    VolumeGeometry g;
+    g.dims = glm::ivec3(44, 40, 36);
+    g.spacing = glm::dvec3(1.0, 0.9, 1.2);
+    VolumePtr v = Volume::create(g, VoxelType::UInt8);
+    for (int k = 0; k < g.dims.z; ++k)
+        for (int j = 0; j < g.dims.y; ++j)
+            for (int i = 0; i < g.dims.x; ++i) {
+                const glm::dvec3 p = (glm::dvec3(i, j, k) + 0.5) / glm::dvec3(g.dims) * 2.0 - 1.0;
+                const double r = glm::length(p);
+                double s = 30.0;
+                if (r < 0.8)
+                    s = 90.0 + 80.0 * (p.x + 1.0) * (1.0 - r) + 15.0 * std::sin(9.0 * p.y) * std::cos(7.0 * p.z);
+                if (glm::length(p - glm::dvec3(-0.25, -0.3, 0.2)) < 0.22)
+                    s = 255.0;
+                if (glm::length(p - glm::dvec3(0.3, 0.35, -0.2)) < 0.2)
+                    s = 0.0;
+                v->setValue(i, j, k, s);
+            }
+    v->markModified();
+    return v;
 }
 
 glm::dmat3 rotation(double degrees, const glm::dvec3 &axis)
@@ -181,6 +211,73 @@ private Q_SLOTS:
                                      .arg(writeDiffImages(QStringLiteral("skip"), a, b))));
             qInfo() << "skipping on/off PSNR" << p << "(shading" << shade << ")";
         }
+    }
+
+    void projectionSkippingMatchesNoSkipping_data()
+    {
+        QTest::addColumn<int>("blend");
+        QTest::addColumn<QString>("variant");
+        QTest::addColumn<double>("minSkipped"); // the share of bricks the occupancy leaves out, at least
+        // MIP: the air is below the table's first opaque entry. MinIP: with a table clear from 100 up, the
+        // bright plateau and most of the ball. Average: the air's constant bricks.
+        QTest::newRow("mip") << int(BlendMode::Maximum) << "" << 0.2;
+        QTest::newRow("mip-ortho") << int(BlendMode::Maximum) << "ortho" << 0.2;
+        QTest::newRow("mip-crop") << int(BlendMode::Maximum) << "crop" << 0.2;
+        QTest::newRow("minip") << int(BlendMode::Minimum) << "clear-top" << 0.02;
+        QTest::newRow("minip-ortho") << int(BlendMode::Minimum) << "clear-top-ortho" << 0.02;
+        QTest::newRow("average") << int(BlendMode::Average) << "" << 0.2;
+        QTest::newRow("average-crop") << int(BlendMode::Average) << "crop" << 0.2;
+    }
+
+    // Skipping in the projections leaves out only samples that cannot change the pixel (blend_projection.glsl):
+    // the same image to the last bit, and the reference's within the golden tolerance.
+    void projectionSkippingMatchesNoSkipping()
+    {
+        QFETCH(int, blend);
+        QFETCH(QString, variant);
+        QFETCH(double, minSkipped);
+        Scene s;
+        s.volume = makeProjectionVolume();
+        s.tf.setPoints({
+            { 0.0, glm::vec3(0.1f, 0.1f, 0.4f), 0.0 },
+            { 40.0, glm::vec3(0.3f, 0.2f, 0.1f), 0.0 },
+            { 150.0, glm::vec3(0.9f, 0.6f, 0.3f), 0.5 },
+            { 255.0, glm::vec3(1.0f), 0.9 },
+        });
+        if (variant.startsWith(QLatin1String("clear-top")))
+            s.tf.setPoints({
+                { 0.0, glm::vec3(0.2f, 0.3f, 1.0f), 0.9 },
+                { 60.0, glm::vec3(0.9f, 0.6f, 0.3f), 0.5 },
+                { 100.0, glm::vec3(1.0f), 0.0 },
+                { 255.0, glm::vec3(1.0f), 0.0 },
+            });
+        s.camera = makeObliqueCamera(*s.volume, variant.endsWith(QLatin1String("ortho")));
+        RenderSettings on;
+        on.blendMode = BlendMode(blend);
+        if (variant == QLatin1String("crop")) {
+            on.crop.enabled = true;
+            on.crop.min = glm::dvec3(0.05, 0.1, 0.0);
+            on.crop.max = glm::dvec3(0.9, 0.85, 0.8);
+        }
+        RenderSettings off = on;
+        off.emptySpaceSkipping = false;
+        const QImage a = renderGl(s, on);
+        const double skipped = m_gl.renderer().emptyBrickFraction();
+        QVERIFY2(skipped >= minSkipped, qPrintable(QStringLiteral("skips only %1 of the bricks").arg(skipped)));
+        const QImage b = renderGl(s, off);
+        QVERIFY(nonBlank(a));
+        const int d = maxChannelDifference(a, b);
+        if (d != 0)
+            QFAIL(qPrintable(QStringLiteral("skipping changes the image by up to %1 levels; images in %2")
+                                 .arg(d)
+                                 .arg(writeDiffImages(QStringLiteral("projskip"), a, b))));
+        const QImage cpu = toQImage(CpuRayCaster(s.volume, s.tf, on).render(s.camera, imageSize, imageSize));
+        const double p = psnr(a, cpu);
+        if (p < goldenPsnr)
+            QFAIL(qPrintable(QStringLiteral("against the reference: %1 dB; images in %2")
+                                 .arg(p)
+                                 .arg(writeDiffImages(QStringLiteral("projcpu"), a, cpu))));
+        qInfo().noquote() << QTest::currentDataTag() << "bricks skipped" << skipped << "PSNR to CPU" << p;
     }
 
     void neighbourShadingMatchesSevenFetches()
