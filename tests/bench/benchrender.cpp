@@ -108,7 +108,8 @@ int runRender(const QStringList &args)
     Options o;
     if (!parse(args, o)) {
         std::fprintf(stderr,
-            "usage: palpate-bench render --raw name_WxHxD_type.raw [--shading off,on] [--blend composite,mip]\n"
+            "usage: palpate-bench render --raw name_WxHxD_type.raw [--shading off,on] [--blend "
+            "composite,mip,minip,average]\n"
             "       [--skipping on,off] [--deform off,on] [--grabs 1] [--grab-radius 20] [--grab-drag 10] [--frames "
             "15] [--warmup 3] [--repeats 2] [--sample-distance 0.5]\n"
             "       [--unit-distance 1] [--size 512] [--outdir DIR]\n");
@@ -152,13 +153,25 @@ int runRender(const QStringList &args)
         for (const QString &shade : o.shading)
             for (const QString &skip : o.skipping)
                 for (const QString &deform : o.deform) {
-                    const bool mip = blend == QLatin1String("mip");
-                    // MIP has neither shading nor TF-aware skipping: run it once.
-                    if (mip && (shade != o.shading.front() || skip != o.skipping.front()))
+                    const bool projection = blend != QLatin1String("composite");
+                    // The projections are not shaded: run them once per skipping setting.
+                    if (projection && shade != o.shading.front())
                         continue;
                     RenderSettings s;
-                    s.blendMode = mip ? BlendMode::Maximum : BlendMode::Composite;
-                    s.shading = !mip && shade == QLatin1String("on");
+                    if (blend == QLatin1String("mip"))
+                        s.blendMode = BlendMode::Maximum;
+                    else if (blend == QLatin1String("minip"))
+                        s.blendMode = BlendMode::Minimum;
+                    else if (blend == QLatin1String("average"))
+                        s.blendMode = BlendMode::Average;
+                    else if (blend == QLatin1String("composite"))
+                        s.blendMode = BlendMode::Composite;
+                    else {
+                        std::fprintf(
+                            stderr, "unknown blend mode %s (composite, mip, minip, average)\n", qPrintable(blend));
+                        return 2;
+                    }
+                    s.shading = !projection && shade == QLatin1String("on");
                     s.emptySpaceSkipping = skip == QLatin1String("on");
                     s.jitter = false;
                     s.sampleDistance = o.sampleDistance;
