@@ -63,6 +63,8 @@ std::vector<float> sampleBounds(
     return out;
 }
 
+constexpr double averageQuantum = 65536.0; // the average's sum is in these units (blend_projection.glsl)
+
 bool isProjection(BlendMode mode)
 {
     return mode == BlendMode::Maximum || mode == BlendMode::Minimum;
@@ -122,11 +124,21 @@ bool OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64
         } else { // average: one brick at a time where every sample has the same value
             m_rest.assign(m_ranges.lo.size(), 255);
             m_restDistance.assign(m_ranges.lo.size(), 0);
-            for (std::size_t i = 0; i < m_rest.size(); ++i)
-                if (m_ranges.lo[i] == m_ranges.hi[i]) {
-                    m_rest[i] = 0;
-                    m_restDistance[i] = 1;
-                }
+            m_restBound.assign(m_ranges.lo.size(), 0.0f);
+            const double n = double(table.size());
+            for (std::size_t i = 0; i < m_rest.size(); ++i) {
+                if (m_ranges.lo[i] != m_ranges.hi[i])
+                    continue;
+                // The shader adds the brick's samples as round(v * 2^16) each, v as the GPU computes it, within
+                // the margin of this exact value: only where that rounding cannot go either way.
+                const double q = (table.coordinate(m_ranges.lo[i]) + 0.5) / n * averageQuantum;
+                const double frac = q - std::floor(q);
+                if (q < 0.0 || q > averageQuantum || std::abs(frac - 0.5) <= boundMargin * averageQuantum)
+                    continue;
+                m_rest[i] = 0;
+                m_restDistance[i] = 1;
+                m_restBound[i] = float(std::floor(q + 0.5));
+            }
         }
         m_deformedDistance.clear();
     }
@@ -169,7 +181,7 @@ bool OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64
     }
     gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     const glm::ivec3 c = m_ranges.count;
-    if (projection) {
+    if (projection || mode == BlendMode::Average) {
         const std::vector<float> &bound = field ? m_deformedBound : m_restBound;
         std::vector<float> texels(occ.size() * 2);
         for (std::size_t i = 0; i < occ.size(); ++i) {

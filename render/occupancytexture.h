@@ -18,7 +18,9 @@ namespace palpate {
 //   above the largest (MIP) or below the smallest (MinIP) value a sample of the brick can take, by `boundMargin`,
 //   which covers the GPU's single-precision rounding of the samples. Deformed, both come from the ranges each
 //   deformed brick can read (gatherRanges), as composite's occupancy does.
-// - Average: R8, 1 (one brick) where a brick holds one value only, else 0; undeformed only.
+// - Average: RG32F, 1 / 255 (one brick) where a brick holds one value only, else 0, and that value as the shader
+//   sums it, round(v * 2^16) (bricks whose value lies within the margin of a rounding tie are left out); undeformed
+//   only.
 class OccupancyTexture
 {
 public:

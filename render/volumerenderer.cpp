@@ -387,6 +387,10 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
         skipping
             = m_occupancy.update(gl, m_tfTexture.table(), m_tfTexture.classificationKey(), settings.blendMode, margin,
                 deform ? m_field : nullptr, m_fieldTexture.version(), std::clamp(settings.inverseIterations, 1, 16));
+        // The average skips only constant bricks, one at a time, and its per-sample lookup costs about as much as a
+        // sample on llvmpipe (README.md, "Measured"): worth it only where most bricks are constant (air without noise).
+        if (settings.blendMode == BlendMode::Average && m_occupancy.emptyFraction() < 0.5)
+            skipping = false;
     }
     QStringList gpu;
     if (m_field && !m_fieldTexture.allocationError().isEmpty())

@@ -38,6 +38,6 @@ float blendSkipsBrick(BlendState s, float bound)
     return 0.0;
 }
 
-void blendSkipped(inout BlendState s, vec3 y, float samples)
+void blendSkipped(inout BlendState s, float bound, float samples)
 {
 }

@@ -7,8 +7,8 @@
 //   goes (the occupancy's distance), and everything after the ray has met the volume's largest value.
 // - MinIP: the mirror.
 // - Average: every sample is in the denominator, so nothing may be dropped; a brick of one constant value
-//   (distance 1 in the occupancy) is added as n samples of the value at its first sample, in one step. The sum is
-//   an integer in 2^-16 units of the TF coordinate (CpuRayCaster does the same), so n * q is the very sum n
+//   (distance 1 in the occupancy, its quantised value q as the bound) is added as n samples of q in one step. The
+//   sum is an integer in 2^-16 units of the TF coordinate (CpuRayCaster does the same), so n * q is the very sum n
 //   additions give.
 
 struct BlendState
@@ -80,14 +80,15 @@ float blendSkipsBrick(BlendState s, float bound)
 #endif
 }
 
-void blendSkipped(inout BlendState s, vec3 y, float samples)
+// bound: the average's constant brick's quantised value (render/occupancytexture.h).
+void blendSkipped(inout BlendState s, float bound, float samples)
 {
 #if defined(BLEND_AVERAGE) && defined(SKIPPING)
-    // Only undeformed (the renderer's choice), so every sample is inside and its value is V(y).
-    if (samples > 0.0) {
-        addQuantised(s, volumeValue(y), uint(samples));
-        s.count += samples;
-    }
+    // Only undeformed (the renderer's choice), so every sample is inside.
+    uint add = uint(bound) * uint(samples); // below 2^32: samples < 2^16 (skipEmpty)
+    s.sumLo += add;
+    s.sumHi += s.sumLo < add ? 1u : 0u;
+    s.count += samples;
 #endif
 }
 

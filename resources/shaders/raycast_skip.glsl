@@ -33,7 +33,7 @@ void skipEmpty(SkipState s, Ray r, float t0, int kEnd, inout int k, inout vec3 y
     float tExit = max(min(min(tq.x, tq.y), tq.z), 0.0);
     float jump = dist > 0.5 ? ceil(tExit / u_step) : 0.0;
     jump = min(jump, min(float(kEnd + 1 - k), 65535.0));
-    blendSkipped(state, y, jump);
+    blendSkipped(state, occ.g, jump);
     k += int(jump);
     y = r.origin + r.dir * (t0 + float(k) * u_step);
 }

@@ -28,7 +28,8 @@ uniform vec3 u_lightDir;
 uniform vec4 u_material; // ambient, diffuse, specular, specular power
 
 // Empty-space skipping. u_occupancy's red channel: each brick's Chebyshev distance / 255 to the nearest brick
-// that may show something; green (MIP, MinIP): a bound on the brick's sample values (render/occupancytexture.h).
+// that may show something; green: for MIP and MinIP a bound on the brick's sample values, for the average a
+// constant brick's quantised value (render/occupancytexture.h).
 uniform sampler3D u_occupancy;
 uniform vec3 u_brickScale; // texture -> brick coordinates
 uniform vec3 u_occScale;   // brick coordinates -> occupancy texture coordinates

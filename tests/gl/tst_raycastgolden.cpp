@@ -219,14 +219,15 @@ private Q_SLOTS:
         QTest::addColumn<QString>("variant");
         QTest::addColumn<double>("minSkipped"); // the share of bricks the occupancy leaves out, at least
         // MIP: the air is below the table's first opaque entry. MinIP: with a table clear from 100 up, the
-        // bright plateau and most of the ball. Average: the air's constant bricks.
+        // bright plateau and most of the ball. Average: the air's constant bricks (the renderer skips the average
+        // only where at least half the bricks are constant).
         QTest::newRow("mip") << int(BlendMode::Maximum) << "" << 0.2;
         QTest::newRow("mip-ortho") << int(BlendMode::Maximum) << "ortho" << 0.2;
         QTest::newRow("mip-crop") << int(BlendMode::Maximum) << "crop" << 0.2;
         QTest::newRow("minip") << int(BlendMode::Minimum) << "clear-top" << 0.02;
         QTest::newRow("minip-ortho") << int(BlendMode::Minimum) << "clear-top-ortho" << 0.02;
-        QTest::newRow("average") << int(BlendMode::Average) << "" << 0.2;
-        QTest::newRow("average-crop") << int(BlendMode::Average) << "crop" << 0.2;
+        QTest::newRow("average") << int(BlendMode::Average) << "" << 0.5;
+        QTest::newRow("average-crop") << int(BlendMode::Average) << "crop" << 0.5;
     }
 
     // Skipping in the projections leaves out only samples that cannot change the pixel (blend_projection.glsl):
