@@ -50,7 +50,7 @@ struct RenderSettings
     ShadingMaterial material;
 
     bool jitter = false; // ray-start jitter against wood-grain artefacts
-    bool emptySpaceSkipping = true; // composite only; never changes the image (tested)
+    bool emptySpaceSkipping = true; // composite, MIP, MinIP, average (blend_*.glsl); never changes the image (tested)
 
     double sampleDistance = 0.5; // fraction of the smallest voxel spacing
     double opacityUnitDistance = 1.0; // fraction of the smallest voxel spacing; TF opacity is per this length
