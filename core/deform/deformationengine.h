@@ -59,8 +59,8 @@ public:
 
     // Grab: the tissue nodes (never void ones) within radiusMm (at least one node spacing) of the material
     // point move by w(d) * dragMm, w(d) = (1 - (d/r)^2)^2, then ChainMail spreads the move. When the anchored
-    // surroundings (beyond influenceMm, and the box faces) would have to move, the largest fraction of the
-    // drag that leaves them be is applied: the tissue stretches to its limit and stays there.
+    // surroundings (beyond influenceMm, and the box faces) would have to move, each node stops at the most its
+    // links to them allow (ChainMail::solve): the tissue stretches to its limit and stays there.
     DeformationDelta grab(
         const glm::dvec3 &materialPointBoxMm, double radiusMm, const glm::dvec3 &dragMm, double influenceMm = -1.0);
     // Push: acts only on contact, when the sphere (deformed space) holds visible tissue (isTissueAt at the
@@ -106,7 +106,8 @@ private:
     using SeedMaker = std::function<std::vector<ChainMail::Seed>(double scale)>;
     using FollowUp = std::function<std::vector<ChainMail::Seed>()>;
     void touchNodesOf(const DeformationDelta &delta);
-    // Seeds the field (scaled down when pinned nodes stop the full operation), propagates, then asks followUp
+    // Seeds the field (each seed stopping short where held nodes would move; the whole operation scaled down
+    // only if that limit could not be found), propagates, then asks followUp
     // (when given) for seeds that still need moving, a few times, and relaxes.
     DeformationDelta runOperation(const SeedMaker &makeSeeds, const Stroke &stroke, const FollowUp &followUp = {});
     std::vector<ChainMail::Seed> pushSeeds(

@@ -29,7 +29,7 @@ struct DeformationDelta
     glm::ivec3 dirtyMax { -1 }; // empty when any component of dirtyMax < dirtyMin
     Stroke stroke;
     bool hasStroke = false;
-    double appliedScale = 1.0; // < 1 when pinned nodes limited the operation
+    double appliedScale = 1.0; // < 1 when held nodes limited it: the share of its move the farthest seed made
 
     bool isEmpty() const { return nodes.empty(); }
 };
