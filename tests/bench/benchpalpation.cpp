@@ -246,24 +246,35 @@ QJsonObject measurePush(const Subject &s, int grid)
 QJsonObject stepTimes(const Subject &s)
 {
     QJsonObject o;
-    for (int grid : { 32, 64 }) {
-        auto e = freshEngine(s, grid);
-        const VolumeGeometry &g = s.volume->geometry();
-        const glm::dvec3 at = DeformationGrid::boxMmFromLps(g, s.surface);
-        std::vector<double> ms;
-        DeformationDelta last;
-        // A drag as the grab tool makes it: revert the previous step, grab the total drag so far.
-        for (int i = 1; i <= 25; ++i) {
-            QElapsedTimer t;
-            t.start();
-            if (!last.isEmpty() || last.hasStroke)
-                e->revert(last);
-            last = e->grab(at, 20.0, DeformationGrid::boxVectorFromLps(g, 0.8 * i * s.tangent));
-            ms.push_back(double(t.nsecsElapsed()) * 1e-6);
+    // A drag the tissue follows (to 20 mm, radius 20) and one far past what it can follow (to 120 mm, radius 25.5,
+    // as palpate-bench interact drags): there every probe node stops at its links' limit over the whole influence
+    // sphere.
+    struct Drag
+    {
+        const char *key;
+        double toMm, radiusMm;
+    };
+    for (const Drag &d :
+        { Drag { "grab_step_median_ms_%1", 20.0, 20.0 }, Drag { "saturated_grab_step_median_ms_%1", 120.0, 25.5 } })
+        for (int grid : { 32, 48, 64 }) {
+            auto e = freshEngine(s, grid);
+            const VolumeGeometry &g = s.volume->geometry();
+            const glm::dvec3 at = DeformationGrid::boxMmFromLps(g, s.surface);
+            std::vector<double> ms;
+            DeformationDelta last;
+            // As the grab tool drags: revert the previous step, grab the total drag so far.
+            for (int i = 1; i <= 25; ++i) {
+                QElapsedTimer t;
+                t.start();
+                if (!last.isEmpty() || last.hasStroke)
+                    e->revert(last);
+                last = e->grab(at, d.radiusMm, DeformationGrid::boxVectorFromLps(g, d.toMm * i / 25.0 * s.tangent));
+                ms.push_back(double(t.nsecsElapsed()) * 1e-6);
+            }
+            o.insert(QString::fromLatin1(d.key).arg(grid), median(ms));
+            std::printf("%-10s grab step, drag to %3.0f mm (radius %.1f), %d^3: median %.3f ms\n", qPrintable(s.name),
+                d.toMm, d.radiusMm, grid, median(ms));
         }
-        o.insert(QStringLiteral("grab_step_median_ms_%1").arg(grid), median(ms));
-        std::printf("%-10s grab step %d^3: median %.3f ms\n", qPrintable(s.name), grid, median(ms));
-    }
     return o;
 }
 
