@@ -86,14 +86,19 @@ template<bool Raise>
 bool ChainMail::limitedWave(DisplacementField &field, int k, const std::vector<Seed> &seeds, DeltaRecorder &recorder)
 {
     m_violations.clear();
-    m_waveLog.clear();
-    if (wave<Raise>(field, k, seeds, recorder, &m_violations))
-        return true;
-    // Held nodes would move. Undo this wave, then lower each seed to the most the held nodes allow, the
-    // envelope min over held p of (u_p + dist(p -> seed)): raised no further, no path from it lifts a held node.
+    m_pending.clear();
     std::vector<glm::vec3> &u = field.mutableValues();
-    for (const auto &[node, old] : m_waveLog)
-        u[std::size_t(node)][k] = old;
+    if (wave<Raise>(field, k, seeds, recorder, &m_violations)) {
+        for (const HeapEntry &e : m_pending) {
+            recorder.note(e.node, u[std::size_t(e.node)]);
+            recorder.extendDirtyBox(glm::ivec3(e.x, e.y, e.z), glm::ivec3(e.x, e.y, e.z));
+            u[std::size_t(e.node)][k] = float(Raise ? -e.key : e.key);
+        }
+        return true;
+    }
+    // Held nodes would move. Lower each seed to the most they allow, the envelope min over held p of
+    // (u_p + dist(p -> seed)): raised no further, no path from it lifts a held node. (The first wave wrote nothing:
+    // neither the field nor the recorder, so the relaxation afterwards covers only what really moves.)
     const std::uint32_t region = m_wave;
     if (!envelope<Raise>(k, region))
         return false;
@@ -112,7 +117,6 @@ bool ChainMail::limitedWave(DisplacementField &field, int k, const std::vector<S
         else if (!Raise && t < start)
             m_limited[si].target[k] = float(std::min(start, std::max(t, m_best[n] + margin)));
     }
-    m_waveLog.clear();
     return wave<Raise>(field, k, m_limited, recorder, nullptr);
 }
 
@@ -405,11 +409,13 @@ bool ChainMail::wave(DisplacementField &field, int k, const std::vector<Seed> &s
             violations->push_back({ e.node, double(u[j][k]) }); // it holds: the wave goes no further here
             continue;
         }
-        recorder.note(e.node, u[j]);
-        recorder.extendDirtyBox(glm::ivec3(e.x, e.y, e.z), glm::ivec3(e.x, e.y, e.z));
-        if (violations)
-            m_waveLog.push_back({ e.node, u[j][k] });
-        u[j][k] = float(v);
+        if (violations) {
+            m_pending.push_back(e); // written by the caller if no held node is reached
+        } else {
+            recorder.note(e.node, u[j]);
+            recorder.extendDirtyBox(glm::ivec3(e.x, e.y, e.z), glm::ivec3(e.x, e.y, e.z));
+            u[j][k] = float(v);
+        }
         const int c[3] = { e.x, e.y, e.z };
         for (int a = 0; a < 3; ++a) {
             for (int sign = -1; sign <= 1; sign += 2) {

@@ -135,8 +135,10 @@ private:
         std::int64_t node;
         double value; // the held node's value
     };
-    // The wave from the seeds. A held node it reaches fails it at once, or with `violations` is noted there and
-    // stops the wave on that path (the changed values are logged in m_waveLog for undoing).
+    // The wave from the seeds. A held node it reaches fails it at once; or, with `violations`, is noted there and
+    // stops the wave on that path, and the wave writes nothing: its final nodes go to m_pending (the values
+    // in their keys) for the caller to write when no held node was reached. (Deferring the writes changes nothing:
+    // the wave reads the field only at nodes it has not reached yet.)
     template<bool Raise>
     bool wave(DisplacementField &field, int component, const std::vector<Seed> &seeds, DeltaRecorder &recorder,
         std::vector<Violation> *violations = nullptr);
@@ -173,7 +175,7 @@ private:
     std::vector<HeapEntry> m_heap;
     std::vector<glm::vec3> m_seedStart;
     std::vector<Violation> m_violations;
-    std::vector<std::pair<std::int64_t, float>> m_waveLog;
+    std::vector<HeapEntry> m_pending;
     std::vector<Seed> m_limited;
     bool m_uniform = true; // every node of one class: the axis sweeps are exact in one round
     TissueClass m_uniformClass = TissueClass::Soft;
