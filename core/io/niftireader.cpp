@@ -145,17 +145,30 @@ LoadResult readNifti(const QString &path, const LoadOptions &options)
                 .arg(nim->datatype)
                 .arg(QString::fromLatin1(nifti_datatype_string(nim->datatype))));
     QStringList warnings;
+    const glm::ivec3 dims(int(nim->nx), int(nim->ny), int(nim->nz));
+    auto overflows = [&] {
+        return LoadResult::failure(path,
+            QStringLiteral("the header's size %1×%2×%3 × %4×%5×%6×%7 volumes overflows")
+                .arg(dims.x)
+                .arg(dims.y)
+                .arg(dims.z)
+                .arg(nim->nt)
+                .arg(nim->nu)
+                .arg(nim->nv)
+                .arg(nim->nw));
+    };
+    // Every product checked: the 4th to 7th dimensions are 64-bit in NIfTI-2 and the header may hold anything.
     std::int64_t extra = 1;
     for (std::int64_t d : { nim->nt, nim->nu, nim->nv, nim->nw })
-        extra *= std::max<std::int64_t>(1, d);
+        if (__builtin_mul_overflow(extra, std::max<std::int64_t>(1, d), &extra))
+            return overflows();
     if (extra > 1)
         warnings << QStringLiteral("the file holds %1 volumes (4D/5D); loading the first").arg(extra);
-    const glm::ivec3 dims(int(nim->nx), int(nim->ny), int(nim->nz));
     const std::int64_t volumeBytes = Volume::requiredBytes(dims, VoxelType::UInt8);
-    const std::int64_t fileBytes = volumeBytes < 0 ? -1 : volumeBytes * extra * nim->nbyper;
-    if (volumeBytes < 0 || nim->nbyper <= 0 || fileBytes < 0 || fileBytes / nim->nbyper / extra != volumeBytes)
-        return LoadResult::failure(
-            path, QStringLiteral("the header's size %1×%2×%3 overflows").arg(dims.x).arg(dims.y).arg(dims.z));
+    std::int64_t fileBytes = 0;
+    if (volumeBytes < 0 || nim->nbyper <= 0 || __builtin_mul_overflow(volumeBytes, extra, &fileBytes)
+        || __builtin_mul_overflow(fileBytes, std::int64_t(nim->nbyper), &fileBytes))
+        return overflows();
     // nifticlib allocates every volume of the file at once, before reading.
     if (const QString why = checkVolumeAllocation(fileBytes,
             QStringLiteral("the NIfTI image data (%1×%2×%3%4, %5 bytes per voxel)")

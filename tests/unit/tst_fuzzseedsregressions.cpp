@@ -142,6 +142,27 @@ private Q_SLOTS:
         QVERIFY2(r.error.contains(u"cannot hold"), qPrintable(r.error));
     }
 
+    void niftiVolumeCountThatOverflowsIsRefused()
+    {
+        // fuzz/regressions/fuzz_nifti/crash-240a*: a NIfTI-2 header (64-bit dims) whose 4th to 7th dimensions multiply
+        // past 2^63; the count of volumes overflowed (UBSan) before the size check ran. Each product is checked now.
+        const QDir regressions(QStringLiteral(PALPATE_SOURCE_DIR "/fuzz/regressions/fuzz_nifti"));
+        const QStringList files = regressions.entryList({ QStringLiteral("crash-*") }, QDir::Files);
+        QVERIFY(files.contains(QStringLiteral("crash-240a702237857c45e1a3c439084690d6a3add126")));
+        QTemporaryDir dir;
+        for (const QString &f : files) {
+            const QString path = dir.filePath(f + QStringLiteral(".nii"));
+            QVERIFY(QFile::copy(regressions.filePath(f), path));
+            // Each loads or is refused without a sanitizer report; the overflowing header is refused in words.
+            const LoadResult r = loadVolume(path);
+            qInfo("%s: %s", qPrintable(f), r.ok() ? "loads" : qPrintable(r.message()));
+            if (f.startsWith(QLatin1String("crash-240a"))) {
+                QVERIFY(!r.ok());
+                QVERIFY2(r.error.contains(u"overflows"), qPrintable(r.error));
+            }
+        }
+    }
+
     void deformationStateHeaderBeyondTheGridIsRefused()
     {
         QTemporaryDir dir;
