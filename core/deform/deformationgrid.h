@@ -16,10 +16,10 @@ class DeformationGrid
 public:
     static constexpr int minNodes = 4;
     static constexpr int maxNodes = 128;
-    // Nodes along the longest axis a newly opened volume's grid gets (Preferences can change it). Finer grids
-    // resolve thin bone and dent next to a box face better, but a long saturated drag then costs the interaction
-    // latency goal on a machine without a GPU (README, "Palpation", measured at 32, 48 and 64).
-    static constexpr int defaultNodes = 32;
+    // Nodes along the longest axis a newly opened volume's grid gets (Preferences can change it). 48: a head-sized
+    // box gets nodes about 5 mm apart, fine enough that a push next to a box face dents and that thin bone resolves
+    // as bone, and a long saturated drag still keeps the interaction latency goal here (README, "Palpation").
+    static constexpr int defaultNodes = 48;
 
     // Per-axis node counts for a volume: the longest box axis gets `target` nodes and the others as many as
     // keep the node spacing closest to isotropic in mm, each clamped to [minNodes, maxNodes].

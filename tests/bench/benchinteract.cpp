@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // palpate-bench interact: latency from a mouse move to the updated frame on screen while the user drags tissue.
 //   palpate-bench interact [--volume SOURCE] [--tool grab|push|rotate] [--moves N] [--width W --height H] [--radius MM]
+//   [--grid N]
 //                          [--layout 2x2|3d|3d-column|slices]
 // A W x H main window (default 1024 x 768) in the given View > Layout arrangement (default 2x2) on the volume
 // (default the 256^3 Shepp-Logan phantom) in Grab mode; the 3D view's own pixel size is printed with the results; a
@@ -78,6 +79,7 @@ int runInteract(const QStringList &args)
     QString tool = QStringLiteral("grab");
     int moves = 60, width = 1024, height = 768;
     double radius = 0.0;
+    int grid = 0;
     ViewLayout::Arrangement arrangement = ViewLayout::Arrangement::Grid;
     for (int i = 0; i + 1 < args.size(); i += 2) {
         const QString &k = args[i], &v = args[i + 1];
@@ -93,6 +95,8 @@ int runInteract(const QStringList &args)
             height = v.toInt();
         else if (k == u"--radius")
             radius = v.toDouble();
+        else if (k == u"--grid")
+            grid = v.toInt();
         else if (k == u"--layout") {
             const auto a = ViewLayout::arrangementNamed(v);
             if (!a) {
@@ -111,6 +115,8 @@ int runInteract(const QStringList &args)
     }
     MainWindow window;
     window.viewLayout()->setArrangement(arrangement);
+    if (grid > 0) // as Preferences would: the grid a newly opened volume gets
+        window.workspace()->setDefaultGridNodes(grid);
     window.resize(width, height);
     window.show();
     const LoadResult loaded = window.openVolumeQuietly(source);

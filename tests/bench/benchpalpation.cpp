@@ -6,7 +6,7 @@
 // a push whose sphere (radius 15) reaches 10 mm into the surface: the dent and |u| beyond 60 mm; the inverse's
 // worst residual |phi(phi^-1(y)) - y| over random points of the deformed region per iteration count; step
 // times at 32^3 and 64^3.
-//   palpate-bench palpation [--outdir DIR] [--grid N (default 32)] [--phantom-only]
+//   palpate-bench palpation [--outdir DIR] [--grid N (default 48)] [--phantom-only]
 #include "benchregistry.h"
 
 #include "core/deform/deformationengine.h"
@@ -292,7 +292,7 @@ int runPalpation(const QStringList &args)
             phantomOnly = true;
         else {
             std::fprintf(
-                stderr, "usage: palpate-bench palpation [--outdir DIR] [--grid N (default 32)] [--phantom-only]\n");
+                stderr, "usage: palpate-bench palpation [--outdir DIR] [--grid N (default 48)] [--phantom-only]\n");
             return 2;
         }
     }
