@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <optional>
+#include <utility>
 
 namespace palpate {
 
@@ -25,6 +27,22 @@ void brickExtent(const glm::ivec3 &b, const glm::ivec3 &count, const glm::dvec3 
         if (b[a] == count[a] - 1)
             hi[a] += outsideMm;
     }
+}
+
+// The bricks (an inclusive box) that the samples of deformed brick `b` can read, or nothing when they read only
+// its own rest range. The samples of D read the volume within D + [lo, hi]; a brick's range covers up to slack
+// beyond it, so the box shrinks by the slack on each side: motion under half a voxel reads nothing new.
+std::optional<std::pair<glm::ivec3, glm::ivec3>> bricksRead(const glm::ivec3 &b, const glm::ivec3 &n,
+    const ReachBox &reach, const glm::dvec3 &brickMm, const glm::dvec3 &slackMm, double outsideMm)
+{
+    const glm::dvec3 rLo = glm::dvec3(reach.lo) + slackMm;
+    const glm::dvec3 rHi = glm::dvec3(reach.hi) - slackMm;
+    if (glm::all(glm::greaterThanEqual(rLo, glm::dvec3(0.0))) && glm::all(glm::lessThanEqual(rHi, glm::dvec3(0.0))))
+        return std::nullopt;
+    glm::dvec3 lo, hi;
+    brickExtent(b, n, brickMm, outsideMm, lo, hi);
+    return std::pair { glm::clamp(glm::ivec3(glm::floor((lo + rLo) / brickMm)), glm::ivec3(0), n - 1),
+        glm::clamp(glm::ivec3(glm::ceil((hi + rHi) / brickMm)) - 1, glm::ivec3(0), n - 1) };
 }
 
 } // namespace
@@ -139,20 +157,8 @@ std::vector<std::uint8_t> gatherOccupancy(const BrickRanges &ranges, const std::
         for (int y = 0; y < n.y; ++y)
             for (int x = 0; x < n.x; ++x) {
                 const std::size_t i = std::size_t(ranges.index(x, y, z));
-                // The samples of D read the volume within D + [lo, hi]. A brick's range covers up to slack beyond
-                // it, so the box shrinks by the slack on each side: motion under half a voxel marks nothing new.
-                const glm::dvec3 rLo = glm::dvec3(reach[i].lo) + slackMm;
-                const glm::dvec3 rHi = glm::dvec3(reach[i].hi) - slackMm;
-                if (glm::all(glm::greaterThanEqual(rLo, glm::dvec3(0.0)))
-                    && glm::all(glm::lessThanEqual(rHi, glm::dvec3(0.0)))) {
-                    out[i] = rest[i];
-                    continue;
-                }
-                glm::dvec3 lo, hi;
-                brickExtent(glm::ivec3(x, y, z), n, brickMm, outsideMm, lo, hi);
-                const glm::ivec3 a = glm::clamp(glm::ivec3(glm::floor((lo + rLo) / brickMm)), glm::ivec3(0), n - 1);
-                const glm::ivec3 b = glm::clamp(glm::ivec3(glm::ceil((hi + rHi) / brickMm)) - 1, glm::ivec3(0), n - 1);
-                out[i] = visibleIn(a, b) ? 255 : 0;
+                const auto read = bricksRead(glm::ivec3(x, y, z), n, reach[i], brickMm, slackMm, outsideMm);
+                out[i] = !read ? rest[i] : visibleIn(read->first, read->second) ? 255 : 0;
             }
     return out;
 }
@@ -169,17 +175,10 @@ void gatherRanges(const BrickRanges &ranges, const std::vector<ReachBox> &reach,
         for (int y = 0; y < n.y; ++y)
             for (int x = 0; x < n.x; ++x) {
                 const std::size_t i = std::size_t(ranges.index(x, y, z));
-                // As gatherOccupancy: D reads within D + [lo, hi] less the slack its own border covers.
-                const glm::dvec3 rLo = glm::dvec3(reach[i].lo) + slackMm;
-                const glm::dvec3 rHi = glm::dvec3(reach[i].hi) - slackMm;
-                if (glm::all(glm::greaterThanEqual(rLo, glm::dvec3(0.0)))
-                    && glm::all(glm::lessThanEqual(rHi, glm::dvec3(0.0))))
+                const auto read = bricksRead(glm::ivec3(x, y, z), n, reach[i], brickMm, slackMm, outsideMm);
+                if (!read)
                     continue; // its rest range
-                glm::dvec3 boxLo, boxHi;
-                brickExtent(glm::ivec3(x, y, z), n, brickMm, outsideMm, boxLo, boxHi);
-                const glm::ivec3 a = glm::clamp(glm::ivec3(glm::floor((boxLo + rLo) / brickMm)), glm::ivec3(0), n - 1);
-                const glm::ivec3 b
-                    = glm::clamp(glm::ivec3(glm::ceil((boxHi + rHi) / brickMm)) - 1, glm::ivec3(0), n - 1);
+                const auto &[a, b] = *read;
                 float l = std::numeric_limits<float>::infinity();
                 float h = -l;
                 bool unknown = false;
