@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "core/raycast/deformedresample.h"
 #include "core/volume.h"
 #include "render/glfunctions.h"
 
@@ -18,6 +19,10 @@ class NeighbourTextures
 {
 public:
     bool upload(GlFunctions &gl, const Volume &sampled, std::int64_t budgetBytes);
+    // Rewrites the texels of `region` from `values`, a volume whose voxel 0 sits at voxel valuesAt of the uploaded
+    // one and that holds the region grown by one (clamped to the volume): a resampled deformation, or the
+    // uploaded volume itself to restore it.
+    void uploadRegion(GlFunctions &gl, const Volume &values, const glm::ivec3 &valuesAt, const VoxelBox &region);
     void release(GlFunctions &gl);
 
     bool valid() const { return m_plus != 0; }
@@ -28,9 +33,12 @@ public:
     static std::int64_t bytesNeeded(const Volume &v);
 
 private:
+    void writeRegion(GlFunctions &gl, const Volume &values, const glm::ivec3 &valuesAt, const VoxelBox &region);
+
     GLuint m_plus = 0;
     GLuint m_minus = 0;
     const Volume *m_source = nullptr;
+    glm::ivec3 m_dims { 0 };
     std::uint64_t m_revision = 0;
 };
 

@@ -6,6 +6,7 @@
 #include "render/texture3d.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace palpate {
 
@@ -75,11 +76,52 @@ bool isProjection(BlendMode mode)
 void OccupancyTexture::setVolume(const ConstVolumePtr &sampled)
 {
     m_volume = sampled;
+    m_useResampled = false;
     m_ranges
         = sampled ? BrickRanges::compute(*sampled, BrickRanges::defaultBrickSize(sampled->dims())) : BrickRanges {};
     m_maxVoxel = sampled ? findExtremeVoxel(*sampled, m_ranges, true) : glm::ivec3(0);
     m_minVoxel = sampled ? findExtremeVoxel(*sampled, m_ranges, false) : glm::ivec3(0);
     m_dirty = true;
+}
+
+void OccupancyTexture::setResampled(const Volume *values, const VoxelBox &box)
+{
+    m_dirty = true;
+    m_useResampled = values != nullptr && m_volume != nullptr;
+    if (!m_useResampled)
+        return;
+    m_resampledRanges = m_ranges;
+    const glm::ivec3 n = m_volume->dims();
+    const glm::ivec3 bs = m_ranges.brickSize;
+    dispatchVoxelType(values->voxelType(), [&](auto tag) {
+        using T = decltype(tag);
+        const T *d = values->dataAs<T>();
+        const glm::ivec3 first = box.lo / bs;
+        const glm::ivec3 last = glm::min(box.hi / bs, m_ranges.count - 1);
+        for (int bz = first.z; bz <= last.z; ++bz)
+            for (int by = first.y; by <= last.y; ++by)
+                for (int bx = first.x; bx <= last.x; ++bx) {
+                    // The window BrickRanges::compute reads: the brick and one voxel around it, within the volume.
+                    const glm::ivec3 b(bx, by, bz);
+                    const VoxelBox window { glm::max(b * bs - 1, glm::ivec3(0)), glm::min((b + 1) * bs, n - 1) };
+                    if (!box.contains(window))
+                        continue;
+                    float lo = std::numeric_limits<float>::infinity();
+                    float hi = -lo;
+                    for (int z = window.lo.z; z <= window.hi.z; ++z)
+                        for (int y = window.lo.y; y <= window.hi.y; ++y) {
+                            const T *row = d + values->linearIndex(0, y - box.lo.y, z - box.lo.z) - box.lo.x;
+                            for (int x = window.lo.x; x <= window.hi.x; ++x) {
+                                const float v = float(row[x]);
+                                lo = std::min(lo, v);
+                                hi = std::max(hi, v);
+                            }
+                        }
+                    const std::size_t i = std::size_t(m_ranges.index(bx, by, bz));
+                    m_resampledRanges.lo[i] = lo;
+                    m_resampledRanges.hi[i] = hi;
+                }
+    });
 }
 
 glm::vec3 OccupancyTexture::brickScale() const
@@ -111,27 +153,28 @@ bool OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64
     const bool projection = isProjection(mode);
     const bool maximum = mode == BlendMode::Maximum;
     if (restChanged) {
+        const BrickRanges &ranges = m_useResampled ? m_resampledRanges : m_ranges;
         m_mode = mode;
         m_boundMargin = boundMargin;
         m_restBound.clear();
         if (mode == BlendMode::Composite) {
-            m_rest = m_ranges.classify(table, glm::ivec3(0));
-            m_restDistance = m_ranges.emptyDistance(m_rest);
+            m_rest = ranges.classify(table, glm::ivec3(0));
+            m_restDistance = ranges.emptyDistance(m_rest);
         } else if (projection) {
-            m_rest = classifyRanges(table, m_ranges.lo, m_ranges.hi, mode);
-            m_restDistance = m_ranges.emptyDistance(m_rest);
-            m_restBound = sampleBounds(table, m_ranges.lo, m_ranges.hi, maximum, boundMargin);
+            m_rest = classifyRanges(table, ranges.lo, ranges.hi, mode);
+            m_restDistance = ranges.emptyDistance(m_rest);
+            m_restBound = sampleBounds(table, ranges.lo, ranges.hi, maximum, boundMargin);
         } else { // average: one brick at a time where every sample has the same value
-            m_rest.assign(m_ranges.lo.size(), 255);
-            m_restDistance.assign(m_ranges.lo.size(), 0);
-            m_restBound.assign(m_ranges.lo.size(), 0.0f);
+            m_rest.assign(ranges.lo.size(), 255);
+            m_restDistance.assign(ranges.lo.size(), 0);
+            m_restBound.assign(ranges.lo.size(), 0.0f);
             const double n = double(table.size());
             for (std::size_t i = 0; i < m_rest.size(); ++i) {
-                if (m_ranges.lo[i] != m_ranges.hi[i])
+                if (ranges.lo[i] != ranges.hi[i])
                     continue;
                 // The shader adds the brick's samples as round(v * 2^16) each, v as the GPU computes it, within
                 // the margin of this exact value: only where that rounding cannot go either way.
-                const double q = (table.coordinate(m_ranges.lo[i]) + 0.5) / n * averageQuantum;
+                const double q = (table.coordinate(ranges.lo[i]) + 0.5) / n * averageQuantum;
                 const double frac = q - std::floor(q);
                 if (q < 0.0 || q > averageQuantum || std::abs(frac - 0.5) <= boundMargin * averageQuantum)
                     continue;

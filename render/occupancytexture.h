@@ -3,6 +3,7 @@
 
 #include "core/deform/displacementfield.h"
 #include "core/raycast/brickranges.h"
+#include "core/raycast/deformedresample.h"
 #include "render/glfunctions.h"
 
 #include <QString>
@@ -25,6 +26,10 @@ class OccupancyTexture
 {
 public:
     void setVolume(const ConstVolumePtr &sampled);
+    // While the renderer draws a resampled deformation (DeformedResample) as an undeformed volume: the bricks whose
+    // bordered window lies within `box` take their ranges from `values` (voxel 0 at box.lo), the others keep
+    // theirs, and the undeformed classification uses these. Null goes back to the volume's own ranges.
+    void setResampled(const Volume *values, const VoxelBox &box);
     // field: null when undeformed; fieldVersion (DisplacementTexture::version) and the inverse iterations say
     // when to recompute. False when the texture could not be allocated (allocationError() says why): draw
     // without skipping then.
@@ -46,6 +51,8 @@ private:
     GLuint m_id = 0;
     ConstVolumePtr m_volume;
     BrickRanges m_ranges;
+    BrickRanges m_resampledRanges; // m_ranges with the resampled box's bricks replaced
+    bool m_useResampled = false;
     std::uint64_t m_tableBake = 0;
     BlendMode m_mode = BlendMode::Composite;
     double m_boundMargin = 0.0;

@@ -129,6 +129,7 @@ void VolumeRenderer::releaseGL()
     m_occupancy.release(*m_gl);
     m_fieldTexture.release(*m_gl);
     m_neighbours.release(*m_gl);
+    m_resampled.forget();
     m_programs.clear();
     m_timer.release(*m_gl);
     m_split.release(*m_gl);
@@ -192,6 +193,7 @@ bool VolumeRenderer::syncVolume()
     const bool ok = m_volumeTexture.upload(*m_gl, m_volume, m_budget, &error);
     m_occupancy.setVolume(m_volumeTexture.sampled());
     m_neighbours.release(*m_gl);
+    m_resampled.forget();
     m_volumeDirty = false;
     if (!ok) {
         m_error = error;
@@ -375,7 +377,21 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
     const bool rebaked = m_tfTexture.update(gl, m_tf, m_volume->minValue(), m_volume->maxValue(),
         composite ? double(probe.opacityExponent) : 1.0, m_tableSize);
     Q_UNUSED(rebaked);
-    const bool deform = m_fieldTexture.sync(gl, m_field);
+    const bool deformed = m_fieldTexture.sync(gl, m_field);
+    // A deformation that holds still, drawn from its resampling as an undeformed volume
+    // (render/resampleddeformation.h).
+    const bool resamplable = settings.resampleSettledDeformation && settings.blendMode != BlendMode::Maximum
+        && settings.blendMode != BlendMode::Minimum
+        && glm::all(glm::lessThan(glm::max(m_fieldTexture.outwardLo(), m_fieldTexture.outwardHi()), glm::dvec3(1e-6)));
+    m_lastResampleMs = 0.0;
+    m_lastFrameResampled = deformed && resamplable
+        && m_resampled.apply(gl, *m_field, m_fieldTexture.version(), m_fieldTexture.cells().marks(false),
+            std::clamp(settings.inverseIterations, 1, 16));
+    if (m_lastFrameResampled)
+        m_lastResampleMs = m_resampled.lastResampleMs();
+    else
+        m_resampled.restore(gl);
+    const bool deform = deformed && !m_lastFrameResampled;
     const bool modeSkipping = settings.emptySpaceSkipping && modeSkips(settings.blendMode, deform);
     bool skipping = modeSkipping;
     if (skipping) {
@@ -408,8 +424,9 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
     // Under deformation too: the gradient is taken at the rest position and corrected by C = J^-T - I.
     const bool shaded = settings.shading
         && (settings.blendMode == BlendMode::Composite || settings.blendMode == BlendMode::Isosurface);
-    if (shaded && !m_neighbours.valid() && m_neighbourBudget > 0)
-        m_neighbours.upload(gl, *m_volumeTexture.sampled(), m_neighbourBudget);
+    if (shaded && !m_neighbours.valid() && m_neighbourBudget > 0
+        && m_neighbours.upload(gl, *m_volumeTexture.sampled(), m_neighbourBudget))
+        m_resampled.neighboursUploaded(gl);
     features.neighbours = shaded && m_neighbours.valid();
     features.skipping = skipping;
     features.jitter = settings.jitter;

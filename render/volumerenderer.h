@@ -12,6 +12,7 @@
 #include "render/neighbourtextures.h"
 #include "render/occupancytexture.h"
 #include "render/raycastprogram.h"
+#include "render/resampleddeformation.h"
 #include "render/tftexture.h"
 #include "render/volumetexture.h"
 
@@ -56,6 +57,12 @@ public:
     // Whether the last frame was drawn in two parts, and the deformed region's triangles it rasterized.
     bool lastFrameSplit() const { return m_lastFrameSplit; }
     std::int64_t deformedRegionTriangles() const { return m_split.triangleCount(); }
+
+    // Whether the last frame drew the deformation from its resampling (RenderSettings::resampleSettledDeformation),
+    // and that resampling's voxels and the time it took (0 when it was kept from an earlier frame).
+    bool lastFrameResampled() const { return m_lastFrameResampled; }
+    const VoxelBox &resampledBox() const { return m_resampled.box(); }
+    double lastResampleMs() const { return m_lastResampleMs; }
 
     // Renders into framebuffer `fbo` (0 = default) of size `viewport` in device pixels.
     bool render(const Camera &camera, const RenderSettings &settings, const QSize &viewport, GLuint fbo);
@@ -109,6 +116,9 @@ private:
     NeighbourTextures m_neighbours;
     std::int64_t m_neighbourBudget = defaultNeighbourBudget;
     DisplacementTexture m_fieldTexture;
+    ResampledDeformation m_resampled { m_volumeTexture, m_occupancy, m_neighbours };
+    bool m_lastFrameResampled = false;
+    double m_lastResampleMs = 0.0;
     RaycastProgramCache m_programs;
     GpuTimer m_timer;
     GLuint m_vao = 0;

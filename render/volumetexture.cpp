@@ -2,6 +2,7 @@
 #include "render/volumetexture.h"
 
 #include "render/glallocationcheck.h"
+#include "render/texelstorage.h"
 #include "render/texture3d.h"
 #include "render/volumedownsampler.h"
 
@@ -121,6 +122,37 @@ bool VolumeTexture::upload(GlFunctions &gl, const ConstVolumePtr &volume, std::i
         return false;
     }
     return true;
+}
+
+void VolumeTexture::uploadRegion(GlFunctions &gl, const Volume &values, const VoxelBox &box, const glm::ivec3 &at)
+{
+    if (!m_id || box.isEmpty())
+        return;
+    const glm::ivec3 d = box.dims();
+    gl.glBindTexture(GL_TEXTURE_3D, m_id);
+    gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    dispatchVoxelType(values.voxelType(), [&](auto tag) {
+        using T = decltype(tag);
+        using S = decltype(storageValue(T {}));
+        const GLenum type = sizeof(S) == 1 ? GL_UNSIGNED_BYTE : (sizeof(S) == 2 ? GL_UNSIGNED_SHORT : GL_FLOAT);
+        const T *src = values.dataAs<T>();
+        const std::size_t slice = std::size_t(d.x) * std::size_t(d.y);
+        const int slab = std::max(1, int((std::size_t(16) << 20) / std::max<std::size_t>(1, slice * sizeof(S))));
+        std::vector<S> buf;
+        for (int z0 = 0; z0 < d.z; z0 += slab) {
+            const int depth = std::min(slab, d.z - z0);
+            buf.resize(slice * std::size_t(depth));
+            S *out = buf.data();
+            for (int z = z0; z < z0 + depth; ++z)
+                for (int y = 0; y < d.y; ++y) {
+                    const T *row = src + values.linearIndex(box.lo.x, box.lo.y + y, box.lo.z + z);
+                    for (int x = 0; x < d.x; ++x)
+                        *out++ = storageValue(row[x]);
+                }
+            gl.glTexSubImage3D(GL_TEXTURE_3D, 0, at.x, at.y, at.z + z0, d.x, d.y, depth, GL_RED, type, buf.data());
+        }
+    });
+    gl.glBindTexture(GL_TEXTURE_3D, 0);
 }
 
 void VolumeTexture::release(GlFunctions &gl)

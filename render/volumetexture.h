@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "core/raycast/deformedresample.h"
 #include "core/volume.h"
 #include "render/glfunctions.h"
 
@@ -17,6 +18,9 @@ public:
     // Uploads `volume` (downsampled first when it exceeds maxDim or budgetBytes; then notice() says so).
     bool upload(GlFunctions &gl, const ConstVolumePtr &volume, std::int64_t budgetBytes, QString *error);
     void release(GlFunctions &gl);
+    // Writes the voxels `box` of `values` (of the sampled volume's type) at voxel `at` of the texture: a resampled
+    // deformation (DeformedResample), or the sampled volume's own voxels to restore them.
+    void uploadRegion(GlFunctions &gl, const Volume &values, const VoxelBox &box, const glm::ivec3 &at);
 
     GLuint id() const { return m_id; }
     const ConstVolumePtr &source() const { return m_source; } // what the user loaded

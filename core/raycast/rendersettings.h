@@ -70,6 +70,13 @@ struct RenderSettings
     int inverseIterations = 6;
     int interactiveInverseIterations = 5;
 
+    // A deformation that holds still may be drawn from a resampling of its region (render/resampleddeformation.h):
+    // frames then cost what undeformed ones do, and interpolate V' between voxel centres where the inverse would
+    // be taken at each sample. The view asks for it whenever the tissue is not being dragged; composite,
+    // isosurface and average (MIP and MinIP always take the inverse). Off: every sample takes the inverse, as the
+    // CPU reference does (what the GL = CPU tests compare).
+    bool resampleSettledDeformation = false;
+
     glm::vec3 background { 0.0f };
 
     bool operator==(const RenderSettings &) const = default;

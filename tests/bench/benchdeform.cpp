@@ -153,6 +153,15 @@ bool measureRender(const QString &raw, int grabs, int frames, int iterations, bo
     off.renderer().setVolume(volume);
     off.renderer().setDeformSplit(split);
     off.renderer().setTransferFunction(bench::protocolTf(volume->minValue(), volume->maxValue()));
+    // The resampled deformation (RenderSettings::resampleSettledDeformation) in a renderer of its own, whose
+    // textures keep the resampling between its frames as the view's do.
+    OffscreenRenderer resampledOff;
+    if (!resampledOff.create(QSize(512, 512), &error)) {
+        std::fprintf(stderr, "render: %s\n", qPrintable(error));
+        return false;
+    }
+    resampledOff.renderer().setVolume(volume);
+    resampledOff.renderer().setTransferFunction(off.renderer().transferFunction());
     QString what;
     const DisplacementField field = bench::userGrabs(volume->geometry(), grabs, 20.0, 10.0, &what);
     const QString dims = QStringLiteral("%1x%2x%3").arg(volume->dims().x).arg(volume->dims().y).arg(volume->dims().z);
@@ -174,7 +183,7 @@ bool measureRender(const QString &raw, int grabs, int frames, int iterations, bo
             double(std::max(m.boxMin.y, 0.0f)), double(std::max(m.boxMin.z, 0.0f)), double(std::min(m.boxMax.x, 1.0f)),
             double(std::min(m.boxMax.y, 1.0f)), double(std::min(m.boxMax.z, 1.0f)));
     }
-    std::printf("%-8s %-8s %10s %10s %10s %10s\n", "shade", "deform", "median_ms", "ratio", "cells_%", "empty_%");
+    std::printf("%-8s %-10s %10s %10s %10s %10s\n", "shade", "deform", "median_ms", "ratio", "cells_%", "empty_%");
     bench::TimingOptions timing;
     timing.frames = frames;
     if (quick) {
@@ -186,25 +195,38 @@ bool measureRender(const QString &raw, int grabs, int frames, int iterations, bo
         RenderSettings s;
         s.shading = shade;
         s.inverseIterations = iterations;
-        const std::vector<bench::FrameTiming> t
-            = bench::timeFramesInterleaved(off, *volume, { { s, nullptr }, { s, &field } }, timing);
+        RenderSettings resampled = s;
+        resampled.resampleSettledDeformation = true;
+        // Once before the timing: the resampling itself (the first frame after a release pays it).
+        resampledOff.renderer().setDisplacementField(&field);
+        resampledOff.draw(bench::protocolCamera(*volume), resampled, &error);
+        const double resampleMs = resampledOff.renderer().lastResampleMs();
+        const std::vector<bench::FrameTiming> t = bench::timeFramesInterleaved(
+            off, *volume, { { s, nullptr }, { s, &field }, { resampled, &field, &resampledOff } }, timing);
         const double cells = 100.0 * off.renderer().deformedCellFraction(shade);
-        for (int deform = 0; deform < 2; ++deform) {
+        const VoxelBox box = resampledOff.renderer().resampledBox();
+        std::printf(
+            "resampled region %d x %d x %d voxels, resampled in %.1f ms (with its upload), drawn resampled: %s\n",
+            box.dims().x, box.dims().y, box.dims().z, resampleMs,
+            resampledOff.renderer().lastFrameResampled() ? "yes" : "no");
+        const char *names[3] = { "off", "inverse", "resampled" };
+        for (int deform = 0; deform < 3; ++deform) {
             const bench::FrameTiming &ft = t[std::size_t(deform)];
             const double ratio = ft.medianMs / t[0].medianMs;
-            std::printf("%-8s %-8s %10.1f %10.3f %10.1f %10.1f\n", shade ? "on" : "off", deform ? "on" : "off",
-                ft.medianMs, ratio, deform ? cells : 0.0, 100.0 * ft.emptyBricks);
+            std::printf("%-8s %-10s %10.1f %10.3f %10.1f %10.1f\n", shade ? "on" : "off", names[deform], ft.medianMs,
+                ratio, deform ? cells : 0.0, 100.0 * ft.emptyBricks);
             std::fflush(stdout);
             QJsonArray blocks;
             for (double b : ft.blockMedians)
                 blocks.append(b);
-            rows.append(QJsonObject { { QStringLiteral("deform"), deform ? "on" : "off" },
+            rows.append(QJsonObject { { QStringLiteral("deform"), names[deform] },
                 { QStringLiteral("shade"), shade ? "on" : "off" }, { QStringLiteral("volume"), vol },
                 { QStringLiteral("deformation"), deform ? what : QString() },
                 { QStringLiteral("inverse_iterations"), iterations }, { QStringLiteral("split"), split },
                 { QStringLiteral("median_ms"), ft.medianMs }, { QStringLiteral("block_medians_ms"), blocks },
                 { QStringLiteral("ratio_to_off"), ratio },
                 { QStringLiteral("deformed_cells"), deform ? cells / 100.0 : 0.0 },
+                { QStringLiteral("resample_ms"), deform == 2 ? resampleMs : 0.0 },
                 { QStringLiteral("empty_bricks"), ft.emptyBricks } });
         }
     }

@@ -132,12 +132,13 @@ std::vector<FrameTiming> timeFramesInterleaved(
     QString error;
     QElapsedTimer t;
     auto draw = [&](std::size_t a) {
-        off.renderer().setDisplacementField(arms[a].field);
+        OffscreenRenderer &o = arms[a].renderer ? *arms[a].renderer : off;
+        o.renderer().setDisplacementField(arms[a].field);
         t.start();
-        if (!off.draw(cam, arms[a].settings, &error))
+        if (!o.draw(cam, arms[a].settings, &error))
             std::fprintf(stderr, "draw failed: %s\n", qPrintable(error));
         const double ms = double(t.nsecsElapsed()) * 1e-6;
-        r[a].emptyBricks = off.renderer().emptyBrickFraction();
+        r[a].emptyBricks = o.renderer().emptyBrickFraction();
         return ms;
     };
     for (std::size_t a = 0; a < arms.size(); ++a)

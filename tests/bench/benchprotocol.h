@@ -54,6 +54,9 @@ struct Arm
 {
     RenderSettings settings;
     const DisplacementField *field = nullptr;
+    // Another renderer with its own context for this arm (null: the shared one), so that an arm whose textures
+    // hold a resampled deformation keeps it between its frames.
+    OffscreenRenderer *renderer = nullptr;
 };
 std::vector<FrameTiming> timeFramesInterleaved(
     OffscreenRenderer &off, const Volume &volume, const std::vector<Arm> &arms, const TimingOptions &o);

@@ -3,12 +3,15 @@
 // dilated occupancy) against the CPU reference.
 #include "common/renderfixtures.h"
 #include "core/raycast/cpuraycaster.h"
+#include "core/raycast/deformedresample.h"
+#include "core/raycast/deformedsampling.h"
 #include "render/glallocationcheck.h"
 #include "render/offscreenrenderer.h"
 
 #include <QtTest>
 
 #include <cmath>
+#include <cstring>
 
 using namespace palpate;
 using namespace palpate::test;
@@ -22,6 +25,8 @@ constexpr int maxPixelDifference = 20; // of 255, any channel of any pixel (meas
 // 45 dB: skipping over the dilated occupancy only drops zero-opacity samples.
 constexpr double skippingPsnr = 45.0;
 constexpr int imageSize = 64;
+constexpr int resampledPixelDifference = 32;
+constexpr double resampledPixelsOff = 0.02;
 
 // A smooth bulge: tissue near a point on the +x side moves outward (+x) and up, by up to `amount` mm, so
 // part of the shell leaves the original box.
@@ -89,6 +94,36 @@ private:
                                  .arg(maxPixelDifference)
                                  .arg(writeDiffImages(name, gl, cpu))));
         qInfo().noquote() << name << "PSNR" << p << "dB, largest channel difference" << worst;
+    }
+
+    // A resampled frame interpolates V' between voxel centres where the reference takes the inverse at each
+    // sample, and shades with V''s own central differences instead of the corrected rest gradient: the same
+    // picture (PSNR) with single pixels off at steep edges, never a region drawn undeformed (that differs from
+    // the reference as much as the undeformed frame does, which the callers check is below 40 dB).
+    void compareResampled(const QString &name, const QImage &gl, const QImage &cpu, double minPsnr = goldenPsnr)
+    {
+        const double p = psnr(gl, cpu);
+        int off = 0; // pixels with a channel more than resampledPixelDifference away
+        for (int y = 0; y < gl.height(); ++y)
+            for (int x = 0; x < gl.width(); ++x) {
+                const QRgb a = gl.pixel(x, y), b = cpu.pixel(x, y);
+                const int d = std::max(
+                    { std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)), std::abs(qBlue(a) - qBlue(b)) });
+                off += d > resampledPixelDifference ? 1 : 0;
+            }
+        const double share = double(off) / double(gl.width() * gl.height());
+        qInfo().noquote() << name << "PSNR" << p << "dB, pixels off by more than" << resampledPixelDifference << ":"
+                          << share;
+        if (p < minPsnr || share > resampledPixelsOff)
+            QFAIL(qPrintable(QStringLiteral("%1: PSNR %2 dB (at least %3), %4 of the pixels off by more than %5 "
+                                            "(at most %6); images in %7")
+                                 .arg(name)
+                                 .arg(p)
+                                 .arg(minPsnr)
+                                 .arg(share)
+                                 .arg(resampledPixelDifference)
+                                 .arg(resampledPixelsOff)
+                                 .arg(writeDiffImages(name, gl, cpu))));
     }
 
 private Q_SLOTS:
@@ -447,6 +482,134 @@ private Q_SLOTS:
         const auto moved = CpuRayCaster(m_volume, m_tf, RenderSettings {}, &field).pickFirstVisible(ray);
         QVERIFY(rest && moved);
         QVERIFY2(std::abs((moved->x - rest->x) - 6.0) < 0.75, qPrintable(QString::number(moved->x - rest->x)));
+    }
+
+    // A local dent well inside the box, so nothing is carried out of it and the deformation can be resampled;
+    // gentle enough not to fold (the inverse diverges where a field folds, and then nothing is resampled).
+    static DisplacementField innerDent(const Volume &v)
+    {
+        DisplacementField field(glm::ivec3(17, 16, 18), v.geometry().boxSizeMm());
+        addBulge(field, glm::dvec3(0.55, 0.5, 0.55), glm::dvec3(-1.0, 0.5, 0.5), 5.0, 1.2);
+        return field;
+    }
+
+    void resampledFrameMatchesCpu_data()
+    {
+        QTest::addColumn<int>("blend");
+        QTest::addColumn<bool>("shading");
+        QTest::newRow("composite") << int(BlendMode::Composite) << false;
+        QTest::newRow("composite-shaded") << int(BlendMode::Composite) << true;
+        QTest::newRow("iso-shaded") << int(BlendMode::Isosurface) << true;
+    }
+
+    void resampledFrameMatchesCpu()
+    {
+        // render/resampleddeformation.h: a still field drawn from its resampled region shows what the inverse at
+        // every sample (the CPU reference) shows, within the interpolation of V' between voxel centres.
+        QFETCH(int, blend);
+        QFETCH(bool, shading);
+        const DisplacementField field = innerDent(*m_volume);
+        glm::dvec3 outLo, outHi;
+        outwardExtentMm(field, outLo, outHi);
+        QCOMPARE(glm::max(outLo, outHi), glm::dvec3(0.0));
+        RenderSettings rs;
+        rs.blendMode = BlendMode(blend);
+        rs.shading = shading;
+        rs.isoValue = 0.55 * 255.0;
+        rs.resampleSettledDeformation = true;
+        const QImage gl = renderGl(rs, &field);
+        QVERIFY(m_gl.renderer().lastFrameResampled());
+        QVERIFY(!m_gl.renderer().resampledBox().isEmpty());
+        const QImage cpu = toQImage(CpuRayCaster(m_volume, m_tf, rs, &field).render(m_camera, imageSize, imageSize));
+        const QImage undeformed = toQImage(CpuRayCaster(m_volume, m_tf, rs).render(m_camera, imageSize, imageSize));
+        const double moved = psnr(cpu, undeformed);
+        qInfo() << "deformed against undeformed" << moved << "dB";
+        QVERIFY2(moved < 40.0, "the deformation does not change the picture: the test shows nothing");
+        // An isosurface's hit moves to the neighbouring sample where V' between voxel centres crosses the threshold a
+        // little earlier or later: more pixels change a little (still 3 dB closer than the undeformed frame).
+        compareResampled(QStringLiteral("resampled-") + QString::fromLatin1(QTest::currentDataTag()), gl, cpu,
+            rs.blendMode == BlendMode::Isosurface ? 33.0 : goldenPsnr);
+    }
+
+    void resampledFrameIsTheUndeformedFrameOfTheResampledVolume_data()
+    {
+        QTest::addColumn<int>("blend");
+        QTest::addColumn<bool>("shading");
+        QTest::addColumn<bool>("skipping");
+        QTest::newRow("composite") << int(BlendMode::Composite) << false << true;
+        QTest::newRow("composite-shaded") << int(BlendMode::Composite) << true << true;
+        QTest::newRow("composite-shaded-no-skipping") << int(BlendMode::Composite) << true << false;
+        QTest::newRow("iso-shaded") << int(BlendMode::Isosurface) << true << false;
+        QTest::newRow("average") << int(BlendMode::Average) << false << true;
+    }
+
+    void resampledFrameIsTheUndeformedFrameOfTheResampledVolume()
+    {
+        // The volume, neighbour and occupancy textures patched in place must hold exactly what they would for a
+        // volume that is the resampling everywhere: the same frame, pixel for pixel.
+        QFETCH(int, blend);
+        QFETCH(bool, shading);
+        QFETCH(bool, skipping);
+        const DisplacementField field = innerDent(*m_volume);
+        RenderSettings rs;
+        rs.blendMode = BlendMode(blend);
+        rs.isoValue = 0.55 * 255.0;
+        rs.shading = shading;
+        rs.emptySpaceSkipping = skipping;
+        rs.resampleSettledDeformation = true;
+        const QImage resampled = renderGl(rs, &field);
+        QVERIFY(m_gl.renderer().lastFrameResampled());
+        const VoxelBox box = m_gl.renderer().resampledBox();
+        const VolumePtr values = DeformedResample::resample(*m_volume, field, box, box, rs.inverseIterations);
+        QVERIFY(values);
+        VolumePtr whole = Volume::create(m_volume->geometry(), m_volume->voxelType());
+        std::memcpy(whole->data(), m_volume->data(), std::size_t(m_volume->byteSize()));
+        for (int z = box.lo.z; z <= box.hi.z; ++z)
+            for (int y = box.lo.y; y <= box.hi.y; ++y)
+                for (int x = box.lo.x; x <= box.hi.x; ++x)
+                    whole->setValue(x, y, z, values->value(x - box.lo.x, y - box.lo.y, z - box.lo.z));
+        whole->markModified();
+        m_gl.renderer().setVolume(whole);
+        const QImage direct = renderGl(rs, nullptr);
+        m_gl.renderer().setVolume(m_volume);
+        QVERIFY(nonBlank(direct));
+        const int d = maxChannelDifference(resampled, direct);
+        if (d != 0)
+            QFAIL(qPrintable(QStringLiteral("differs by up to %1 levels; images in %2")
+                                 .arg(d)
+                                 .arg(writeDiffImages(QStringLiteral("resampled-direct"), resampled, direct))));
+    }
+
+    void restoringTheVolumeAfterAResampledFrameIsExact()
+    {
+        // After resampled frames, a frame that needs the inverse (MIP, or the field moving again) and an
+        // undeformed one read the volume's own voxels again: the same pixels as before any resampling.
+        DisplacementField field = innerDent(*m_volume);
+        RenderSettings live;
+        live.shading = true;
+        RenderSettings resampled = live;
+        resampled.resampleSettledDeformation = true;
+        RenderSettings mip = resampled;
+        mip.blendMode = BlendMode::Maximum;
+        m_gl.renderer().setVolume(m_volume);
+        const QImage liveBefore = renderGl(live, &field);
+        const QImage mipBefore = renderGl(mip, &field);
+        const QImage undeformedBefore = renderGl(live, nullptr);
+        const QImage a = renderGl(resampled, &field);
+        QVERIFY(m_gl.renderer().lastFrameResampled());
+        QCOMPARE(maxChannelDifference(renderGl(mip, &field), mipBefore), 0);
+        QVERIFY(!m_gl.renderer().lastFrameResampled());
+        renderGl(resampled, &field);
+        QCOMPARE(maxChannelDifference(renderGl(live, &field), liveBefore), 0);
+        renderGl(resampled, &field);
+        QCOMPARE(maxChannelDifference(renderGl(live, nullptr), undeformedBefore), 0);
+        // The field moves on: the next resampled frame is of the new field, not the kept one.
+        addBulge(field, glm::dvec3(0.38, 0.5, 0.5), glm::dvec3(1.0, 0.0, 0.0), 2.0, 0.95);
+        const QImage moved = renderGl(resampled, &field);
+        QVERIFY(m_gl.renderer().lastFrameResampled());
+        const QImage movedLive = renderGl(live, &field);
+        QVERIFY(maxChannelDifference(moved, a) > 0);
+        compareResampled(QStringLiteral("resampled-after-move"), moved, movedLive);
     }
 };
 

@@ -170,9 +170,12 @@ void VolumeView::paintGL()
     // While the tissue is being dragged the field changes every frame, and rebuilding the deformed occupancy on
     // the CPU each time costs more than it saves; skipping never changes the image (tested), so leave it out
     // until the view refines. The inverse takes one Newton step fewer meanwhile (within a tenth of a voxel).
+    // Otherwise the field holds still: the renderer resamples its region once and draws undeformed frames of it.
+    s.resampleSettledDeformation = true;
     if (m_lod.interacting() && m_field && m_field->revision() != m_lastFieldRevision) {
         s.emptySpaceSkipping = false;
         s.inverseIterations = std::min(s.inverseIterations, s.interactiveInverseIterations);
+        s.resampleSettledDeformation = false;
     }
     if (m_field)
         m_lastFieldRevision = m_field->revision();

@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: MIT
+#include "render/resampleddeformation.h"
+
+#include <QElapsedTimer>
+
+namespace palpate {
+
+bool ResampledDeformation::apply(GlFunctions &gl, const DisplacementField &field, std::uint64_t fieldVersion,
+    const CellMarks &unshaded, int iterations)
+{
+    const ConstVolumePtr &rest = m_volume.sampled();
+    if (!rest || !m_volume.id())
+        return false;
+    const bool current = m_values && m_version == fieldVersion && m_iterations >= iterations;
+    if (current) {
+        m_lastMs = 0.0;
+        if (!m_applied)
+            upload(gl);
+        return true;
+    }
+    restore(gl);
+    if (fieldVersion == m_failedVersion)
+        return false;
+    QElapsedTimer clock;
+    clock.start();
+    m_values.reset();
+    const glm::ivec3 n = rest->dims();
+    const VoxelBox changed = DeformedResample::changedVoxels(unshaded.boxMin, unshaded.boxMax, n);
+    const VoxelBox box = DeformedResample::resampleBox(changed, n, m_occupancy.ranges().brickSize);
+    if (!changed.isEmpty() && box.voxelCount() <= maxVoxels)
+        m_values = DeformedResample::resample(*rest, field, box, changed, iterations);
+    fprintf(stderr, "resample %d %d %d - %d %d %d: %lld %d\n", changed.lo.x, changed.lo.y, changed.lo.z, changed.hi.x, changed.hi.y, changed.hi.z, (long long)box.voxelCount(), int(bool(m_values)));
+    if (!m_values) {
+        m_failedVersion = fieldVersion;
+        return false;
+    }
+    m_box = box;
+    m_changed = changed;
+    m_version = fieldVersion;
+    m_iterations = iterations;
+    upload(gl);
+    m_lastMs = double(clock.nsecsElapsed()) * 1e-6;
+    return true;
+}
+
+void ResampledDeformation::upload(GlFunctions &gl)
+{
+    m_volume.uploadRegion(gl, *m_values, VoxelBox { glm::ivec3(0), m_box.dims() - 1 }, m_box.lo);
+    m_occupancy.setResampled(m_values.get(), m_box);
+    m_applied = true;
+    m_neighboursPatched = false;
+    neighboursUploaded(gl);
+}
+
+void ResampledDeformation::neighboursUploaded(GlFunctions &gl)
+{
+    m_neighboursPatched = false;
+    if (!m_applied || !m_neighbours.valid())
+        return;
+    // A voxel's neighbour texels change where it or a neighbour lies in the changed region; the box holds that
+    // region grown by two, all that those texels read.
+    m_neighbours.uploadRegion(gl, *m_values, m_box.lo, m_changed.grown(1, m_volume.sampled()->dims()));
+    m_neighboursPatched = true;
+}
+
+void ResampledDeformation::restore(GlFunctions &gl)
+{
+    if (!m_applied)
+        return;
+    const ConstVolumePtr &rest = m_volume.sampled();
+    m_volume.uploadRegion(gl, *rest, m_box, m_box.lo);
+    m_occupancy.setResampled(nullptr, VoxelBox {});
+    if (m_neighboursPatched && m_neighbours.valid())
+        m_neighbours.uploadRegion(gl, *rest, glm::ivec3(0), m_changed.grown(1, rest->dims()));
+    m_applied = false;
+    m_neighboursPatched = false;
+}
+
+void ResampledDeformation::forget()
+{
+    m_values.reset();
+    m_applied = false;
+    m_neighboursPatched = false;
+    m_failedVersion = ~std::uint64_t(0);
+}
+
+} // namespace palpate
