@@ -28,8 +28,7 @@ bool ResampledDeformation::apply(GlFunctions &gl, const DisplacementField &field
     const VoxelBox changed = DeformedResample::changedVoxels(unshaded.boxMin, unshaded.boxMax, n);
     const VoxelBox box = DeformedResample::resampleBox(changed, n, m_occupancy.ranges().brickSize);
     if (!changed.isEmpty() && box.voxelCount() <= maxVoxels)
-        m_values = DeformedResample::resample(*rest, field, box, changed, iterations);
-    fprintf(stderr, "resample %d %d %d - %d %d %d: %lld %d\n", changed.lo.x, changed.lo.y, changed.lo.z, changed.hi.x, changed.hi.y, changed.hi.z, (long long)box.voxelCount(), int(bool(m_values)));
+        m_values = DeformedResample::resample(*rest, field, box, changed, iterations, &unshaded.mask);
     if (!m_values) {
         m_failedVersion = fieldVersion;
         return false;

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <vector>
 
 namespace palpate {
 
@@ -51,11 +52,12 @@ public:
     static VoxelBox resampleBox(const VoxelBox &changed, const glm::ivec3 &dims, const glm::ivec3 &brickSize);
 
     // V' over `box` as a volume of rest's type (integers rounded to nearest and clamped to the type), its geometry
-    // the box's part of rest's; voxels outside `changed` are copied. Null when a rest position falls outside the
-    // volume box (the deformed ray caster shows nothing there, which a value cannot say): such a field is drawn
-    // with the inverse per sample. Parallel over slices.
+    // the box's part of rest's; voxels outside `changed`, or in a field cell that cellMask (CellMarks::mask of the
+    // unshaded marks, when given) leaves unmarked, are copied: there u = 0 and the inverse is y. Null when a rest
+    // position falls outside the volume box (the deformed ray caster shows nothing there, which a value cannot
+    // say): such a field is drawn with the inverse per sample. Parallel over slices.
     static VolumePtr resample(const Volume &rest, const DisplacementField &field, const VoxelBox &box,
-        const VoxelBox &changed, int iterations);
+        const VoxelBox &changed, int iterations, const std::vector<std::uint8_t> *cellMask = nullptr);
 };
 
 } // namespace palpate

@@ -19,6 +19,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
+#include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -26,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 namespace {
@@ -133,6 +135,20 @@ void measureExport(const VolumeGeometry &g, const DisplacementField &field, QJso
         { QStringLiteral("ms"), ms }, { QStringLiteral("worst_residual_mm"), worst } };
 }
 
+// PSNR over RGB, in dB (+inf when identical).
+double imagePsnr(const QImage &a, const QImage &b)
+{
+    double sum = 0.0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
+            for (int d : { qRed(p) - qRed(q), qGreen(p) - qGreen(q), qBlue(p) - qBlue(q) })
+                sum += double(d) * double(d);
+        }
+    const double mse = sum / (3.0 * double(a.width()) * double(a.height()));
+    return mse > 0.0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : std::numeric_limits<double>::infinity();
+}
+
 // Render ms/frame with the deformation off and on, frames interleaved off/on at each camera of the protocol's
 // path, so the ratio sees one machine load.
 // The volume: --raw (a protocol file), else the 64^3 soft ball above. The deformation: bench::userGrabs.
@@ -209,6 +225,14 @@ bool measureRender(const QString &raw, int grabs, int frames, int iterations, bo
             "resampled region %d x %d x %d voxels, resampled in %.1f ms (with its upload), drawn resampled: %s\n",
             box.dims().x, box.dims().y, box.dims().z, resampleMs,
             resampledOff.renderer().lastFrameResampled() ? "yes" : "no");
+        // How far the resampled frame is from the inverse-per-sample frame, on the path's last camera.
+        Camera last = bench::protocolCamera(*volume);
+        off.renderer().setDisplacementField(&field);
+        off.draw(last, s, &error);
+        const QImage inverseImage = off.image();
+        resampledOff.draw(last, resampled, &error);
+        const double agreement = imagePsnr(inverseImage, resampledOff.image());
+        std::printf("resampled against inverse frame: PSNR %.1f dB\n", agreement);
         const char *names[3] = { "off", "inverse", "resampled" };
         for (int deform = 0; deform < 3; ++deform) {
             const bench::FrameTiming &ft = t[std::size_t(deform)];
@@ -227,6 +251,7 @@ bool measureRender(const QString &raw, int grabs, int frames, int iterations, bo
                 { QStringLiteral("ratio_to_off"), ratio },
                 { QStringLiteral("deformed_cells"), deform ? cells / 100.0 : 0.0 },
                 { QStringLiteral("resample_ms"), deform == 2 ? resampleMs : 0.0 },
+                { QStringLiteral("psnr_to_inverse_db"), deform == 2 ? agreement : 0.0 },
                 { QStringLiteral("empty_bricks"), ft.emptyBricks } });
         }
     }

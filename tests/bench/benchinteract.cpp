@@ -182,6 +182,8 @@ int runInteract(const QStringList &args)
     send(view, QEvent::MouseButtonRelease, start, Qt::NoButton);
     waitForSwap(view);
     const double refineMs = double(t.nsecsElapsed()) * 1e-6;
+    const double resampleMs = view->renderer().lastResampleMs();
+    const bool resampled = view->renderer().lastFrameResampled();
 
     const Stats l = stats(latency), hs = stats(handler), g = stats(gpu), p = stats(painted);
     const glm::ivec3 d = window.workspace()->volume()->dims();
@@ -199,7 +201,8 @@ int runInteract(const QStringList &args)
     std::printf("  move -> paintGL done   median %7.1f ms  p95 %7.1f ms\n", p.median, p.p95);
     std::printf(
         "  renderer GPU time      median %7.1f ms  p95 %7.1f ms  (%zu frames timed)\n", g.median, g.p95, gpu.size());
-    std::printf("  press (pick)           %7.1f ms;  release -> refined frame %7.1f ms\n", pressMs, refineMs);
+    std::printf("  press (pick)           %7.1f ms;  release -> refined frame %7.1f ms (%s%.1f ms of it resampling)\n",
+        pressMs, refineMs, resampled ? "resampled, " : "inverse per sample, ", resampleMs);
     return 0;
 }
 

@@ -36,7 +36,8 @@ private Q_SLOTS:
     {
         const glm::ivec3 n(40, 30, 20);
         // Voxel i's centre is at (i + 0.5) / n: [0.25, 0.5] along x holds the centres of voxels 10..19.
-        const VoxelBox b = DeformedResample::changedVoxels(glm::vec3(0.25f, 0.0f, -1e30f), glm::vec3(0.5f, 1.0f, 1e30f), n);
+        const VoxelBox b
+            = DeformedResample::changedVoxels(glm::vec3(0.25f, 0.0f, -1e30f), glm::vec3(0.5f, 1.0f, 1e30f), n);
         QCOMPARE(b.lo, glm::ivec3(9, 0, 0));
         QCOMPARE(b.hi, glm::ivec3(20, 29, 19));
         QVERIFY(DeformedResample::changedVoxels(glm::vec3(1.0f), glm::vec3(0.0f), n).isEmpty());
@@ -54,7 +55,8 @@ private Q_SLOTS:
             for (int a = 0; a < 3; ++a) {
                 const bool reads = hi >= changed.lo[a] && lo <= changed.hi[a];
                 if (reads)
-                    QVERIFY2(box.lo[a] <= lo && hi <= box.hi[a], qPrintable(QStringLiteral("axis %1 brick %2").arg(a).arg(b)));
+                    QVERIFY2(box.lo[a] <= lo && hi <= box.hi[a],
+                        qPrintable(QStringLiteral("axis %1 brick %2").arg(a).arg(b)));
             }
         }
         QCOMPARE(box.lo, glm::ivec3(15, 23, 0));
@@ -100,7 +102,8 @@ private Q_SLOTS:
                     const double got = r->value(x, y, z);
                     const double tol = type == int(VoxelType::Float32) ? 1e-3 : 0.5; // integers round to nearest
                     QVERIFY2(std::abs(got - expected) <= tol,
-                        qPrintable(QStringLiteral("(%1 %2 %3): %4, expected %5").arg(x).arg(y).arg(z).arg(got).arg(expected)));
+                        qPrintable(
+                            QStringLiteral("(%1 %2 %3): %4, expected %5").arg(x).arg(y).arg(z).arg(got).arg(expected)));
                     ++checked;
                 }
         QVERIFY(checked > 20);
