@@ -2,6 +2,7 @@
 #include "render/resampleddeformation.h"
 
 #include <QElapsedTimer>
+#include <QtConcurrent/QtConcurrentRun>
 
 namespace palpate {
 
@@ -11,9 +12,17 @@ bool ResampledDeformation::apply(GlFunctions &gl, const DisplacementField &field
     const ConstVolumePtr &rest = m_volume.sampled();
     if (!rest || !m_volume.id())
         return false;
+    m_lastMs = 0.0;
+    if (m_pending.isValid() && m_pending.isFinished()) {
+        const VolumePtr values = m_pending.result();
+        m_pending = {};
+        if (values)
+            take(values, m_job.box, m_job.changed, m_job.version, m_job.iterations);
+        else
+            m_failedVersion = m_job.version;
+    }
     const bool current = m_values && m_version == fieldVersion && m_iterations >= iterations;
     if (current) {
-        m_lastMs = 0.0;
         if (!m_applied)
             upload(gl);
         return true;
@@ -21,25 +30,51 @@ bool ResampledDeformation::apply(GlFunctions &gl, const DisplacementField &field
     restore(gl);
     if (fieldVersion == m_failedVersion)
         return false;
+    if (m_pending.isValid()) // running: for this field, or the next frame asks again once it is done
+        return false;
     QElapsedTimer clock;
     clock.start();
     m_values.reset();
     const glm::ivec3 n = rest->dims();
     const VoxelBox changed = DeformedResample::changedVoxels(unshaded.boxMin, unshaded.boxMax, n);
     const VoxelBox box = DeformedResample::resampleBox(changed, n, m_occupancy.ranges().brickSize);
-    if (!changed.isEmpty() && box.voxelCount() <= maxVoxels)
-        m_values = DeformedResample::resample(*rest, field, box, changed, iterations, &unshaded.mask);
-    if (!m_values) {
+    if (changed.isEmpty() || box.voxelCount() > maxVoxels) {
         m_failedVersion = fieldVersion;
         return false;
     }
-    m_box = box;
-    m_changed = changed;
-    m_version = fieldVersion;
-    m_iterations = iterations;
+    // The voxels that take the inverse: those of the marked cells (a cell holds about this many voxel centres).
+    const glm::dvec3 perCell = field.nodeSpacingMm() / rest->geometry().spacing;
+    const double inverted = double(unshaded.marked) * perCell.x * perCell.y * perCell.z;
+    if (inverted > double(waitVoxels)) {
+        // A copy of the field and of the marks: the worker must not see the next drag step.
+        m_job = Job { box, changed, fieldVersion, iterations };
+        DisplacementField copy = field;
+        copy.inverseStart(); // solved here: the worker runs the resampling alone, without nested parallel loops
+        m_pending = QtConcurrent::run([rest, copy = std::move(copy), box, changed, iterations, mask = unshaded.mask] {
+            return DeformedResample::resample(*rest, copy, box, changed, iterations, &mask, false);
+        });
+        m_watcher.setFuture(m_pending);
+        return false;
+    }
+    const VolumePtr values = DeformedResample::resample(*rest, field, box, changed, iterations, &unshaded.mask);
+    if (!values) {
+        m_failedVersion = fieldVersion;
+        return false;
+    }
+    take(values, box, changed, fieldVersion, iterations);
     upload(gl);
     m_lastMs = double(clock.nsecsElapsed()) * 1e-6;
     return true;
+}
+
+void ResampledDeformation::take(
+    VolumePtr values, const VoxelBox &box, const VoxelBox &changed, std::uint64_t version, int iterations)
+{
+    m_values = std::move(values);
+    m_box = box;
+    m_changed = changed;
+    m_version = version;
+    m_iterations = iterations;
 }
 
 void ResampledDeformation::upload(GlFunctions &gl)
@@ -77,6 +112,8 @@ void ResampledDeformation::restore(GlFunctions &gl)
 
 void ResampledDeformation::forget()
 {
+    m_pending.waitForFinished(); // it read the volume that is going away
+    m_pending = {};
     m_values.reset();
     m_applied = false;
     m_neighboursPatched = false;

@@ -7,6 +7,9 @@
 #include "render/occupancytexture.h"
 #include "render/volumetexture.h"
 
+#include <QFuture>
+#include <QFutureWatcher>
+
 #include <cstdint>
 
 namespace palpate {
@@ -19,13 +22,20 @@ namespace palpate {
 class ResampledDeformation
 {
 public:
-    // A deformation whose region holds more voxels than this (512 MiB of 16-bit voxels) is drawn with the inverse.
-    static constexpr std::int64_t maxVoxels = std::int64_t(256) << 20;
+    // A deformation whose region holds more voxels than this (128 MiB of 16-bit voxels) is drawn with the inverse.
+    static constexpr std::int64_t maxVoxels = std::int64_t(64) << 20;
+    // Up to about this many voxels to take the inverse at (some 50-100 ms on two cores), the frame that asks waits for
+    // the resampling; a larger one runs on a worker thread while frames take the inverse, and ready() says when the
+    // next frame can use it.
+    static constexpr std::int64_t waitVoxels = std::int64_t(2) << 20;
 
     ResampledDeformation(VolumeTexture &volume, OccupancyTexture &occupancy, NeighbourTextures &neighbours)
         : m_volume(volume), m_occupancy(occupancy), m_neighbours(neighbours)
     {
     }
+    ~ResampledDeformation() { m_pending.waitForFinished(); }
+    // Emits finished() when a resampling on the worker thread is done.
+    QFutureWatcher<VolumePtr> &ready() { return m_watcher; }
 
     // Makes the textures hold V' of `field` (fieldVersion: DisplacementTexture::version) with at least
     // `iterations` of the inverse; false when that cannot be (then they hold the volume: draw with the inverse).
@@ -44,6 +54,18 @@ public:
 
 private:
     void upload(GlFunctions &gl);
+    void take(VolumePtr values, const VoxelBox &box, const VoxelBox &changed, std::uint64_t version, int iterations);
+
+    struct Job // what a resampling was asked for
+    {
+        VoxelBox box;
+        VoxelBox changed;
+        std::uint64_t version = 0;
+        int iterations = 0;
+    };
+    QFuture<VolumePtr> m_pending;
+    QFutureWatcher<VolumePtr> m_watcher;
+    Job m_job;
 
     VolumeTexture &m_volume;
     OccupancyTexture &m_occupancy;

@@ -64,7 +64,10 @@ bool modeSkips(BlendMode mode, bool deformed)
 }
 } // namespace
 
-VolumeRenderer::VolumeRenderer(QObject *parent) : QObject(parent) { }
+VolumeRenderer::VolumeRenderer(QObject *parent) : QObject(parent)
+{
+    connect(&m_resampled.ready(), &QFutureWatcherBase::finished, this, &VolumeRenderer::resampledReady);
+}
 
 VolumeRenderer::~VolumeRenderer()
 {

@@ -87,6 +87,9 @@ public:
 
 Q_SIGNALS:
     void noticeChanged(const QString &notice);
+    // A large deformed region was resampled on a worker thread (render/resampleddeformation.h): the next frame of the
+    // same field can use it.
+    void resampledReady();
 
 private:
     bool syncVolume();

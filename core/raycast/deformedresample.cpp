@@ -57,7 +57,7 @@ VoxelBox DeformedResample::resampleBox(const VoxelBox &changed, const glm::ivec3
 }
 
 VolumePtr DeformedResample::resample(const Volume &rest, const DisplacementField &field, const VoxelBox &box,
-    const VoxelBox &changed, int iterations, const std::vector<std::uint8_t> *cellMask)
+    const VoxelBox &changed, int iterations, const std::vector<std::uint8_t> *cellMask, bool parallel)
 {
     if (box.isEmpty() || !box.contains(changed) || field.isEmpty())
         return nullptr;
@@ -120,7 +120,7 @@ VolumePtr DeformedResample::resample(const Volume &rest, const DisplacementField
         };
         auto firstVoxelOf
             = [&](int c, int axis) { return int(std::ceil(double(c) * cellMm[axis] / g.spacing[axis] - 0.5)); };
-        QtConcurrent::blockingMap(slices, [&](int z) {
+        auto resampleSlice = [&](int z) {
             const bool zChanged = z >= changed.lo.z && z <= changed.hi.z;
             const int cz = cellOf(z, 2);
             for (int y = box.lo.y; y <= box.hi.y; ++y) {
@@ -145,7 +145,11 @@ VolumePtr DeformedResample::resample(const Volume &rest, const DisplacementField
                         row[x] = resampleVoxel(x, y, z);
                 }
             }
-        });
+        };
+        if (parallel)
+            QtConcurrent::blockingMap(slices, resampleSlice);
+        else
+            std::for_each(slices.begin(), slices.end(), resampleSlice);
     });
     if (outside.load())
         return nullptr;

@@ -55,9 +55,11 @@ public:
     // the box's part of rest's; voxels outside `changed`, or in a field cell that cellMask (CellMarks::mask of the
     // unshaded marks, when given) leaves unmarked, are copied: there u = 0 and the inverse is y. Null when a rest
     // position falls outside the volume box (the deformed ray caster shows nothing there, which a value cannot
-    // say): such a field is drawn with the inverse per sample. Parallel over slices.
+    // say): such a field is drawn with the inverse per sample. Parallel over slices unless `parallel` is false (a
+    // caller that already runs on a worker thread).
     static VolumePtr resample(const Volume &rest, const DisplacementField &field, const VoxelBox &box,
-        const VoxelBox &changed, int iterations, const std::vector<std::uint8_t> *cellMask = nullptr);
+        const VoxelBox &changed, int iterations, const std::vector<std::uint8_t> *cellMask = nullptr,
+        bool parallel = true);
 };
 
 } // namespace palpate

@@ -201,8 +201,12 @@ int runInteract(const QStringList &args)
     std::printf("  move -> paintGL done   median %7.1f ms  p95 %7.1f ms\n", p.median, p.p95);
     std::printf(
         "  renderer GPU time      median %7.1f ms  p95 %7.1f ms  (%zu frames timed)\n", g.median, g.p95, gpu.size());
-    std::printf("  press (pick)           %7.1f ms;  release -> refined frame %7.1f ms (%s%.1f ms of it resampling)\n",
-        pressMs, refineMs, resampled ? "resampled, " : "inverse per sample, ", resampleMs);
+    if (resampled)
+        std::printf(
+            "  press (pick)           %7.1f ms;  release -> refined frame %7.1f ms (resampled: %.1f ms of it)\n",
+            pressMs, refineMs, resampleMs);
+    else
+        std::printf("  press (pick)           %7.1f ms;  release -> refined frame %7.1f ms\n", pressMs, refineMs);
     return 0;
 }
 

@@ -611,6 +611,35 @@ private Q_SLOTS:
         QVERIFY(maxChannelDifference(moved, a) > 0);
         compareResampled(QStringLiteral("resampled-after-move"), moved, movedLive);
     }
+
+    void largeRegionIsResampledOnAWorkerThread()
+    {
+        // More voxels to invert than a frame should wait for (ResampledDeformation::waitVoxels): frames take the
+        // inverse until the worker is done, then the renderer says so and the next frame is resampled.
+        const VolumePtr big = makeShellVolume(glm::ivec3(256, 256, 64), VoxelType::UInt8);
+        DisplacementField field(glm::ivec3(17, 17, 9), big->geometry().boxSizeMm());
+        addBulge(field, glm::dvec3(0.5, 0.5, 0.5), glm::dvec3(1.0, 0.3, 0.0), 3.0, 1.3);
+        glm::dvec3 outLo, outHi;
+        outwardExtentMm(field, outLo, outHi);
+        QCOMPARE(glm::max(outLo, outHi), glm::dvec3(0.0));
+        Camera camera = makeObliqueCamera(*big);
+        m_gl.renderer().setVolume(big);
+        m_gl.renderer().setDisplacementField(&field);
+        RenderSettings rs;
+        rs.resampleSettledDeformation = true;
+        QSignalSpy ready(&m_gl.renderer(), &VolumeRenderer::resampledReady);
+        QString error;
+        QVERIFY(m_gl.draw(camera, rs, &error));
+        QVERIFY2(!m_gl.renderer().lastFrameResampled(), "a region this large was resampled while the frame waited");
+        const QImage live = m_gl.image();
+        QVERIFY(ready.wait(20000));
+        QVERIFY(m_gl.draw(camera, rs, &error));
+        QVERIFY(m_gl.renderer().lastFrameResampled());
+        const QImage resampled = m_gl.image();
+        m_gl.renderer().setVolume(m_volume);
+        QVERIFY(nonBlank(live));
+        compareResampled(QStringLiteral("resampled-on-worker"), resampled, live);
+    }
 };
 
 QTEST_MAIN(TestRaycastDeform)

@@ -25,6 +25,7 @@ VolumeView::VolumeView(QWidget *parent) : QOpenGLWidget(parent)
     m_briefTimer.setInterval(250);
     connect(&m_briefTimer, &QTimer::timeout, this, [this] { setInteracting(false); });
     connect(&m_renderer, &VolumeRenderer::noticeChanged, this, &VolumeView::setNotice);
+    connect(&m_renderer, &VolumeRenderer::resampledReady, this, qOverload<>(&VolumeView::update));
     connect(this, &QOpenGLWidget::frameSwapped, this, &VolumeView::onFrameSwapped);
 }
 
