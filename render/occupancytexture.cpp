@@ -140,12 +140,15 @@ glm::dvec3 OccupancyTexture::brickSizeMm() const
 }
 
 bool OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64_t tableBake, BlendMode mode,
-    double boundMargin, const DisplacementField *field, std::uint64_t fieldVersion, int iterations)
+    double boundMargin, const DisplacementField *field, std::uint64_t fieldVersion, int iterations, double isoValue)
 {
-    if (mode == BlendMode::Average)
-        field = nullptr; // the renderer skips the average only undeformed
+    if (mode == BlendMode::Average || mode == BlendMode::Isosurface)
+        field = nullptr; // the renderer skips these only undeformed
+    if (mode != BlendMode::Isosurface)
+        isoValue = 0.0;
     const std::uint64_t fieldRevision = field ? fieldVersion * 64 + std::uint64_t(std::clamp(iterations, 1, 63)) : 0;
-    const bool restChanged = m_dirty || m_tableBake != tableBake || m_mode != mode || m_boundMargin != boundMargin;
+    const bool restChanged = m_dirty || m_tableBake != tableBake || m_mode != mode || m_boundMargin != boundMargin
+        || m_isoValue != isoValue;
     if (!m_volume)
         return false;
     if (!restChanged && m_field == field && m_fieldRevision == fieldRevision)
@@ -156,9 +159,20 @@ bool OccupancyTexture::update(GlFunctions &gl, const TfTable &table, std::uint64
         const BrickRanges &ranges = m_useResampled ? m_resampledRanges : m_ranges;
         m_mode = mode;
         m_boundMargin = boundMargin;
+        m_isoValue = isoValue;
         m_restBound.clear();
         if (mode == BlendMode::Composite) {
             m_rest = ranges.classify(table, glm::ivec3(0));
+            m_restDistance = ranges.emptyDistance(m_rest);
+        } else if (mode == BlendMode::Isosurface) {
+            // A brick may be left out where every sample lies below the threshold as the shader compares them
+            // (TF texture coordinates, u_iso), its largest raised by the margin for the GPU's rounding.
+            const double n = double(table.size());
+            const double iso = (table.coordinate(isoValue) + 0.5) / n;
+            m_rest.assign(ranges.lo.size(), 255);
+            for (std::size_t i = 0; i < m_rest.size(); ++i)
+                if (ranges.lo[i] <= ranges.hi[i] && (table.coordinate(ranges.hi[i]) + 0.5) / n + boundMargin < iso)
+                    m_rest[i] = 0;
             m_restDistance = ranges.emptyDistance(m_rest);
         } else if (projection) {
             m_rest = classifyRanges(table, ranges.lo, ranges.hi, mode);

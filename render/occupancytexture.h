@@ -19,6 +19,8 @@ namespace palpate {
 //   above the largest (MIP) or below the smallest (MinIP) value a sample of the brick can take, by `boundMargin`,
 //   which covers the GPU's single-precision rounding of the samples. Deformed, both come from the ranges each
 //   deformed brick can read (gatherRanges), as composite's occupancy does.
+// - Isosurface: R8, the distance to the nearest brick whose largest sample (raised by `boundMargin`, in TF texture
+//   coordinates) reaches the threshold; undeformed (and resampled) only, as the renderer asks.
 // - Average: RG32F, 1 / 255 (one brick) where a brick holds one value only, else 0, and that value as the shader
 //   sums it, round(v * 2^16) (bricks whose value lies within the margin of a rounding tie are left out); undeformed
 //   only.
@@ -33,8 +35,10 @@ public:
     // field: null when undeformed; fieldVersion (DisplacementTexture::version) and the inverse iterations say
     // when to recompute. False when the texture could not be allocated (allocationError() says why): draw
     // without skipping then.
+    // isoValue: the isosurface's threshold in data units (BlendMode::Isosurface only).
     bool update(GlFunctions &gl, const TfTable &table, std::uint64_t classificationKey, BlendMode mode,
-        double boundMargin, const DisplacementField *field, std::uint64_t fieldVersion, int iterations);
+        double boundMargin, const DisplacementField *field, std::uint64_t fieldVersion, int iterations,
+        double isoValue = 0.0);
     // A voxel of the sampled volume that holds its largest (maximum) or smallest value.
     glm::ivec3 extremeVoxel(bool maximum) const { return maximum ? m_maxVoxel : m_minVoxel; }
     void release(GlFunctions &gl);
@@ -56,6 +60,7 @@ private:
     std::uint64_t m_tableBake = 0;
     BlendMode m_mode = BlendMode::Composite;
     double m_boundMargin = 0.0;
+    double m_isoValue = 0.0;
     glm::ivec3 m_maxVoxel { 0 };
     glm::ivec3 m_minVoxel { 0 };
     std::vector<std::uint8_t> m_rest; // classified in rest space

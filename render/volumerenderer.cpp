@@ -47,7 +47,8 @@ void tfCoordinateMapping(const TfTable &t, const VolumeTexture &volume, double &
 }
 
 // Which blend modes skip, and when (resources/shaders/blend_*.glsl says what each may leave out). The average's
-// constant bricks hold only where a sample reads V(y), so it skips undeformed only.
+// constant bricks and the isosurface's bricks below its threshold are classified on the rest ranges, which hold
+// where a sample reads V(y): undeformed (or resampled) only.
 bool modeSkips(BlendMode mode, bool deformed)
 {
     switch (mode) {
@@ -56,9 +57,8 @@ bool modeSkips(BlendMode mode, bool deformed)
     case BlendMode::Minimum:
         return true;
     case BlendMode::Average:
-        return !deformed;
     case BlendMode::Isosurface:
-        return false;
+        return !deformed;
     }
     return false;
 }
@@ -403,9 +403,9 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
         // The GPU's samples and the bounds' own rounding stay within 2^-21 of this (a few single-precision roundings
         // of the texel, its filter, the scale and the offset); four times that keeps every bound on the safe side.
         const double margin = std::ldexp(std::abs(valueScale) + std::abs(valueOffset) + 1.0, -19);
-        skipping
-            = m_occupancy.update(gl, m_tfTexture.table(), m_tfTexture.classificationKey(), settings.blendMode, margin,
-                deform ? m_field : nullptr, m_fieldTexture.version(), std::clamp(settings.inverseIterations, 1, 16));
+        skipping = m_occupancy.update(gl, m_tfTexture.table(), m_tfTexture.classificationKey(), settings.blendMode,
+            margin, deform ? m_field : nullptr, m_fieldTexture.version(), std::clamp(settings.inverseIterations, 1, 16),
+            settings.isoValue);
         // The average skips only constant bricks, one at a time, and its per-sample lookup costs about as much as a
         // sample on llvmpipe (README.md, "Measured"): worth it only where most bricks are constant (air without noise).
         if (settings.blendMode == BlendMode::Average && m_occupancy.emptyFraction() < 0.5)

@@ -33,6 +33,15 @@ vec3 blendEnd(BlendState s, Ray ray)
 }
 
 // Skipping: only the static occupancy (what the table shows as empty), nothing the ray has seen.
+// Whether the ray's state lets it skip at all, and how many samples before the first one past the skipped bricks a
+// skip lands (blend_iso.glsl needs the last of them): any state, none.
+float blendMaySkip(BlendState s)
+{
+    return 1.0;
+}
+
+const float BLEND_SKIP_LANDS_BEFORE = 0.0;
+
 float blendSkipsBrick(BlendState s, float bound)
 {
     return 0.0;

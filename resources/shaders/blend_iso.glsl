@@ -41,11 +41,22 @@ vec3 blendEnd(BlendState s, Ray ray)
     return rgb;
 }
 
-// Skipping: only the static occupancy (what the table shows as empty), nothing the ray has seen.
+// Skipping: the static occupancy marks bricks whose every sample lies below the threshold (render/occupancytexture.h).
+// The crossing test reads the previous sample, so a skip lands on the last sample it would leave out (below the
+// threshold, as the skipped bricks' all are), and the first sample of the ray may be skipped but no sample right
+// after one at or above the threshold (a crossing downwards may follow it): the samples compared are those compared
+// without skipping. Exact.
 float blendSkipsBrick(BlendState s, float bound)
 {
     return 0.0;
 }
+
+float blendMaySkip(BlendState s)
+{
+    return s.prevValid > 0.0 && s.prev >= u_iso ? 0.0 : 1.0;
+}
+
+const float BLEND_SKIP_LANDS_BEFORE = 1.0;
 
 void blendSkipped(inout BlendState s, float bound, float samples)
 {

@@ -69,6 +69,15 @@ bool blendStep(inout BlendState s, Ray ray, float t, vec3 y, float valid, int it
 #endif
 }
 
+// Whether the ray's state lets it skip at all, and how many samples before the first one past the skipped bricks a
+// skip lands (blend_iso.glsl needs the last of them): any state, none.
+float blendMaySkip(BlendState s)
+{
+    return 1.0;
+}
+
+const float BLEND_SKIP_LANDS_BEFORE = 0.0;
+
 float blendSkipsBrick(BlendState s, float bound)
 {
 #if defined(BLEND_MIP)

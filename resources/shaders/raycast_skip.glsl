@@ -27,11 +27,11 @@ void skipEmpty(SkipState s, Ray r, float t0, int kEnd, inout int k, inout vec3 y
 {
     vec3 q = y * u_brickScale;
     vec2 occ = textureLod(u_occupancy, q * u_occScale, 0.0).rg;
-    float dist = max(floor(occ.r * 255.0 + 0.5), blendSkipsBrick(state, occ.g));
+    float dist = max(floor(occ.r * 255.0 + 0.5), blendSkipsBrick(state, occ.g)) * blendMaySkip(state);
     vec3 bound = floor(q) + mix(vec3(1.0 - dist), vec3(dist), s.sgn);
     vec3 tq = (bound - q) * s.inv;
     float tExit = max(min(min(tq.x, tq.y), tq.z), 0.0);
-    float jump = dist > 0.5 ? ceil(tExit / u_step) : 0.0;
+    float jump = dist > 0.5 ? max(ceil(tExit / u_step) - BLEND_SKIP_LANDS_BEFORE, 0.0) : 0.0;
     jump = min(jump, min(float(kEnd + 1 - k), 65535.0));
     blendSkipped(state, occ.g, jump);
     k += int(jump);

@@ -109,7 +109,7 @@ int runRender(const QStringList &args)
     if (!parse(args, o)) {
         std::fprintf(stderr,
             "usage: palpate-bench render --raw name_WxHxD_type.raw [--shading off,on] [--blend "
-            "composite,mip,minip,average]\n"
+            "composite,mip,minip,average,iso]\n"
             "       [--skipping on,off] [--deform off,on] [--grabs 1] [--grab-radius 20] [--grab-drag 10] [--frames "
             "15] [--warmup 3] [--repeats 2] [--sample-distance 0.5]\n"
             "       [--unit-distance 1] [--size 512] [--outdir DIR]\n");
@@ -153,7 +153,7 @@ int runRender(const QStringList &args)
         for (const QString &shade : o.shading)
             for (const QString &skip : o.skipping)
                 for (const QString &deform : o.deform) {
-                    const bool projection = blend != QLatin1String("composite");
+                    const bool projection = blend != QLatin1String("composite") && blend != QLatin1String("iso");
                     // The projections are not shaded: run them once per skipping setting.
                     if (projection && shade != o.shading.front())
                         continue;
@@ -166,9 +166,12 @@ int runRender(const QStringList &args)
                         s.blendMode = BlendMode::Average;
                     else if (blend == QLatin1String("composite"))
                         s.blendMode = BlendMode::Composite;
-                    else {
+                    else if (blend == QLatin1String("iso")) {
+                        s.blendMode = BlendMode::Isosurface;
+                        s.isoValue = volume->histogram().percentile(0.9); // as `palpate FILE --render --blend iso`
+                    } else {
                         std::fprintf(
-                            stderr, "unknown blend mode %s (composite, mip, minip, average)\n", qPrintable(blend));
+                            stderr, "unknown blend mode %s (composite, mip, minip, average, iso)\n", qPrintable(blend));
                         return 2;
                     }
                     s.shading = !projection && shade == QLatin1String("on");

@@ -281,6 +281,96 @@ private Q_SLOTS:
         qInfo().noquote() << QTest::currentDataTag() << "bricks skipped" << skipped << "PSNR to CPU" << p;
     }
 
+    void isosurfaceSkippingMatchesNoSkipping_data()
+    {
+        QTest::addColumn<double>("iso");
+        QTest::addColumn<QString>("variant");
+        // 150: inside the ball's ramp (the air, 30, and most of the ball's outer part lie below it); 20: below the
+        // air, so every ray starts at or above the threshold and may skip only after a crossing down (the dark
+        // hole, 0); 260: above every value, nothing to hit.
+        // Shaded, so that a hit refined between other samples shows; coarse: 1.5-voxel steps, where the first
+        // sample past a skipped brick can read beyond its range, so the landing matters.
+        QTest::newRow("iso-150") << 150.0 << "";
+        QTest::newRow("iso-150-shaded") << 150.0 << "shaded";
+        QTest::newRow("iso-150-shaded-coarse") << 150.0 << "shaded-coarse";
+        QTest::newRow("iso-120-shaded-coarse") << 120.0 << "shaded-coarse";
+        QTest::newRow("iso-150-shaded-ortho") << 150.0 << "shaded-ortho";
+        QTest::newRow("iso-150-shaded-crop") << 150.0 << "shaded-crop";
+        QTest::newRow("iso-150-shaded-jitter") << 150.0 << "shaded-jitter";
+        QTest::newRow("iso-20-starts-above-shaded") << 20.0 << "shaded";
+        QTest::newRow("iso-20-starts-above-shaded-coarse") << 20.0 << "shaded-coarse";
+        QTest::newRow("iso-260-nothing") << 260.0 << "";
+        // A dark ball (0) in a bright field (30): every ray starts above the threshold and its hit is the crossing
+        // down into the ball, whose inner bricks lie below it: skipping there would move the hit.
+        QTest::newRow("iso-20-hole-shaded") << 20.0 << "hole-shaded";
+        QTest::newRow("iso-20-hole-shaded-coarse") << 20.0 << "hole-shaded-coarse";
+        QTest::newRow("iso-20-hole-shaded-3-voxel-steps") << 20.0 << "hole-shaded-steps3";
+    }
+
+    // Skipping in the isosurface leaves out only samples below the threshold, and lands on the last of them, so the
+    // crossing test compares the same pairs of samples (blend_iso.glsl): the same image to the last bit.
+    void isosurfaceSkippingMatchesNoSkipping()
+    {
+        QFETCH(double, iso);
+        QFETCH(QString, variant);
+        Scene s;
+        s.volume = makeProjectionVolume();
+        if (variant.startsWith(QLatin1String("hole"))) {
+            VolumeGeometry g;
+            g.dims = glm::ivec3(40);
+            s.volume = Volume::create(g, VoxelType::UInt8);
+            for (int k = 0; k < 40; ++k)
+                for (int j = 0; j < 40; ++j)
+                    for (int i = 0; i < 40; ++i)
+                        s.volume->setValue(i, j, k, glm::length(glm::dvec3(i, j, k) - 19.5) < 13.0 ? 0.0 : 30.0);
+            s.volume->markModified();
+        }
+        s.tf.setPoints({
+            { 0.0, glm::vec3(0.1f, 0.1f, 0.4f), 0.0 },
+            { 150.0, glm::vec3(0.9f, 0.6f, 0.3f), 0.5 },
+            { 255.0, glm::vec3(1.0f), 0.9 },
+        });
+        s.camera = makeObliqueCamera(*s.volume, variant.endsWith(QLatin1String("ortho")));
+        RenderSettings on;
+        on.blendMode = BlendMode::Isosurface;
+        on.isoValue = iso;
+        on.shading = variant.contains(QLatin1String("shaded"));
+        on.jitter = variant.endsWith(QLatin1String("jitter"));
+        if (variant.endsWith(QLatin1String("coarse")))
+            on.sampleDistance = 1.5;
+        if (variant.endsWith(QLatin1String("steps3")))
+            on.sampleDistance = 3.0;
+        if (variant.endsWith(QLatin1String("crop"))) {
+            on.crop.enabled = true;
+            on.crop.min = glm::dvec3(0.05, 0.1, 0.0);
+            on.crop.max = glm::dvec3(0.9, 0.85, 0.8);
+        }
+        RenderSettings off = on;
+        off.emptySpaceSkipping = false;
+        const QImage a = renderGl(s, on);
+        const double skipped = m_gl.renderer().emptyBrickFraction();
+        const QImage b = renderGl(s, off);
+        const int d = maxChannelDifference(a, b);
+        if (d != 0)
+            QFAIL(qPrintable(QStringLiteral("skipping changes the image by up to %1 levels; images in %2")
+                                 .arg(d)
+                                 .arg(writeDiffImages(QStringLiteral("isoskip"), a, b))));
+        if (iso < 255.0)
+            QVERIFY(nonBlank(a));
+        // Unshaded, the flat surface's silhouette pixels dominate a PSNR (goldenAgainstCpu has the unshaded iso).
+        if (on.shading && on.sampleDistance < 1.0) {
+            const QImage cpu = toQImage(CpuRayCaster(s.volume, s.tf, on).render(s.camera, imageSize, imageSize));
+            const double p = psnr(a, cpu);
+            if (p < goldenPsnr)
+                QFAIL(qPrintable(QStringLiteral("against the reference: %1 dB; images in %2")
+                                     .arg(p)
+                                     .arg(writeDiffImages(QStringLiteral("isocpu"), a, cpu))));
+        }
+        if (iso > 100.0)
+            QVERIFY2(skipped > 0.3, qPrintable(QStringLiteral("skips only %1 of the bricks").arg(skipped)));
+        qInfo().noquote() << QTest::currentDataTag() << "bricks skipped" << skipped;
+    }
+
     void neighbourShadingMatchesSevenFetches()
     {
         // Two-fetch central differences (render/neighbourtextures.h) must give the seven-fetch image.
