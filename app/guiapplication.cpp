@@ -51,7 +51,8 @@ int runGui(int &argc, char **argv, const CommandLine &cl)
         window.openVolumeQuietly(phantom);
     }
     // Offers to restore a crashed session, then autosaves this one; SIGTERM (logout) keeps the work for the next start.
-    quitCleanlyOnTermination(RecoveryController::install(&window));
+    TerminationWatcher *termination = watchTermination(&window);
+    quitCleanlyOnTermination(termination, RecoveryController::install(&window));
     return app.exec();
 }
 

@@ -154,9 +154,10 @@ int runChild(const QString &mode, const QString &root, const QString &stateOut, 
     MainWindow window;
     if (!openWindow(window))
         return 3;
+    TerminationWatcher *termination = mode == u"term" ? watchTermination(&window) : nullptr;
     RecoveryController *recovery = RecoveryController::install(&window, root);
-    if (mode == u"term")
-        quitCleanlyOnTermination(recovery);
+    if (termination)
+        quitCleanlyOnTermination(termination, recovery);
     window.workspace()->setTransferFunction(scriptedTf());
     if (makeStrokes(window, 3) != 3) {
         std::fprintf(stderr, "recovery child: the strokes did not all land\n");

@@ -6,6 +6,7 @@
 #include <QCoreApplication>
 #include <QLoggingCategory>
 #include <QSocketNotifier>
+#include <QTimer>
 
 #ifdef Q_OS_UNIX
 #include <csignal>
@@ -69,19 +70,33 @@ void TerminationWatcher::readSignal()
 {
 #ifdef Q_OS_UNIX
     unsigned char byte = 0;
-    if (::read(g_fds[1], &byte, 1) == 1)
+    if (::read(g_fds[1], &byte, 1) == 1) {
+        m_received = int(byte);
         Q_EMIT terminationRequested(int(byte));
+    }
 #endif
 }
 
-void quitCleanlyOnTermination(RecoveryController *recovery)
+TerminationWatcher *watchTermination(QObject *parent)
 {
-    auto *watcher = new TerminationWatcher(recovery);
-    QObject::connect(watcher, &TerminationWatcher::terminationRequested, recovery, [recovery](int signal) {
+    auto *watcher = new TerminationWatcher(parent);
+    // Until the recovery is set up, a signal only ends the event loop that runs (a restore prompt's, say); the
+    // recovery's own handler then sees received() and quits.
+    QObject::connect(watcher, &TerminationWatcher::terminationRequested, watcher, [] { QCoreApplication::exit(0); });
+    return watcher;
+}
+
+void quitCleanlyOnTermination(TerminationWatcher *watcher, RecoveryController *recovery)
+{
+    QObject::disconnect(watcher, &TerminationWatcher::terminationRequested, nullptr, nullptr);
+    auto quit = [recovery](int signal) {
         qCInfo(lcTermination) << "signal" << signal << "received: the work is kept for the next start";
         recovery->keepForNextStart();
         QCoreApplication::exit(0); // every event loop, a modal dialog's too
-    });
+    };
+    QObject::connect(watcher, &TerminationWatcher::terminationRequested, recovery, quit);
+    if (const int early = watcher->received())
+        QTimer::singleShot(0, recovery, [quit, early] { quit(early); }); // once the event loop runs
 }
 
 } // namespace palpate
