@@ -386,13 +386,10 @@ bool VolumeRenderer::render(const Camera &camera, const RenderSettings &settings
     const bool resamplable = settings.resampleSettledDeformation && settings.blendMode != BlendMode::Maximum
         && settings.blendMode != BlendMode::Minimum
         && glm::all(glm::lessThan(glm::max(m_fieldTexture.outwardLo(), m_fieldTexture.outwardHi()), glm::dvec3(1e-6)));
-    m_lastResampleMs = 0.0;
     m_lastFrameResampled = deformed && resamplable
         && m_resampled.apply(gl, *m_field, m_fieldTexture.version(), m_fieldTexture.cells().marks(false),
             std::clamp(settings.inverseIterations, 1, 16));
-    if (m_lastFrameResampled)
-        m_lastResampleMs = m_resampled.lastResampleMs();
-    else
+    if (!m_lastFrameResampled)
         m_resampled.restore(gl);
     const bool deform = deformed && !m_lastFrameResampled;
     const bool modeSkipping = settings.emptySpaceSkipping && modeSkips(settings.blendMode, deform);

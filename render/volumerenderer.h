@@ -62,7 +62,7 @@ public:
     // and that resampling's voxels and the time it took (0 when it was kept from an earlier frame).
     bool lastFrameResampled() const { return m_lastFrameResampled; }
     const VoxelBox &resampledBox() const { return m_resampled.box(); }
-    double lastResampleMs() const { return m_lastResampleMs; }
+    double lastResampleMs() const { return m_lastFrameResampled ? m_resampled.lastResampleMs() : 0.0; }
 
     // Renders into framebuffer `fbo` (0 = default) of size `viewport` in device pixels.
     bool render(const Camera &camera, const RenderSettings &settings, const QSize &viewport, GLuint fbo);
@@ -121,7 +121,6 @@ private:
     DisplacementTexture m_fieldTexture;
     ResampledDeformation m_resampled { m_volumeTexture, m_occupancy, m_neighbours };
     bool m_lastFrameResampled = false;
-    double m_lastResampleMs = 0.0;
     RaycastProgramCache m_programs;
     GpuTimer m_timer;
     GLuint m_vao = 0;

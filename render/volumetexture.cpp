@@ -44,25 +44,14 @@ TexFormat formatFor(VoxelType t)
     return { GL_R32F, GL_FLOAT, 4, 1.0f, 0.0f };
 }
 
-// One z-slab converted to the texture's storage type.
+// One z-slab converted to the texture's storage type (storageValue).
 template<typename T> void convertSlab(const T *src, std::size_t count, std::vector<std::byte> &dst)
 {
-    if constexpr (std::is_same_v<T, std::int8_t>) {
-        dst.resize(count);
-        auto *d = reinterpret_cast<std::uint8_t *>(dst.data());
-        for (std::size_t i = 0; i < count; ++i)
-            d[i] = std::uint8_t(int(src[i]) + 128);
-    } else if constexpr (std::is_same_v<T, std::int16_t>) {
-        dst.resize(count * 2);
-        auto *d = reinterpret_cast<std::uint16_t *>(dst.data());
-        for (std::size_t i = 0; i < count; ++i)
-            d[i] = std::uint16_t(int(src[i]) + 32768);
-    } else {
-        dst.resize(count * 4);
-        auto *d = reinterpret_cast<float *>(dst.data());
-        for (std::size_t i = 0; i < count; ++i)
-            d[i] = float(src[i]);
-    }
+    using S = decltype(storageValue(T {}));
+    dst.resize(count * sizeof(S));
+    auto *d = reinterpret_cast<S *>(dst.data());
+    for (std::size_t i = 0; i < count; ++i)
+        d[i] = storageValue(src[i]);
 }
 
 } // namespace

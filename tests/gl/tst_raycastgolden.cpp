@@ -94,6 +94,16 @@ private:
         return m_gl.image();
     }
 
+    // Skipping on and off: the same image to the last bit.
+    void requireSameImage(const QString &name, const QImage &a, const QImage &b)
+    {
+        const int d = maxChannelDifference(a, b);
+        if (d != 0)
+            QFAIL(qPrintable(QStringLiteral("skipping changes the image by up to %1 levels; images in %2")
+                                 .arg(d)
+                                 .arg(writeDiffImages(name, a, b))));
+    }
+
     void compareToCpu(const QString &name, const Scene &s, const RenderSettings &settings, double minPsnr)
     {
         const QImage gl = renderGl(s, settings);
@@ -267,11 +277,9 @@ private Q_SLOTS:
         QVERIFY2(skipped >= minSkipped, qPrintable(QStringLiteral("skips only %1 of the bricks").arg(skipped)));
         const QImage b = renderGl(s, off);
         QVERIFY(nonBlank(a));
-        const int d = maxChannelDifference(a, b);
-        if (d != 0)
-            QFAIL(qPrintable(QStringLiteral("skipping changes the image by up to %1 levels; images in %2")
-                                 .arg(d)
-                                 .arg(writeDiffImages(QStringLiteral("projskip"), a, b))));
+        requireSameImage(QStringLiteral("projskip"), a, b);
+        if (QTest::currentTestFailed())
+            return;
         const QImage cpu = toQImage(CpuRayCaster(s.volume, s.tf, on).render(s.camera, imageSize, imageSize));
         const double p = psnr(a, cpu);
         if (p < goldenPsnr)
@@ -350,11 +358,9 @@ private Q_SLOTS:
         const QImage a = renderGl(s, on);
         const double skipped = m_gl.renderer().emptyBrickFraction();
         const QImage b = renderGl(s, off);
-        const int d = maxChannelDifference(a, b);
-        if (d != 0)
-            QFAIL(qPrintable(QStringLiteral("skipping changes the image by up to %1 levels; images in %2")
-                                 .arg(d)
-                                 .arg(writeDiffImages(QStringLiteral("isoskip"), a, b))));
+        requireSameImage(QStringLiteral("isoskip"), a, b);
+        if (QTest::currentTestFailed())
+            return;
         if (iso < 255.0)
             QVERIFY(nonBlank(a));
         // Unshaded, the flat surface's silhouette pixels dominate a PSNR (goldenAgainstCpu has the unshaded iso).
